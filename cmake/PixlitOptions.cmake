@@ -1,0 +1,128 @@
+# All pixlit options, and the one place where they become definitions (the generated
+# pixlit/config.h). Nothing here touches CMAKE_CXX_FLAGS.
+
+if(CMAKE_SYSTEM_NAME STREQUAL "Generic")
+  set(_pixlit_bare_metal ON)
+else()
+  set(_pixlit_bare_metal OFF)
+endif()
+
+set(PIXLIT_SIMD "auto" CACHE STRING "SIMD kernels to compile: auto|scalar|sse2|avx2|neon")
+set_property(CACHE PIXLIT_SIMD PROPERTY STRINGS auto scalar sse2 avx2 neon)
+
+option(PIXLIT_BUILD_TESTS "Build the doctest suites" ${PROJECT_IS_TOP_LEVEL})
+if(PROJECT_IS_TOP_LEVEL AND NOT _pixlit_bare_metal)
+  set(_pixlit_host_tools ON)
+else()
+  set(_pixlit_host_tools OFF)
+endif()
+option(PIXLIT_BUILD_BENCH "Build the pixlit-bench-* executables" ${_pixlit_host_tools})
+option(PIXLIT_BUILD_EXAMPLES "Build the demo and examples" ${_pixlit_host_tools})
+option(PIXLIT_BUILD_TOOLS "Build host tools (mesh baker, diagnostics)" ${_pixlit_host_tools})
+option(PIXLIT_INSTALL "Generate install and package rules" ${PROJECT_IS_TOP_LEVEL})
+if(_pixlit_bare_metal)
+  set(_pixlit_hosted OFF)
+else()
+  set(_pixlit_hosted ON)
+endif()
+option(PIXLIT_HOST_IO "Build host image I/O (stb_image, stb_image_write)" ${_pixlit_hosted})
+option(PIXLIT_THREADS "Allow rendering tiles on several threads" ${_pixlit_hosted})
+option(PIXLIT_STATS "Compile raster statistics counters" ON)
+option(PIXLIT_WERROR "Treat warnings as errors" OFF)
+set(PIXLIT_SANITIZE "" CACHE STRING "Sanitizers for every pixlit target, e.g. address,undefined")
+
+# Which ISA kernels exist in this build. The scalar kernel is always compiled: it is the twin
+# that every SIMD kernel is tested against.
+set(PIXLIT_ENABLE_SSE2 OFF)
+set(PIXLIT_ENABLE_AVX2 OFF)
+set(PIXLIT_ENABLE_NEON OFF)
+string(TOLOWER "${CMAKE_SYSTEM_PROCESSOR}" _pixlit_cpu)
+if(_pixlit_cpu MATCHES "^(x86_64|amd64)$")
+  set(_pixlit_x86 ON)
+else()
+  set(_pixlit_x86 OFF)
+endif()
+if(_pixlit_cpu MATCHES "^(aarch64|arm64)$")
+  set(_pixlit_neon_baseline ON)
+else()
+  set(_pixlit_neon_baseline OFF)
+endif()
+
+if(PIXLIT_SIMD STREQUAL "auto")
+  if(_pixlit_x86)
+    set(PIXLIT_ENABLE_SSE2 ON)
+    set(PIXLIT_ENABLE_AVX2 ON)
+  elseif(_pixlit_neon_baseline)
+    set(PIXLIT_ENABLE_NEON ON)
+  else()
+    # 32-bit Arm: NEON only when the compile flags enable it (checked in the header too).
+    include(CheckCXXSourceCompiles)
+    check_cxx_source_compiles("
+      #if !defined(__ARM_NEON) && !defined(__ARM_NEON__)
+      #error no neon
+      #endif
+      int main() { return 0; }" PIXLIT_HAVE_NEON_FLAGS)
+    if(PIXLIT_HAVE_NEON_FLAGS)
+      set(PIXLIT_ENABLE_NEON ON)
+    endif()
+  endif()
+elseif(PIXLIT_SIMD STREQUAL "sse2")
+  set(PIXLIT_ENABLE_SSE2 ON)
+elseif(PIXLIT_SIMD STREQUAL "avx2")
+  set(PIXLIT_ENABLE_SSE2 ON)
+  set(PIXLIT_ENABLE_AVX2 ON)
+elseif(PIXLIT_SIMD STREQUAL "neon")
+  set(PIXLIT_ENABLE_NEON ON)
+elseif(NOT PIXLIT_SIMD STREQUAL "scalar")
+  message(FATAL_ERROR "PIXLIT_SIMD must be auto, scalar, sse2, avx2 or neon (got '${PIXLIT_SIMD}')")
+endif()
+if((PIXLIT_ENABLE_SSE2 OR PIXLIT_ENABLE_AVX2) AND NOT _pixlit_x86)
+  message(FATAL_ERROR "PIXLIT_SIMD=${PIXLIT_SIMD} needs an x86-64 target")
+endif()
+
+if(_pixlit_bare_metal AND PIXLIT_HOST_IO)
+  message(FATAL_ERROR "PIXLIT_HOST_IO needs a hosted target")
+endif()
+if(_pixlit_bare_metal AND PIXLIT_THREADS)
+  message(FATAL_ERROR "PIXLIT_THREADS needs a hosted target")
+endif()
+
+# Build flags shared by every pixlit target (library, tests, tools). It is linked as a
+# BUILD_INTERFACE only, so it never leaks into an installed package.
+add_library(pixlit_build_flags INTERFACE)
+if(CMAKE_CXX_COMPILER_ID MATCHES "GNU|Clang")
+  target_compile_options(pixlit_build_flags INTERFACE
+    -Wall -Wextra -Wpedantic -Wconversion -Wsign-conversion -Wshadow -Wdouble-promotion
+    -Wcast-align -Wnon-virtual-dtor -Woverloaded-virtual -Wnull-dereference
+    # Float kernels must give the same results whether or not a contraction to FMA exists.
+    -ffp-contract=off)
+  if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU" AND CMAKE_SYSTEM_PROCESSOR MATCHES "^arm")
+    target_compile_options(pixlit_build_flags INTERFACE -Wno-psabi)
+  endif()
+  if(PIXLIT_WERROR)
+    target_compile_options(pixlit_build_flags INTERFACE -Werror)
+  endif()
+  if(PIXLIT_SANITIZE)
+    target_compile_options(pixlit_build_flags INTERFACE
+      -fsanitize=${PIXLIT_SANITIZE} -fno-omit-frame-pointer -fno-sanitize-recover=all)
+    target_link_options(pixlit_build_flags INTERFACE -fsanitize=${PIXLIT_SANITIZE})
+  endif()
+endif()
+
+# The library proper never needs exceptions or RTTI; it is always compiled without them so
+# that a bare-metal user never finds out otherwise.
+add_library(pixlit_library_flags INTERFACE)
+if(CMAKE_CXX_COMPILER_ID MATCHES "GNU|Clang")
+  target_compile_options(pixlit_library_flags INTERFACE
+    $<$<COMPILE_LANGUAGE:CXX>:-fno-exceptions -fno-rtti>)
+endif()
+if(_pixlit_bare_metal)
+  target_compile_options(pixlit_library_flags INTERFACE -ffunction-sections -fdata-sections)
+endif()
+
+set(PIXLIT_BARE_METAL ${_pixlit_bare_metal})
+set(PIXLIT_X86 ${_pixlit_x86})
+
+message(STATUS "pixlit: SIMD=${PIXLIT_SIMD} (sse2=${PIXLIT_ENABLE_SSE2} avx2=${PIXLIT_ENABLE_AVX2} "
+               "neon=${PIXLIT_ENABLE_NEON}) host_io=${PIXLIT_HOST_IO} threads=${PIXLIT_THREADS} "
+               "bare_metal=${PIXLIT_BARE_METAL} tests=${PIXLIT_BUILD_TESTS}")

@@ -1,0 +1,5 @@
+pixlit_add_module(lighting
+  SOURCES
+    src/lighting.cpp
+  DEPENDS raster
+)

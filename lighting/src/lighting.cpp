@@ -1,0 +1,1 @@
+namespace pixlit { namespace lighting_placeholder {} }

@@ -1,0 +1,68 @@
+#include "pixlit/platform/cpu.h"
+
+#if PIXLIT_ENABLE_SSE2 || PIXLIT_ENABLE_AVX2
+#include <cpuid.h>
+#endif
+
+namespace pixlit {
+
+const char* isa_name(Isa isa) noexcept {
+    switch (isa) {
+        case Isa::scalar: return "scalar";
+        case Isa::sse2: return "sse2";
+        case Isa::avx2: return "avx2";
+        case Isa::neon: return "neon";
+    }
+    return "unknown";
+}
+
+namespace {
+
+#if PIXLIT_ENABLE_AVX2
+// AVX2 needs the CPU flag and OS support for saving YMM state (OSXSAVE + XCR0 bits 1 and 2).
+bool cpu_has_avx2() noexcept {
+    unsigned a = 0, b = 0, c = 0, d = 0;
+    if (!__get_cpuid(1, &a, &b, &c, &d)) return false;
+    const bool osxsave = (c & (1u << 27)) != 0;
+    const bool avx = (c & (1u << 28)) != 0;
+    const bool popcnt = (c & (1u << 23)) != 0;
+    if (!osxsave || !avx || !popcnt) return false;
+    unsigned xcr0_lo = 0, xcr0_hi = 0;
+    __asm__ volatile("xgetbv" : "=a"(xcr0_lo), "=d"(xcr0_hi) : "c"(0));
+    (void)xcr0_hi;
+    if ((xcr0_lo & 0x6u) != 0x6u) return false;
+    if (__get_cpuid_max(0, nullptr) < 7) return false;
+    __cpuid_count(7, 0, a, b, c, d);
+    return (b & (1u << 5)) != 0;
+}
+#endif
+
+unsigned detect_mask() noexcept {
+    unsigned mask = 1u << static_cast<unsigned>(Isa::scalar);
+#if PIXLIT_ENABLE_SSE2
+    mask |= 1u << static_cast<unsigned>(Isa::sse2);  // part of the x86-64 baseline
+#endif
+#if PIXLIT_ENABLE_AVX2
+    if (cpu_has_avx2()) mask |= 1u << static_cast<unsigned>(Isa::avx2);
+#endif
+#if PIXLIT_ENABLE_NEON
+    mask |= 1u << static_cast<unsigned>(Isa::neon);  // compiled only where the flags allow it
+#endif
+    return mask;
+}
+
+}  // namespace
+
+bool isa_supported(Isa isa) noexcept {
+    static const unsigned mask = detect_mask();
+    return (mask >> static_cast<unsigned>(isa)) & 1u;
+}
+
+Isa best_isa() noexcept {
+    if (isa_supported(Isa::avx2)) return Isa::avx2;
+    if (isa_supported(Isa::neon)) return Isa::neon;
+    if (isa_supported(Isa::sse2)) return Isa::sse2;
+    return Isa::scalar;
+}
+
+}  // namespace pixlit

@@ -1,0 +1,5 @@
+pixlit_add_module(raster
+  SOURCES
+    src/raster.cpp
+  DEPENDS core
+)

@@ -1,0 +1,1 @@
+namespace pixlit { namespace raster_placeholder {} }

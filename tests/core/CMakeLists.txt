@@ -1,0 +1,1 @@
+pixlit_add_test_suite(core SOURCES core_smoke_test.cpp)

@@ -1,0 +1,1 @@
+pixlit_add_test_suite(lighting SOURCES lighting_smoke_test.cpp)

@@ -1,0 +1,1 @@
+pixlit_add_test_suite(platform SOURCES platform_smoke_test.cpp)

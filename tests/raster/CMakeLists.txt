@@ -1,0 +1,1 @@
+pixlit_add_test_suite(raster SOURCES raster_smoke_test.cpp)

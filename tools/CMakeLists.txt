@@ -1,0 +1,1 @@
+# tools: filled in by later work
