@@ -1,1 +1,1 @@
-# examples: filled in by later work
+include(${CMAKE_CURRENT_SOURCE_DIR}/demo.cmake OPTIONAL)

@@ -1,1 +1,2 @@
-# tools: filled in by later work
+include(${CMAKE_CURRENT_SOURCE_DIR}/surfaces.cmake OPTIONAL)
+include(${CMAKE_CURRENT_SOURCE_DIR}/footprint.cmake OPTIONAL)

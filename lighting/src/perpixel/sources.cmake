@@ -1,0 +1,1 @@
+# lighting/perpixel sources: target_sources(pixlit_lighting PRIVATE src/perpixel/<file>.cpp)

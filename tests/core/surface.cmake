@@ -1,0 +1,1 @@
+# list(APPEND PIXLIT_CORE_TEST_SOURCES <file>_test.cpp)

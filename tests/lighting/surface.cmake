@@ -1,0 +1,1 @@
+# list(APPEND PIXLIT_LIGHTING_TEST_SOURCES <file>_test.cpp)
