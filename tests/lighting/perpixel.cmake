@@ -1,1 +1,1 @@
-# list(APPEND PIXLIT_LIGHTING_TEST_SOURCES <file>_test.cpp)
+list(APPEND PIXLIT_LIGHTING_TEST_SOURCES ${CMAKE_CURRENT_LIST_DIR}/perpixel_rsqrt_test.cpp)
