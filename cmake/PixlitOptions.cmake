@@ -31,6 +31,18 @@ option(PIXLIT_STATS "Compile raster statistics counters" ON)
 option(PIXLIT_WERROR "Treat warnings as errors" OFF)
 set(PIXLIT_SANITIZE "" CACHE STRING "Sanitizers for every pixlit target, e.g. address,undefined")
 
+# How the test suites run. A cross build runs them through CMAKE_CROSSCOMPILING_EMULATOR (set
+# by the toolchain files in cmake/toolchains/); PIXLIT_TEST_EMULATOR does the same for a
+# native build, e.g. "qemu-x86_64;-cpu;Nehalem" to hide AVX2 (the nehalem preset).
+set(PIXLIT_TEST_EMULATOR "" CACHE STRING "Command list that runs each native test binary (e.g. qemu-x86_64;-cpu;Nehalem)")
+set(PIXLIT_TEST_EXPECT_ISA "" CACHE STRING "If set, a ctest entry checks that best_isa() is this ISA on the test machine")
+if(CMAKE_CROSSCOMPILING OR PIXLIT_TEST_EMULATOR)
+  set(_pixlit_test_timeout 600)    # emulated: tens of times slower than native
+else()
+  set(_pixlit_test_timeout 300)
+endif()
+set(PIXLIT_TEST_TIMEOUT ${_pixlit_test_timeout} CACHE STRING "ctest TIMEOUT in seconds for each test binary")
+
 # Which ISA kernels exist in this build. The scalar kernel is always compiled: it is the twin
 # that every SIMD kernel is tested against.
 set(PIXLIT_ENABLE_SSE2 OFF)
@@ -93,7 +105,8 @@ add_library(pixlit_build_flags INTERFACE)
 if(CMAKE_CXX_COMPILER_ID MATCHES "GNU|Clang")
   target_compile_options(pixlit_build_flags INTERFACE
     -Wall -Wextra -Wpedantic -Wconversion -Wsign-conversion -Wshadow -Wdouble-promotion
-    -Wcast-align -Wnon-virtual-dtor -Woverloaded-virtual -Wnull-dereference
+    -Wcast-align -Wnull-dereference
+    $<$<COMPILE_LANGUAGE:CXX>:-Wnon-virtual-dtor -Woverloaded-virtual>
     # Float kernels must give the same results whether or not a contraction to FMA exists.
     -ffp-contract=off)
   if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU" AND CMAKE_SYSTEM_PROCESSOR MATCHES "^arm")

@@ -16,19 +16,52 @@ if(PIXLIT_BARE_METAL)
 endif()
 pixlit_use_build_flags(pixlit_test_support)
 
+# Bare-metal board support (vector table, FPU enable, fault reports), set by the toolchain
+# file. Compiled once, as C, without the project's warning set: it is board code, not pixlit.
+if(PIXLIT_STARTUP_SOURCE)
+  add_library(pixlit_board_startup OBJECT ${PIXLIT_STARTUP_SOURCE})
+endif()
+
 # pixlit_add_test_suite(<module> SOURCES <files...> [LIBS <targets...>])
+# One ctest entry <module> per binary. Cross builds run it through
+# CMAKE_CROSSCOMPILING_EMULATOR (qemu-user or the mps2 semihosting runner); native builds
+# through PIXLIT_TEST_EMULATOR when that is set. A hang fails after PIXLIT_TEST_TIMEOUT s.
 function(pixlit_add_test_suite module)
   cmake_parse_arguments(PARSE_ARGV 1 ARG "" "" "SOURCES;LIBS")
   set(exe pixlit-tests-${module})
   add_executable(${exe} ${ARG_SOURCES})
   target_link_libraries(${exe} PRIVATE pixlit_test_support pixlit::${module} ${ARG_LIBS})
-  if(PIXLIT_STARTUP_SOURCE)   # bare-metal board support, set by the toolchain file
-    target_sources(${exe} PRIVATE ${PIXLIT_STARTUP_SOURCE})
+  if(TARGET pixlit_board_startup)
+    target_link_libraries(${exe} PRIVATE pixlit_board_startup)
   endif()
   pixlit_use_build_flags(${exe})
-  add_test(NAME ${module} COMMAND ${exe})
+  pixlit_register_test(${module} ${exe})
   set_tests_properties(${module} PROPERTIES LABELS "${module}")
 endfunction()
+
+# pixlit_register_test(<name> <target> [args...]): add_test with the native test emulator.
+function(pixlit_register_test name target)
+  if(PIXLIT_TEST_EMULATOR AND NOT CMAKE_CROSSCOMPILING)
+    add_test(NAME ${name} COMMAND ${PIXLIT_TEST_EMULATOR} $<TARGET_FILE:${target}> ${ARGN})
+  else()
+    add_test(NAME ${name} COMMAND ${target} ${ARGN})
+  endif()
+  set_tests_properties(${name} PROPERTIES TIMEOUT ${PIXLIT_TEST_TIMEOUT})
+endfunction()
+
+# The ISA that runtime dispatch picks on the test machine, checked against the preset's
+# expectation: sse2 under qemu-x86_64 -cpu Nehalem, neon on aarch64/armv7, scalar on Cortex-M
+# and s390x. The probe prints what it found, so every CI log records it.
+if(PIXLIT_TEST_EXPECT_ISA)
+  add_executable(pixlit-isa-probe ontarget/isa_probe.cpp)
+  target_link_libraries(pixlit-isa-probe PRIVATE pixlit::platform)
+  if(TARGET pixlit_board_startup)
+    target_link_libraries(pixlit-isa-probe PRIVATE pixlit_board_startup)
+  endif()
+  pixlit_use_build_flags(pixlit-isa-probe)
+  pixlit_register_test(best_isa pixlit-isa-probe ${PIXLIT_TEST_EXPECT_ISA})
+  set_tests_properties(best_isa PROPERTIES LABELS "platform")
+endif()
 
 add_subdirectory(platform)
 add_subdirectory(core)
