@@ -8,7 +8,9 @@ install(TARGETS ${_pixlit_modules} pixlit EXPORT pixlitTargets
         LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}
         INCLUDES DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
 foreach(_dir platform core raster lighting)
-  install(DIRECTORY ${PROJECT_SOURCE_DIR}/${_dir}/include/ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
+  if(EXISTS ${PROJECT_SOURCE_DIR}/${_dir}/include)   # a module may not have public headers yet
+    install(DIRECTORY ${PROJECT_SOURCE_DIR}/${_dir}/include/ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
+  endif()
 endforeach()
 install(FILES ${PIXLIT_GENERATED_INCLUDE_DIR}/pixlit/config.h
         DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/pixlit)
