@@ -1,1 +1,4 @@
-# list(APPEND PIXLIT_LIGHTING_TEST_SOURCES <file>_test.cpp)
+# GL lighting, normal transforms, spaces and vertex stage (lighting/gl).
+list(APPEND PIXLIT_LIGHTING_TEST_SOURCES
+  ${CMAKE_CURRENT_LIST_DIR}/gl_lighting_test.cpp
+)

@@ -1,1 +1,4 @@
-# lighting/gl sources: target_sources(pixlit_lighting PRIVATE src/gl/<file>.cpp)
+# lighting/gl: the GL 2.1 lighting equation, normal transforms, lighting spaces, vertex stage.
+target_sources(pixlit_lighting PRIVATE
+  ${CMAKE_CURRENT_LIST_DIR}/gl_lighting.cpp
+)
