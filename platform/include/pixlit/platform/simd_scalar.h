@@ -102,6 +102,8 @@ namespace pixlit::simd::scalar {
 
 inline constexpr Isa kIsa = Isa::scalar;
 inline constexpr int kLanes = 4;
+// True only for armv7 NEON (simd_neon.h), whose float unit flushes denormals to zero.
+inline constexpr bool kFlushesDenormals = false;
 
 struct F32 { float v[kLanes]; };
 struct I32 { std::int32_t v[kLanes]; };
