@@ -6,6 +6,7 @@ add_library(pixlit_test_support STATIC
   support/test_main.cpp
   support/image_compare.cpp
 )
+include(${CMAKE_CURRENT_SOURCE_DIR}/support/support.cmake)
 target_include_directories(pixlit_test_support PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/support)
 target_link_libraries(pixlit_test_support PUBLIC pixlit::core doctest::doctest)
 target_compile_definitions(pixlit_test_support PUBLIC

@@ -1,1 +1,4 @@
-# list(APPEND PIXLIT_CORE_TEST_SOURCES <file>_test.cpp)
+# core basics: fixed point, colour, views, and the shared test support code
+list(APPEND PIXLIT_CORE_TEST_SOURCES
+  ${CMAKE_CURRENT_LIST_DIR}/fixed_test.cpp
+)
