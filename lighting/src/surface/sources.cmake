@@ -1,1 +1,4 @@
-# lighting/surface sources: target_sources(pixlit_lighting PRIVATE src/surface/<file>.cpp)
+# lighting/surface: tangent frames, diagnostics, sampling, normal maps, animation
+target_sources(pixlit_lighting PRIVATE
+  ${CMAKE_CURRENT_LIST_DIR}/tangent_frame.cpp
+)
