@@ -1,6 +1,7 @@
 #include "pixlit/core/view.h"
 
 #include <cstdint>
+#include <limits>
 
 namespace pixlit {
 
@@ -59,6 +60,15 @@ Status validate_common(const void* data, std::int32_t w, std::int32_t h, std::in
     if (stride < w * bpp || stride % align != 0) return Status::invalid_stride;
     if (reinterpret_cast<std::uintptr_t>(data) % static_cast<std::uintptr_t>(align) != 0)
         return Status::misaligned;
+    // Every byte offset row(y) + x * bpp must be a valid ptrdiff_t and must not wrap the
+    // address space (stride * height can exceed 2^31 on a 32-bit target).
+    const std::uint64_t span = static_cast<std::uint64_t>(stride) * static_cast<std::uint64_t>(h - 1) +
+                               static_cast<std::uint64_t>(w) * static_cast<std::uint64_t>(bpp);
+    if (span > static_cast<std::uint64_t>(std::numeric_limits<std::ptrdiff_t>::max()))
+        return Status::invalid_stride;
+    const std::uint64_t room = static_cast<std::uint64_t>(
+        std::numeric_limits<std::uintptr_t>::max() - reinterpret_cast<std::uintptr_t>(data));
+    if (span > room) return Status::buffer_too_small;
     return Status::ok;
 }
 
@@ -82,12 +92,17 @@ Status sub_view_impl(const View& v, Rect r, View* out, int bpp) noexcept {
     if (r.width <= 0 || r.height <= 0 || r.x < 0 || r.y < 0 || r.x > v.width - r.width ||
         r.y > v.height - r.height)
         return Status::invalid_size;
+    // The new origin must stay an int32 (frame coordinates are int32 everywhere).
+    const std::int64_t ox = static_cast<std::int64_t>(v.origin_x) + r.x;
+    const std::int64_t oy = static_cast<std::int64_t>(v.origin_y) + r.y;
+    if (ox > std::numeric_limits<std::int32_t>::max() || oy > std::numeric_limits<std::int32_t>::max())
+        return Status::invalid_value;
     View s = v;
     s.data = v.row(r.y) + static_cast<std::ptrdiff_t>(r.x) * bpp;
     s.width = r.width;
     s.height = r.height;
-    s.origin_x = v.origin_x + r.x;
-    s.origin_y = v.origin_y + r.y;
+    s.origin_x = static_cast<std::int32_t>(ox);
+    s.origin_y = static_cast<std::int32_t>(oy);
     *out = s;
     return Status::ok;
 }

@@ -56,15 +56,23 @@ ColorView make_color_view(void* data, std::int32_t width, std::int32_t height,
 DepthView make_depth_view(void* data, std::int32_t width, std::int32_t height,
                           std::int32_t stride_bytes, DepthFormat format) noexcept;
 
-// ok, or the first problem: null_pointer, invalid_size (<= 0 or > kMaxViewDimension),
-// invalid_stride (< row bytes or not a multiple of the alignment), misaligned, unsupported_format.
+// ok, or the first problem, checked in this order: unsupported_format (a format value outside
+// the enum), null_pointer, invalid_size (<= 0 or > kMaxViewDimension), invalid_stride (< row
+// bytes, not a multiple of the element alignment, or a byte span above PTRDIFF_MAX),
+// misaligned (data not aligned to alignment_of(format)), buffer_too_small (the span would
+// wrap the address space). Origins are not checked: any int32 is a frame position.
 Status validate(const ColorView& v) noexcept;
 Status validate(const DepthView& v) noexcept;
 
 // A view of rectangle r of v (in v's own pixel coordinates); origin moves with it. Fails with
-// invalid_size if r is empty or not inside v.
+// validate(v)'s status, null_pointer for a null out, invalid_size if r is empty or not inside
+// v, invalid_value if the new origin would overflow int32. *out is untouched on failure.
 Status sub_view(const ColorView& v, Rect r, ColorView* out) noexcept;
 Status sub_view(const DepthView& v, Rect r, DepthView* out) noexcept;
+
+// The rectangle of all of v, in v's own coordinates.
+constexpr Rect full_rect(const ColorView& v) noexcept { return Rect{0, 0, v.width, v.height}; }
+constexpr Rect full_rect(const DepthView& v) noexcept { return Rect{0, 0, v.width, v.height}; }
 
 }  // namespace pixlit
 
