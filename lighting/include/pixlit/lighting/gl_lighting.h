@@ -55,6 +55,7 @@ inline constexpr float kNoSpotCutoff = 180.0f;
 
 template <class T> using Vec3 = glm::vec<3, T, glm::defaultp>;
 template <class T> using Vec4 = glm::vec<4, T, glm::defaultp>;
+template <class T> using Mat3x3 = glm::mat<3, 3, T, glm::defaultp>;
 
 struct Material {
     glm::vec4 emission{0.0f, 0.0f, 0.0f, 1.0f};
@@ -171,6 +172,10 @@ struct PreparedLighting {
     Vec3<T> eye_direction;   // infinite viewer: eye-space (0,0,1) in the lighting space, unit
     Vec3<T> eye_position;    // local viewer: the eye in the lighting space
     T distance_scale = T(1); // eye-space length of one lighting-space unit (uniform scale)
+    // Object and surface-local spaces: what the GL normal transform would do to a normal's
+    // length, applied to the untransformed normal (eye space: unused, see transform.h).
+    T object_normal_scale = T(1);
+    bool object_normalize = false;
     bool local_viewer = false;
     bool two_side = false;
     bool separate_specular = false;
@@ -217,17 +222,16 @@ inline Vec3<T> rgb(const glm::vec4& c) noexcept {
 
 }  // namespace detail
 
-// Lights one vertex. v: vertex position in the lighting space (w already divided out);
-// n: normal in the lighting space as the GL would use it (after the normal transform and any
-// rescale/normalize; not renormalised here). back: evaluate the back face (back material,
-// normal negated; only meaningful with two-sided lighting). vertex_color: the current colour,
-// used only when colour material is enabled (may be null otherwise).
-template <class T>
-inline LitColor<T> light_vertex(const PreparedLighting<T>& p, const Vec3<T>& v, const Vec3<T>& n_in,
-                                bool back,
-                                const Vec4<typename PreparedLighting<T>::scalar_type>* vertex_color) noexcept {
+namespace detail {
+
+// One body for every space. kTangent: v and the light/eye data are in object space and the
+// per-light vectors VP and h are moved into the vertex's frame (columns T, B, N) before the dot
+// products, where the normal is (0, 0, 1) by definition.
+template <class T, bool kTangent>
+inline LitColor<T> light_vertex_impl(const PreparedLighting<T>& p, const Vec3<T>& v, const Vec3<T>& n_in,
+                                     const Mat3x3<T>* tbn, bool back, const Vec4<T>* vertex_color) noexcept {
     const int face = back ? 1 : 0;
-    const Vec3<T> n = back ? -n_in : n_in;
+    const Vec3<T> n = kTangent ? Vec3<T>(T(0), T(0), back ? T(-1) : T(1)) : (back ? -n_in : n_in);
     Vec3<T> base = p.base[face];
     T alpha = p.alpha[face];
     const bool cm = p.color_material.enabled && vertex_color != nullptr &&
@@ -238,9 +242,9 @@ inline LitColor<T> light_vertex(const PreparedLighting<T>& p, const Vec3<T>& v, 
     if (cm) {
         cm_color = Vec3<T>(*vertex_color);
         const Material& m = p.material[face];
-        const Vec3<T> e = mode == ColorMaterialMode::emission ? cm_color : detail::rgb<T>(m.emission);
+        const Vec3<T> e = mode == ColorMaterialMode::emission ? cm_color : rgb<T>(m.emission);
         const Vec3<T> a = (mode == ColorMaterialMode::ambient || mode == ColorMaterialMode::ambient_and_diffuse)
-                              ? cm_color : detail::rgb<T>(m.ambient);
+                              ? cm_color : rgb<T>(m.ambient);
         base = e + a * p.scene_ambient;
         if (mode == ColorMaterialMode::diffuse || mode == ColorMaterialMode::ambient_and_diffuse) {
             alpha = (*vertex_color).a;
@@ -249,6 +253,7 @@ inline LitColor<T> light_vertex(const PreparedLighting<T>& p, const Vec3<T>& v, 
     Vec3<T> pri = base;
     Vec3<T> sec(T(0));
     const T s_rm = p.shininess[face];
+    const Vec3<T> vp_eye = p.local_viewer ? safe_normalize(p.eye_position - v) : p.eye_direction;
     for (int i = 0; i < p.count; ++i) {
         const PreparedLight<T>& L = p.light[i];
         Vec3<T> vp;
@@ -267,7 +272,7 @@ inline LitColor<T> light_vertex(const PreparedLighting<T>& p, const Vec3<T>& v, 
         if (L.spot) {
             const T sd = glm::dot(-vp, L.spot_direction);
             if (sd < L.cos_cutoff) continue;  // spot_i = 0: this light adds nothing
-            att *= detail::spot_or_specular_power(sd, L.spot_exponent);
+            att *= spot_or_specular_power(sd, L.spot_exponent);
         }
         Vec3<T> amb_p = L.ambient_product[face];
         Vec3<T> dif_p = L.diffuse_product[face];
@@ -279,27 +284,45 @@ inline LitColor<T> light_vertex(const PreparedLighting<T>& p, const Vec3<T>& v, 
                 dif_p = cm_color * L.diffuse;
             if (mode == ColorMaterialMode::specular) spe_p = cm_color * L.specular;
         }
+        Vec3<T> h = vp + vp_eye;
+        if constexpr (kTangent) {
+            vp = vp * *tbn;  // row vector times TBN = (T.vp, B.vp, N.vp)
+            h = h * *tbn;
+        }
         const T n_dot_vp = glm::dot(n, vp);
         Vec3<T> term = amb_p;
         if (n_dot_vp > T(0)) {
             term += n_dot_vp * dif_p;
-            Vec3<T> h = p.local_viewer ? vp + detail::safe_normalize(p.eye_position - v) : vp + p.eye_direction;
             const T hl = glm::length(h);
             // h = 0 only if VP = -VP_e: n.h is then taken as 0 (the direction is undefined).
             const T n_dot_h = hl > T(0) ? glm::dot(n, h) / hl : T(0);
-            sec += att * detail::spot_or_specular_power(n_dot_h, s_rm) * spe_p;
+            sec += att * spot_or_specular_power(n_dot_h, s_rm) * spe_p;
         }
         pri += att * term;
     }
     LitColor<T> r;
     if (p.separate_specular) {
-        r.primary = Vec4<T>(detail::clamp01(pri), glm::clamp(alpha, T(0), T(1)));
-        r.secondary = Vec4<T>(detail::clamp01(sec), T(0));
+        r.primary = Vec4<T>(clamp01(pri), glm::clamp(alpha, T(0), T(1)));
+        r.secondary = Vec4<T>(clamp01(sec), T(0));
     } else {
-        r.primary = Vec4<T>(detail::clamp01(pri + sec), glm::clamp(alpha, T(0), T(1)));
+        r.primary = Vec4<T>(clamp01(pri + sec), glm::clamp(alpha, T(0), T(1)));
         r.secondary = Vec4<T>(T(0));
     }
     return r;
+}
+
+}  // namespace detail
+
+// Lights one vertex in the prepared space (eye or object). v: vertex position in that space
+// (w already divided out); n: the normal in that space as the GL would use it (eye space: after
+// the normal transform and any rescale/normalize, transform.h; object space: object_normal()).
+// back: evaluate the back face (back material, normal negated; for two-sided lighting).
+// vertex_color: the current colour, used only when colour material is enabled (may be null).
+template <class T>
+inline LitColor<T> light_vertex(const PreparedLighting<T>& p, const Vec3<T>& v, const Vec3<T>& n,
+                                bool back,
+                                const Vec4<typename PreparedLighting<T>::scalar_type>* vertex_color) noexcept {
+    return detail::light_vertex_impl<T, false>(p, v, n, nullptr, back, vertex_color);
 }
 
 }  // namespace pixlit::gl
