@@ -1,1 +1,632 @@
-namespace pixlit { namespace raster_placeholder {} }
+// Setup half of the raster: validation, fetch, clipping, snapping, culling, plane setup and
+// binning. Compiled once (no ISA flags); the traversal half is traverse.inl, per ISA.
+#include "pixlit/raster/raster.h"
+
+#include <cmath>
+#include <cstring>
+
+#include "raster_internal.h"
+
+namespace pixlit::raster {
+
+namespace {
+
+constexpr std::size_t align8(std::size_t n) noexcept { return (n + 7u) & ~std::size_t{7}; }
+
+// floor(a / b) for b > 0.
+constexpr std::int64_t floor_div(std::int64_t a, std::int64_t b) noexcept {
+    return a >= 0 ? a / b : -((-a + b - 1) / b);
+}
+
+bool finite(double x) noexcept { return std::isfinite(x); }
+
+struct ClipVertex {
+    double x, y, z, w;
+    double v[kMaxVaryings];
+    double f[kMaxFixedVaryings];
+};
+
+// Plane distances; a vertex is inside a plane iff its distance is >= 0.
+struct ClipPlanes {
+    double gx_min, gx_max, gy_min, gy_max;   // guard band in NDC units
+};
+
+constexpr int kPlaneCount = 7;
+// Below this w a vertex counts as behind the eye (w > 0 plane): 1 / kMinW stays finite in
+// double and the guard band keeps x / w, y / w bounded.
+constexpr double kMinW = 1e-30;
+
+double plane_distance(const ClipVertex& p, int plane, const ClipPlanes& g) noexcept {
+    switch (plane) {
+        case 0: return p.z + p.w;                 // near: z >= -w
+        case 1: return p.w - p.z;                 // far: z <= w
+        case 2: return p.w - kMinW;               // w > 0
+        case 3: return p.x - g.gx_min * p.w;      // guard band
+        case 4: return g.gx_max * p.w - p.x;
+        case 5: return p.y - g.gy_min * p.w;
+        default: return g.gy_max * p.w - p.y;
+    }
+}
+
+// Point on segment (in, out) where the plane distance is 0, always computed from the inside
+// vertex towards the outside one, so that two triangles sharing an edge (in either
+// direction) produce bit-identical new vertices: that keeps clipped meshes watertight.
+void intersect(const ClipVertex& in, double d_in, const ClipVertex& out, double d_out,
+               int nv, int nf, ClipVertex* r) noexcept {
+    const double t = d_in / (d_in - d_out);
+    r->x = in.x + t * (out.x - in.x);
+    r->y = in.y + t * (out.y - in.y);
+    r->z = in.z + t * (out.z - in.z);
+    r->w = in.w + t * (out.w - in.w);
+    for (int k = 0; k < nv; ++k) r->v[k] = in.v[k] + t * (out.v[k] - in.v[k]);
+    for (int k = 0; k < nf; ++k) r->f[k] = in.f[k] + t * (out.f[k] - in.f[k]);
+}
+
+// Sutherland-Hodgman against the planes in clip_mask. Returns the vertex count (0 if the
+// triangle is clipped away).
+int clip_polygon(ClipVertex* a, ClipVertex* b, int n, unsigned clip_mask, const ClipPlanes& g,
+                 int nv, int nf, ClipVertex** result) noexcept {
+    ClipVertex* src = a;
+    ClipVertex* dst = b;
+    for (int plane = 0; plane < kPlaneCount && n > 0; ++plane) {
+        if (((clip_mask >> plane) & 1u) == 0) continue;
+        int m = 0;
+        for (int i = 0; i < n; ++i) {
+            const ClipVertex& p = src[i];
+            const ClipVertex& q = src[(i + 1) % n];
+            const double dp = plane_distance(p, plane, g);
+            const double dq = plane_distance(q, plane, g);
+            if (dp >= 0.0) dst[m++] = p;
+            if ((dp >= 0.0) != (dq >= 0.0)) {
+                if (dp >= 0.0)
+                    intersect(p, dp, q, dq, nv, nf, &dst[m]);
+                else
+                    intersect(q, dq, p, dp, nv, nf, &dst[m]);
+                ++m;
+            }
+        }
+        n = m;
+        ClipVertex* t = src;
+        src = dst;
+        dst = t;
+    }
+    *result = src;
+    return n;
+}
+
+struct WindowVertex {
+    std::int32_t X, Y;   // Fx24_8 raw
+    double z;            // window depth
+    double q;            // 1 / clip w
+};
+
+std::int32_t snap(double v) noexcept {
+    // Round to nearest (ties away from zero): a fixed rule that the reference in the tests
+    // reproduces. The guard band keeps |v| < 2^(kCoordBits - 8); clamp anyway for the
+    // rounding slack of the clipper.
+    double s = std::nearbyint(v * kSubpixelOne);
+    const double lim = static_cast<double>((std::int32_t{1} << kCoordBits) - 1);
+    if (s > lim) s = lim;
+    if (s < -lim) s = -lim;
+    return static_cast<std::int32_t>(s);
+}
+
+}  // namespace
+
+std::size_t record_bytes(std::int32_t varying_count, std::int32_t fixed_count) noexcept {
+    return align8(sizeof(TriangleRecord) +
+                  sizeof(PlaneSetup) * static_cast<std::size_t>(1 + varying_count) +
+                  sizeof(std::int32_t) * 3u * static_cast<std::size_t>(fixed_count));
+}
+
+Rasterizer::Rasterizer(void* arena, std::size_t arena_bytes) noexcept {
+    // Align the arena start to 8 bytes (records hold int64 and double).
+    const std::uintptr_t p = reinterpret_cast<std::uintptr_t>(arena);
+    const std::uintptr_t a = (p + 7u) & ~std::uintptr_t{7};
+    if (arena != nullptr && arena_bytes >= a - p) {
+        arena_ = reinterpret_cast<std::uint8_t*>(a);
+        arena_bytes_ = arena_bytes - (a - p);
+    }
+}
+
+std::size_t Rasterizer::arena_bytes_for(std::int32_t width, std::int32_t height,
+                                        std::int32_t triangles_per_flush,
+                                        std::int32_t varying_count,
+                                        std::int32_t fixed_count) noexcept {
+    if (width <= 0 || height <= 0 || triangles_per_flush <= 0) return 0;
+    // A view may start anywhere inside a frame tile: one extra tile column and row.
+    const std::size_t tiles = static_cast<std::size_t>(width / kTileSize + 2) *
+                              static_cast<std::size_t>(height / kTileSize + 2);
+    const std::size_t per_tri = record_bytes(varying_count, fixed_count) + 2u * sizeof(std::uint32_t);
+    return 8u + tiles * 2u * sizeof(std::uint32_t) + tiles * sizeof(std::uint32_t) +
+           record_bytes(varying_count, fixed_count) +
+           per_tri * static_cast<std::size_t>(triangles_per_flush);
+}
+
+Status Rasterizer::set_threads(int count) noexcept {
+    if (count < 1 || count > kMaxThreads) return Status::invalid_value;
+    if (count > 1 && !detail::threads_available()) return Status::not_available;
+    threads_ = count;
+    return Status::ok;
+}
+
+Status Rasterizer::validate(const DrawCall& c) const noexcept {
+    Status s = ::pixlit::validate(c.color);
+    if (s != Status::ok) return s;
+    if (c.depth != nullptr) {
+        s = ::pixlit::validate(*c.depth);
+        if (s != Status::ok) return s;
+        if (c.depth->width != c.color.width || c.depth->height != c.color.height ||
+            c.depth->origin_x != c.color.origin_x || c.depth->origin_y != c.color.origin_y)
+            return Status::format_mismatch;
+    }
+    const RasterState& st = c.state;
+    const Rect& vp = st.viewport;
+    if (vp.width <= 0 || vp.height <= 0 || vp.width > kMaxViewDimension || vp.height > kMaxViewDimension)
+        return Status::invalid_size;
+    if (vp.x < -kMaxViewDimension || vp.x > kMaxViewDimension || vp.y < -kMaxViewDimension ||
+        vp.y > kMaxViewDimension)
+        return Status::invalid_value;
+    if (c.color.origin_x < -kMaxViewDimension || c.color.origin_x > kMaxViewDimension ||
+        c.color.origin_y < -kMaxViewDimension || c.color.origin_y > kMaxViewDimension)
+        return Status::invalid_value;
+    if (!std::isfinite(st.depth_near) || !std::isfinite(st.depth_far)) return Status::non_finite;
+    if (st.depth_near < 0.0f || st.depth_near > 1.0f || st.depth_far < 0.0f || st.depth_far > 1.0f)
+        return Status::invalid_value;
+    if (static_cast<unsigned>(st.cull) > 2u || static_cast<unsigned>(st.front_face) > 1u ||
+        static_cast<unsigned>(st.depth_func) > 7u)
+        return Status::invalid_value;
+
+    const VertexInput& v = c.vertices;
+    if (v.varying_count < 0 || v.fixed_count < 0 || v.vertex_count < 0) return Status::invalid_size;
+    if (v.varying_count > kMaxVaryings || v.fixed_count > kMaxFixedVaryings)
+        return Status::too_many_varyings;
+    const IndexInput& ix = c.indices;
+    if (ix.count < 0 || ix.count % 3 != 0) return Status::invalid_size;
+    if (static_cast<unsigned>(ix.type) > 1u) return Status::invalid_value;
+    if (ix.count == 0) return Status::ok;
+    if (ix.indices == nullptr || v.positions == nullptr) return Status::null_pointer;
+    if (v.varying_count > 0 && v.varyings == nullptr) return Status::null_pointer;
+    if (v.fixed_count > 0 && v.fixed_varyings == nullptr) return Status::null_pointer;
+    if (v.position_stride_bytes < 16 || v.position_stride_bytes % 4 != 0) return Status::invalid_stride;
+    if (v.varying_count > 0 &&
+        (v.varying_stride_bytes < 4 * v.varying_count || v.varying_stride_bytes % 4 != 0))
+        return Status::invalid_stride;
+    if (v.fixed_count > 0 && (v.fixed_stride_bytes < 4 * v.fixed_count || v.fixed_stride_bytes % 4 != 0))
+        return Status::invalid_stride;
+    const std::uintptr_t ia = reinterpret_cast<std::uintptr_t>(ix.indices);
+    if ((ix.type == IndexType::u16 && ia % 2u != 0) || (ix.type == IndexType::u32 && ia % 4u != 0))
+        return Status::misaligned;
+    if (reinterpret_cast<std::uintptr_t>(v.positions) % 4u != 0 ||
+        (v.varyings != nullptr && reinterpret_cast<std::uintptr_t>(v.varyings) % 4u != 0) ||
+        (v.fixed_varyings != nullptr && reinterpret_cast<std::uintptr_t>(v.fixed_varyings) % 4u != 0))
+        return Status::misaligned;
+    for (std::int32_t i = 0; i < ix.count; ++i) {
+        const std::uint32_t k = ix.type == IndexType::u16
+                                    ? static_cast<const std::uint16_t*>(ix.indices)[i]
+                                    : static_cast<const std::uint32_t*>(ix.indices)[i];
+        if (k >= static_cast<std::uint32_t>(v.vertex_count)) return Status::index_out_of_range;
+    }
+    return Status::ok;
+}
+
+// Per-draw binning state in the arena.
+struct Rasterizer::Batch {
+    // Region of the frame this draw may write: view rectangle intersected with the viewport.
+    std::int32_t x0, y0, x1, y1;
+    std::int32_t tile_col0, tile_row0, tiles_x, tiles_y;
+    std::uint32_t* tile_count;    // tiles_x * tiles_y
+    std::uint32_t* tile_offset;   // tiles_x * tiles_y
+    std::uint8_t* records;
+    std::size_t record_stride;
+    std::size_t space;            // bytes for records + bins
+    std::uint32_t record_count;
+    std::size_t bin_entries;
+    std::int32_t varying_count, fixed_count;
+};
+
+namespace {
+
+// Shared by draw() and snapped_triangles(): clip, snap, cull, set up one input triangle; the
+// sink receives each fan triangle's record (already filled) and returns false to stop.
+struct SetupContext {
+    const DrawCall* call;
+    ClipPlanes guard;
+    double vp_x, vp_y, vp_hw, vp_hh;   // viewport origin and half size
+    double depth_n, depth_f;
+    std::int32_t x0, y0, x1, y1;       // writable frame rectangle
+    std::int32_t nv, nf;
+    RasterStats* stats;
+};
+
+void fetch(const SetupContext& ctx, std::uint32_t index, ClipVertex* out) noexcept {
+    const VertexInput& v = ctx.call->vertices;
+    const float* p = reinterpret_cast<const float*>(reinterpret_cast<const std::uint8_t*>(v.positions) +
+                                                    static_cast<std::size_t>(index) *
+                                                        static_cast<std::size_t>(v.position_stride_bytes));
+    out->x = static_cast<double>(p[0]);
+    out->y = static_cast<double>(p[1]);
+    out->z = static_cast<double>(p[2]);
+    out->w = static_cast<double>(p[3]);
+    if (ctx.nv > 0) {
+        const float* a = reinterpret_cast<const float*>(reinterpret_cast<const std::uint8_t*>(v.varyings) +
+                                                        static_cast<std::size_t>(index) *
+                                                            static_cast<std::size_t>(v.varying_stride_bytes));
+        for (std::int32_t k = 0; k < ctx.nv; ++k) out->v[k] = static_cast<double>(a[k]);
+    }
+    if (ctx.nf > 0) {
+        const std::int32_t* a = reinterpret_cast<const std::int32_t*>(
+            reinterpret_cast<const std::uint8_t*>(v.fixed_varyings) +
+            static_cast<std::size_t>(index) * static_cast<std::size_t>(v.fixed_stride_bytes));
+        for (std::int32_t k = 0; k < ctx.nf; ++k) out->f[k] = static_cast<double>(a[k]);
+    }
+}
+
+// Fills rec (record_stride bytes) for window triangle (a, b, c) with clip vertices (ca, cb,
+// cc). Returns false if the triangle is rejected (zero area, culled, outside the region).
+bool setup_triangle(const SetupContext& ctx, const WindowVertex* wv[3], const ClipVertex* cv[3],
+                    std::uint8_t* rec_bytes) noexcept {
+    const std::int64_t X0 = wv[0]->X, Y0 = wv[0]->Y;
+    std::int64_t dX1 = wv[1]->X - X0, dY1 = wv[1]->Y - Y0;
+    std::int64_t dX2 = wv[2]->X - X0, dY2 = wv[2]->Y - Y0;
+    std::int64_t area2 = dX1 * dY2 - dX2 * dY1;   // > 0: clockwise on screen (y down)
+    if (area2 == 0) {
+        PIXLIT_RASTER_STAT(ctx.stats, rejected_zero_area, 1);
+        return false;
+    }
+    // GL winding: counter-clockwise with y up is clockwise with y down (area2 > 0).
+    const bool ccw = area2 > 0;
+    const bool front = ctx.call->state.front_face == FrontFace::ccw ? ccw : !ccw;
+    const CullMode cull = ctx.call->state.cull;
+    if ((cull == CullMode::back && !front) || (cull == CullMode::front && front)) {
+        PIXLIT_RASTER_STAT(ctx.stats, triangles_culled, 1);
+        return false;
+    }
+    // Order so that area2 > 0: edges are then positive inside.
+    int o[3] = {0, 1, 2};
+    if (area2 < 0) {
+        o[1] = 2;
+        o[2] = 1;
+        std::int64_t t = dX1; dX1 = dX2; dX2 = t;
+        t = dY1; dY1 = dY2; dY2 = t;
+        area2 = -area2;
+    }
+    const WindowVertex* p[3] = {wv[o[0]], wv[o[1]], wv[o[2]]};
+    const ClipVertex* c[3] = {cv[o[0]], cv[o[1]], cv[o[2]]};
+
+    std::int64_t min_X = p[0]->X, max_X = p[0]->X, min_Y = p[0]->Y, max_Y = p[0]->Y;
+    for (int i = 1; i < 3; ++i) {
+        if (p[i]->X < min_X) min_X = p[i]->X;
+        if (p[i]->X > max_X) max_X = p[i]->X;
+        if (p[i]->Y < min_Y) min_Y = p[i]->Y;
+        if (p[i]->Y > max_Y) max_Y = p[i]->Y;
+    }
+    // Pixel px has its centre at 256 px + 128: the pixels whose centres lie in the box.
+    std::int64_t px0 = floor_div(min_X - kSubpixelOne / 2 + kSubpixelOne - 1, kSubpixelOne);
+    std::int64_t px1 = floor_div(max_X - kSubpixelOne / 2, kSubpixelOne);
+    std::int64_t py0 = floor_div(min_Y - kSubpixelOne / 2 + kSubpixelOne - 1, kSubpixelOne);
+    std::int64_t py1 = floor_div(max_Y - kSubpixelOne / 2, kSubpixelOne);
+    if (px0 < ctx.x0) px0 = ctx.x0;
+    if (py0 < ctx.y0) py0 = ctx.y0;
+    if (px1 > ctx.x1 - 1) px1 = ctx.x1 - 1;
+    if (py1 > ctx.y1 - 1) py1 = ctx.y1 - 1;
+    if (px0 > px1 || py0 > py1) return false;   // no pixel centre of the region in the box
+
+    auto* rec = reinterpret_cast<TriangleRecord*>(rec_bytes);
+    *rec = TriangleRecord{};
+    rec->min_x = static_cast<std::int32_t>(px0);
+    rec->max_x = static_cast<std::int32_t>(px1);
+    rec->min_y = static_cast<std::int32_t>(py0);
+    rec->max_y = static_cast<std::int32_t>(py1);
+    rec->ref_x = p[0]->X;
+    rec->ref_y = p[0]->Y;
+    rec->front_facing = front;
+
+    // Edge k from p[k] to p[k+1]: E = A X + B Y + C, A = Yi - Yj, B = Xj - Xi, positive inside.
+    // Top-left rule (y down): the edge owns its pixels iff A > 0 (left) or A == 0 && B > 0
+    // (top). E' = E - (owned ? 0 : 1) >= 0 <=> covered. With X = 256 px + 128:
+    // E' = 256 (A px + B py) + C', C' = 128 (A + B) + C - bias, and for q = floor(C' / 256),
+    // E' >= 0 <=> q + A px + B py >= 0 (C' - 256 q is in [0, 256)), exactly.
+    for (int k = 0; k < 3; ++k) {
+        const WindowVertex* pi = p[k];
+        const WindowVertex* pj = p[(k + 1) % 3];
+        const std::int64_t A = static_cast<std::int64_t>(pi->Y) - pj->Y;
+        const std::int64_t B = static_cast<std::int64_t>(pj->X) - pi->X;
+        const std::int64_t C = -A * pi->X - B * pi->Y;
+        const bool owned = A > 0 || (A == 0 && B > 0);
+        const std::int64_t Cp = (kSubpixelOne / 2) * (A + B) + C - (owned ? 0 : 1);
+        rec->edge[k].a = static_cast<std::int32_t>(A);
+        rec->edge[k].b = static_cast<std::int32_t>(B);
+        rec->edge[k].c = floor_div(Cp, kSubpixelOne);
+    }
+
+    // Planes through the snapped vertices (so that they agree with coverage).
+    const double inv_area = 1.0 / static_cast<double>(area2);
+    const double fdX1 = static_cast<double>(dX1), fdY1 = static_cast<double>(dY1);
+    const double fdX2 = static_cast<double>(dX2), fdY2 = static_cast<double>(dY2);
+    auto plane = [&](double v0, double v1, double v2) {
+        PlaneSetup s;
+        s.p0 = v0;
+        s.dx = ((v1 - v0) * fdY2 - (v2 - v0) * fdY1) * inv_area;
+        s.dy = ((v2 - v0) * fdX1 - (v1 - v0) * fdX2) * inv_area;
+        return s;
+    };
+    rec->z = plane(p[0]->z, p[1]->z, p[2]->z);
+    // 1/w scaled by w_min so that values lie in (0, 1] whatever the clip w.
+    double qmax = p[0]->q;
+    if (p[1]->q > qmax) qmax = p[1]->q;
+    if (p[2]->q > qmax) qmax = p[2]->q;
+    const double qs[3] = {p[0]->q / qmax, p[1]->q / qmax, p[2]->q / qmax};
+    rec->w_min = static_cast<float>(1.0 / qmax);
+    for (int i = 0; i < 3; ++i) {
+        std::int32_t fq = static_cast<std::int32_t>(std::nearbyint(qs[i] * 32768.0));
+        rec->fixed_inv_w[i] = fq < 1 ? 1 : fq;
+    }
+    auto* planes = reinterpret_cast<PlaneSetup*>(rec + 1);
+    if (ctx.nv > 0) {
+        planes[0] = plane(qs[0], qs[1], qs[2]);
+        for (std::int32_t k = 0; k < ctx.nv; ++k)
+            planes[1 + k] = plane(c[0]->v[k] * qs[0], c[1]->v[k] * qs[1], c[2]->v[k] * qs[2]);
+    }
+    auto* fixed = reinterpret_cast<std::int32_t*>(planes + 1 + ctx.nv);
+    for (std::int32_t k = 0; k < ctx.nf; ++k)
+        for (int i = 0; i < 3; ++i) {
+            double f = std::nearbyint(c[i]->f[k]);
+            if (f > 2147483647.0) f = 2147483647.0;
+            if (f < -2147483648.0) f = -2147483648.0;
+            fixed[3 * k + i] = static_cast<std::int32_t>(f);
+        }
+    return true;
+}
+
+bool make_context(const DrawCall& call, RasterStats* stats, SetupContext* ctx) noexcept {
+    const Rect& vp = call.state.viewport;
+    ctx->call = &call;
+    ctx->stats = stats;
+    ctx->nv = call.vertices.varying_count;
+    ctx->nf = call.vertices.fixed_count;
+    ctx->vp_x = vp.x;
+    ctx->vp_y = vp.y;
+    ctx->vp_hw = 0.5 * vp.width;
+    ctx->vp_hh = 0.5 * vp.height;
+    ctx->depth_n = static_cast<double>(call.state.depth_near);
+    ctx->depth_f = static_cast<double>(call.state.depth_far);
+    const double G = kGuardBandPixels;
+    // frame x = vp_x + (ndc_x + 1) hw; frame y = vp_y + (1 - ndc_y) hh (NDC y up, rows down).
+    ctx->guard.gx_min = (-G - ctx->vp_x) / ctx->vp_hw - 1.0;
+    ctx->guard.gx_max = (G - ctx->vp_x) / ctx->vp_hw - 1.0;
+    ctx->guard.gy_min = 1.0 - (G - ctx->vp_y) / ctx->vp_hh;
+    ctx->guard.gy_max = 1.0 - (-G - ctx->vp_y) / ctx->vp_hh;
+    std::int32_t x0 = call.color.origin_x, y0 = call.color.origin_y;
+    std::int32_t x1 = x0 + call.color.width, y1 = y0 + call.color.height;
+    if (vp.x > x0) x0 = vp.x;
+    if (vp.y > y0) y0 = vp.y;
+    if (vp.x + vp.width < x1) x1 = vp.x + vp.width;
+    if (vp.y + vp.height < y1) y1 = vp.y + vp.height;
+    ctx->x0 = x0;
+    ctx->y0 = y0;
+    ctx->x1 = x1;
+    ctx->y1 = y1;
+    return x0 < x1 && y0 < y1;
+}
+
+std::uint32_t index_at(const IndexInput& ix, std::int32_t i) noexcept {
+    return ix.type == IndexType::u16 ? static_cast<const std::uint16_t*>(ix.indices)[i]
+                                     : static_cast<const std::uint32_t*>(ix.indices)[i];
+}
+
+// Clips and snaps input triangle t; calls emit(wv, cv) for each fan triangle. Returns false
+// if emit asked to stop.
+template <class Emit>
+bool process_triangle(const SetupContext& ctx, std::int32_t t, Emit&& emit) noexcept {
+    const IndexInput& ix = ctx.call->indices;
+    ClipVertex buf_a[kMaxClipVertices], buf_b[kMaxClipVertices];
+    PIXLIT_RASTER_STAT(ctx.stats, triangles_in, 1);
+    for (int i = 0; i < 3; ++i) fetch(ctx, index_at(ix, 3 * t + i), &buf_a[i]);
+    for (int i = 0; i < 3; ++i) {
+        const ClipVertex& v = buf_a[i];
+        bool ok = finite(v.x) && finite(v.y) && finite(v.z) && finite(v.w);
+        for (std::int32_t k = 0; k < ctx.nv && ok; ++k) ok = finite(v.v[k]);
+        if (!ok) {
+            PIXLIT_RASTER_STAT(ctx.stats, rejected_non_finite, 1);
+            return true;
+        }
+    }
+    unsigned out_any = 0, out_all = (1u << kPlaneCount) - 1u;
+    for (int i = 0; i < 3; ++i) {
+        unsigned out = 0;
+        for (int pl = 0; pl < kPlaneCount; ++pl)
+            if (!(plane_distance(buf_a[i], pl, ctx.guard) >= 0.0)) out |= 1u << pl;
+        out_any |= out;
+        out_all &= out;
+    }
+    if (out_all != 0) {
+        PIXLIT_RASTER_STAT(ctx.stats, triangles_culled, 1);
+        return true;
+    }
+    ClipVertex* poly = buf_a;
+    int n = 3;
+    if (out_any != 0) {
+        PIXLIT_RASTER_STAT(ctx.stats, triangles_clipped, 1);
+        n = clip_polygon(buf_a, buf_b, 3, out_any, ctx.guard, ctx.nv, ctx.nf, &poly);
+        if (n < 3) {
+            PIXLIT_RASTER_STAT(ctx.stats, triangles_culled, 1);
+            return true;
+        }
+    }
+    WindowVertex wv[kMaxClipVertices];
+    for (int i = 0; i < n; ++i) {
+        const ClipVertex& v = poly[i];
+        const double q = 1.0 / v.w;
+        const double nx = v.x * q, ny = v.y * q;
+        double nz = v.z * q;
+        if (nz < -1.0) nz = -1.0;
+        if (nz > 1.0) nz = 1.0;
+        const double fx = ctx.vp_x + (nx + 1.0) * ctx.vp_hw;
+        const double fy = ctx.vp_y + (1.0 - ny) * ctx.vp_hh;
+        bool ok = finite(fx) && finite(fy) && finite(nz) && finite(q) && q > 0.0;
+        for (std::int32_t k = 0; k < ctx.nv && ok; ++k) ok = finite(v.v[k] * q);
+        for (std::int32_t k = 0; k < ctx.nf && ok; ++k) ok = finite(v.f[k]);
+        if (!ok) {
+            PIXLIT_RASTER_STAT(ctx.stats, rejected_non_finite, 1);
+            return true;
+        }
+        wv[i].X = snap(fx);
+        wv[i].Y = snap(fy);
+        wv[i].z = ctx.depth_n + (ctx.depth_f - ctx.depth_n) * 0.5 * (nz + 1.0);
+        wv[i].q = q;
+    }
+    for (int i = 1; i + 1 < n; ++i) {
+        const WindowVertex* w3[3] = {&wv[0], &wv[i], &wv[i + 1]};
+        const ClipVertex* c3[3] = {&poly[0], &poly[i], &poly[i + 1]};
+        if (!emit(w3, c3)) return false;
+    }
+    return true;
+}
+
+}  // namespace
+
+Status Rasterizer::snapped_triangles(const DrawCall& call, std::int32_t* xy_out,
+                                     std::int32_t max_triangles, std::int32_t* count) noexcept {
+    if (count == nullptr || (xy_out == nullptr && max_triangles > 0)) return Status::null_pointer;
+    *count = 0;
+    const Status s = validate(call);
+    if (s != Status::ok) return s;
+    SetupContext ctx;
+    RasterStats local;
+    if (!make_context(call, &local, &ctx)) return Status::ok;
+    alignas(8) std::uint8_t rec[sizeof(TriangleRecord) + sizeof(PlaneSetup) * (kMaxVaryings + 1) +
+                                12 * kMaxFixedVaryings];
+    std::int32_t n = 0;
+    for (std::int32_t t = 0; t < call.indices.count / 3; ++t) {
+        const bool go = process_triangle(ctx, t, [&](const WindowVertex* w3[3], const ClipVertex* c3[3]) {
+            if (!setup_triangle(ctx, w3, c3, rec)) return true;
+            if (n >= max_triangles) return false;
+            for (int i = 0; i < 3; ++i) {
+                xy_out[6 * n + 2 * i] = w3[i]->X;
+                xy_out[6 * n + 2 * i + 1] = w3[i]->Y;
+            }
+            ++n;
+            return true;
+        });
+        if (!go) break;
+    }
+    *count = n;
+    return Status::ok;
+}
+
+void Rasterizer::flush(Batch& b, const DrawCall& call, const TileKernel& kernel) noexcept {
+    PIXLIT_RASTER_STAT(&stats_, flushes, 1);
+    const std::int32_t tiles = b.tiles_x * b.tiles_y;
+    if (b.record_count == 0) return;
+    // Counting sort of (triangle, tile) pairs: bins go at the end of the space, contiguous
+    // per tile, triangles in draw order within each tile.
+    std::uint32_t* bins = reinterpret_cast<std::uint32_t*>(
+        b.records + b.space - b.bin_entries * sizeof(std::uint32_t));
+    std::uint32_t run = 0;
+    for (std::int32_t i = 0; i < tiles; ++i) {
+        b.tile_offset[i] = run;
+        run += b.tile_count[i];
+    }
+    for (std::uint32_t r = 0; r < b.record_count; ++r) {
+        const auto* tri = reinterpret_cast<const TriangleRecord*>(b.records + r * b.record_stride);
+        const std::int32_t tx0 = (tri->min_x >> kTileShift) - b.tile_col0;
+        const std::int32_t tx1 = (tri->max_x >> kTileShift) - b.tile_col0;
+        const std::int32_t ty0 = (tri->min_y >> kTileShift) - b.tile_row0;
+        const std::int32_t ty1 = (tri->max_y >> kTileShift) - b.tile_row0;
+        for (std::int32_t ty = ty0; ty <= ty1; ++ty)
+            for (std::int32_t tx = tx0; tx <= tx1; ++tx) bins[b.tile_offset[ty * b.tiles_x + tx]++] = r;
+    }
+    // tile_offset now points at each tile's end.
+    detail::TileSet set;
+    set.batch_tiles_x = b.tiles_x;
+    set.tiles = tiles;
+    set.kernel = kernel;
+    set.bins = bins;
+    set.tile_count = b.tile_count;
+    set.tile_end = b.tile_offset;
+    TileJob& base = set.base;
+    base.records = b.records;
+    base.record_stride = static_cast<std::int32_t>(b.record_stride);
+    base.varying_count = b.varying_count;
+    base.fixed_count = b.fixed_count;
+    base.color = call.color;
+    base.has_depth = call.depth != nullptr;
+    if (call.depth != nullptr) base.depth = *call.depth;
+    base.depth_func = call.state.depth_func;
+    base.depth_write = call.state.depth_write;
+    const float dn = call.state.depth_near, df = call.state.depth_far;
+    base.depth_min = dn < df ? dn : df;
+    base.depth_max = dn < df ? df : dn;
+    set.tile_col0 = b.tile_col0;
+    set.tile_row0 = b.tile_row0;
+    set.x0 = b.x0;
+    set.y0 = b.y0;
+    set.x1 = b.x1;
+    set.y1 = b.y1;
+    detail::run_tiles(set, threads_, &stats_);
+    for (std::int32_t i = 0; i < tiles; ++i) b.tile_count[i] = 0;
+    b.record_count = 0;
+    b.bin_entries = 0;
+}
+
+Status Rasterizer::draw(const DrawCall& call, const TileKernel& kernel) noexcept {
+    if (kernel.fn == nullptr || kernel.shader == nullptr) return Status::null_pointer;
+    const Status s = validate(call);
+    if (s != Status::ok) return s;
+    if (arena_ == nullptr) return Status::buffer_too_small;
+    SetupContext ctx;
+    if (!make_context(call, &stats_, &ctx)) return Status::ok;   // nothing of the view in the viewport
+
+    Batch b;
+    b.x0 = ctx.x0;
+    b.y0 = ctx.y0;
+    b.x1 = ctx.x1;
+    b.y1 = ctx.y1;
+    // Frame tiles are aligned to multiples of kTileSize (>> on negative values: arithmetic
+    // shift, which C++20 guarantees and every supported compiler does).
+    b.tile_col0 = b.x0 >> kTileShift;
+    b.tile_row0 = b.y0 >> kTileShift;
+    b.tiles_x = ((b.x1 - 1) >> kTileShift) - b.tile_col0 + 1;
+    b.tiles_y = ((b.y1 - 1) >> kTileShift) - b.tile_row0 + 1;
+    const std::size_t tiles = static_cast<std::size_t>(b.tiles_x) * static_cast<std::size_t>(b.tiles_y);
+    b.varying_count = ctx.nv;
+    b.fixed_count = ctx.nf;
+    b.record_stride = record_bytes(ctx.nv, ctx.nf);
+    const std::size_t counters = align8(tiles * 2u * sizeof(std::uint32_t));
+    if (arena_bytes_ < counters || arena_bytes_ - counters < b.record_stride + tiles * sizeof(std::uint32_t))
+        return Status::buffer_too_small;
+    b.tile_count = reinterpret_cast<std::uint32_t*>(arena_);
+    b.tile_offset = b.tile_count + tiles;
+    b.records = arena_ + counters;
+    b.space = (arena_bytes_ - counters) & ~std::size_t{7};
+    b.record_count = 0;
+    b.bin_entries = 0;
+    for (std::size_t i = 0; i < tiles; ++i) b.tile_count[i] = 0;
+
+    for (std::int32_t t = 0; t < call.indices.count / 3; ++t) {
+        process_triangle(ctx, t, [&](const WindowVertex* w3[3], const ClipVertex* c3[3]) {
+            // Worst case this triangle needs a record and one bin per tile.
+            if (static_cast<std::size_t>(b.record_count + 1) * b.record_stride +
+                    (b.bin_entries + tiles) * sizeof(std::uint32_t) > b.space)
+                flush(b, call, kernel);
+            std::uint8_t* rec = b.records + b.record_count * b.record_stride;
+            if (!setup_triangle(ctx, w3, c3, rec)) return true;
+            PIXLIT_RASTER_STAT(&stats_, triangles_setup, 1);
+            const auto* tri = reinterpret_cast<const TriangleRecord*>(rec);
+            const std::int32_t tx0 = (tri->min_x >> kTileShift) - b.tile_col0;
+            const std::int32_t tx1 = (tri->max_x >> kTileShift) - b.tile_col0;
+            const std::int32_t ty0 = (tri->min_y >> kTileShift) - b.tile_row0;
+            const std::int32_t ty1 = (tri->max_y >> kTileShift) - b.tile_row0;
+            for (std::int32_t ty = ty0; ty <= ty1; ++ty)
+                for (std::int32_t tx = tx0; tx <= tx1; ++tx) ++b.tile_count[ty * b.tiles_x + tx];
+            b.bin_entries += static_cast<std::size_t>(tx1 - tx0 + 1) * static_cast<std::size_t>(ty1 - ty0 + 1);
+            ++b.record_count;
+            return true;
+        });
+    }
+    flush(b, call, kernel);
+    return Status::ok;
+}
+
+}  // namespace pixlit::raster

@@ -1,1 +1,3 @@
-pixlit_add_test_suite(raster SOURCES raster_smoke_test.cpp)
+pixlit_add_test_suite(raster SOURCES
+  ${CMAKE_CURRENT_SOURCE_DIR}/basic_test.cpp
+)

@@ -250,6 +250,7 @@ struct TriangleRecord {
     std::int32_t min_x = 0, min_y = 0, max_x = 0, max_y = 0;   // inclusive pixel bounds
     std::int32_t ref_x = 0, ref_y = 0;                         // snapped vertex 0 (Fx24_8 raw)
     std::int32_t fixed_inv_w[3] = {0, 0, 0};                   // per vertex, see traverse.inl
+    float w_min = 1.0f;       // 1/w planes are scaled by this (the smallest vertex w)
     bool front_facing = true;
     PlaneSetup z;                                              // window depth
 };

@@ -81,10 +81,12 @@ inline simd::M32 depth_compare(pr::DepthFunc f, T frag, T stored) {
 
 inline float clamp_unit(float x) { return x < 0.0f ? 0.0f : (x > 1.0f ? 1.0f : x); }
 
-// Float colour channel -> 8 bits: clamp to [0, 1] (NaN -> 1), * 255, + 0.5, truncate: exact
-// round-half-up of the float product.
+// Float colour channel -> 8 bits: clamp to [0, 1] (NaN -> 0, as core/color.h), then
+// trunc(fl(fl(c * 255) + 0.5)). This equals core's round(c * 255) (computed in double)
+// except where c * 255 lies within 2^-16 of a half-integer (float rounding of the product),
+// where it may be 1 higher; identical on every ISA.
 inline simd::I32 to_u8(simd::F32 c) {
-    const simd::F32 cl = simd::max(simd::min(c, simd::set1_f32(1.0f)), simd::set1_f32(0.0f));
+    const simd::F32 cl = simd::min(simd::max(c, simd::set1_f32(0.0f)), simd::set1_f32(1.0f));
     return simd::trunc_i32(cl * simd::set1_f32(255.0f) + simd::set1_f32(0.5f));
 }
 
@@ -105,7 +107,7 @@ inline void pack_rgba8(const pr::ColorBlock<kN>& c, std::uint32_t* out) {
 // Writes lanes [lo, hi) that are set in mask; p points at lane 0's pixel (may be outside the
 // view for lanes outside [lo, hi): never dereferenced there).
 template <class Shader>
-inline void write_color(const pr::ColorView& view, std::int32_t vx0, std::int32_t vy,
+inline void write_color(const ::pixlit::ColorView& view, std::int32_t vx0, std::int32_t vy,
                         std::uint32_t mask, const pr::ColorBlock<kN>& c) {
     std::uint8_t* row = view.row(vy);
     switch (view.format) {
@@ -386,7 +388,9 @@ void rasterize_tile(const Shader& shader, const pr::TileJob& job, pr::RasterStat
                     // that every lane stays finite.
                     const simd::F32 qs = simd::select(cover, q, simd::set1_f32(1.0f));
                     const simd::F32 w = simd::set1_f32(1.0f) / qs;
-                    simd::store(fb.w, w);
+                    // The 1/w planes are scaled by 1/w_min (so their values stay <= 1 for any
+                    // clip w); the true clip w is w * w_min.
+                    simd::store(fb.w, w * simd::set1_f32(tri->w_min));
                     for (std::int32_t k = 0; k < nvary; ++k) {
                         const simd::F32 v = eval_plane(vp[k], fi, fj) * w;
                         simd::store(fb.v[k], v);
