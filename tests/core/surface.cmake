@@ -1,1 +1,4 @@
-# list(APPEND PIXLIT_CORE_TEST_SOURCES <file>_test.cpp)
+list(APPEND PIXLIT_CORE_TEST_SOURCES
+  ${CMAKE_CURRENT_LIST_DIR}/surface_mesh_test.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/surface_texture_test.cpp
+)
