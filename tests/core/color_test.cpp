@@ -211,7 +211,7 @@ TEST_CASE("dithered rows written as strips and tiles equal the whole frame") {
     // Tiles of 8x5 (edge tiles smaller), each written through its own sub-view.
     for (std::int32_t ty = 0; ty < h; ty += 5) {
         for (std::int32_t tx = 0; tx < w; tx += 8) {
-            const Rect r{tx, ty, std::min(8, w - tx), std::min(5, h - ty)};
+            const Rect r{tx, ty, std::min<std::int32_t>(8, w - tx), std::min<std::int32_t>(5, h - ty)};
             ColorView t;
             REQUIRE(sub_view(vp, r, &t) == Status::ok);
             for (std::int32_t y = 0; y < r.height; ++y)

@@ -115,8 +115,9 @@ TEST_CASE_TEMPLATE("conversion extremes: NaN, Inf, huge, -0, tiny", T, PIXLIT_FI
 }
 
 TEST_CASE_TEMPLATE("from_int saturates, floor_int and round_int match std::floor", T, PIXLIT_FIXED_FORMATS) {
-    for (std::int32_t v : {0, 1, -1, 2, -2, 127, -128, 128, 32767, -32768, 1 << 20, -(1 << 20),
-                           std::numeric_limits<std::int32_t>::max(), std::numeric_limits<std::int32_t>::min()}) {
+    const std::int32_t ints[] = {0, 1, -1, 2, -2, 127, -128, 128, 32767, -32768, 1 << 20, -(1 << 20),
+                                 std::numeric_limits<std::int32_t>::max(), std::numeric_limits<std::int32_t>::min()};
+    for (std::int32_t v : ints) {
         CHECK(T::from_int(v).raw == ref_from_double<T>(static_cast<double>(v)));
     }
     Rng rng(0xF100Fu + T::total_bits);

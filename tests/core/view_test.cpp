@@ -28,7 +28,8 @@ TEST_CASE("validate: null, sizes, strides, alignment and format values") {
         CHECK(v.origin_y == 0);
         v.data = nullptr;
         CHECK(validate(v) == Status::null_pointer);
-        for (std::int32_t bad : {0, -1, -100, kMaxViewDimension + 1, std::numeric_limits<std::int32_t>::min()}) {
+        const std::int32_t bad_sizes[] = {0, -1, -100, kMaxViewDimension + 1, std::numeric_limits<std::int32_t>::min()};
+        for (std::int32_t bad : bad_sizes) {
             CHECK(validate(make_color_view(buf, bad, 4, 8 * bpp, f)) == Status::invalid_size);
             CHECK(validate(make_color_view(buf, 8, bad, 8 * bpp, f)) == Status::invalid_size);
         }
