@@ -20,8 +20,13 @@ constexpr std::int64_t floor_div(std::int64_t a, std::int64_t b) noexcept {
 
 bool finite(double x) noexcept { return std::isfinite(x); }
 
+// A clip-space vertex scaled by a positive factor s (homogeneous: the same point): inputs are
+// scaled by a power of two so that max(|x|, |y|, |z|, |w|) is in [1, 2), which keeps every
+// plane distance and intersection well conditioned even for 1e30 coordinates. Varyings are
+// the true (unscaled) values; interpolation parameters are corrected for the scale.
 struct ClipVertex {
     double x, y, z, w;
+    double s;
     double v[kMaxVaryings];
     double f[kMaxFixedVaryings];
 };
@@ -58,8 +63,13 @@ void intersect(const ClipVertex& in, double d_in, const ClipVertex& out, double 
     r->y = in.y + t * (out.y - in.y);
     r->z = in.z + t * (out.z - in.z);
     r->w = in.w + t * (out.w - in.w);
-    for (int k = 0; k < nv; ++k) r->v[k] = in.v[k] + t * (out.v[k] - in.v[k]);
-    for (int k = 0; k < nf; ++k) r->f[k] = in.f[k] + t * (out.f[k] - in.f[k]);
+    // r = (1 - t) in + t out in scaled coordinates = s_r * ((1 - ta) in_true + ta out_true)
+    // with s_r = (1 - t) s_in + t s_out and ta = t s_out / s_r: varyings interpolate by ta,
+    // exactly as clipping unscaled vertices would.
+    r->s = in.s + t * (out.s - in.s);
+    const double ta = t * out.s / r->s;
+    for (int k = 0; k < nv; ++k) r->v[k] = in.v[k] + ta * (out.v[k] - in.v[k]);
+    for (int k = 0; k < nf; ++k) r->f[k] = in.f[k] + ta * (out.f[k] - in.f[k]);
 }
 
 // Sutherland-Hodgman against the planes in clip_mask. Returns the vertex count (0 if the
@@ -248,6 +258,20 @@ void fetch(const SetupContext& ctx, std::uint32_t index, ClipVertex* out) noexce
     out->y = static_cast<double>(p[1]);
     out->z = static_cast<double>(p[2]);
     out->w = static_cast<double>(p[3]);
+    out->s = 1.0;
+    double m = std::fabs(out->x);
+    if (std::fabs(out->y) > m) m = std::fabs(out->y);
+    if (std::fabs(out->z) > m) m = std::fabs(out->z);
+    if (std::fabs(out->w) > m) m = std::fabs(out->w);
+    if (m > 0.0 && std::isfinite(m)) {
+        // Exact power-of-two scale.
+        const int e = std::ilogb(m);
+        out->s = std::ldexp(1.0, -e);
+        out->x *= out->s;
+        out->y *= out->s;
+        out->z *= out->s;
+        out->w *= out->s;
+    }
     if (ctx.nv > 0) {
         const float* a = reinterpret_cast<const float*>(reinterpret_cast<const std::uint8_t*>(v.varyings) +
                                                         static_cast<std::size_t>(index) *
@@ -457,9 +481,10 @@ bool process_triangle(const SetupContext& ctx, std::int32_t t, Emit&& emit) noex
     WindowVertex wv[kMaxClipVertices];
     for (int i = 0; i < n; ++i) {
         const ClipVertex& v = poly[i];
-        const double q = 1.0 / v.w;
-        const double nx = v.x * q, ny = v.y * q;
-        double nz = v.z * q;
+        const double rw = 1.0 / v.w;
+        const double nx = v.x * rw, ny = v.y * rw;
+        double nz = v.z * rw;
+        const double q = v.s * rw;   // 1 / unscaled clip w
         if (nz < -1.0) nz = -1.0;
         if (nz > 1.0) nz = 1.0;
         const double fx = ctx.vp_x + (nx + 1.0) * ctx.vp_hw;
