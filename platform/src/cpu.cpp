@@ -3,6 +3,10 @@
 #if PIXLIT_ENABLE_SSE2 || PIXLIT_ENABLE_AVX2
 #include <cpuid.h>
 #endif
+#if !PIXLIT_BARE_METAL
+#include <cstdlib>
+#include <cstring>
+#endif
 
 namespace pixlit {
 
@@ -51,12 +55,48 @@ unsigned detect_mask() noexcept {
     return mask;
 }
 
+constexpr unsigned bit(Isa isa) noexcept { return 1u << static_cast<unsigned>(isa); }
+
+// The ISAs PIXLIT_FORCE_ISA allows (all when it is unset or unrecognised).
+struct Cap {
+    unsigned allowed;
+    bool forced;
+};
+
+Cap read_cap() noexcept {
+    Cap cap{~0u, false};
+#if !PIXLIT_BARE_METAL
+    const char* v = std::getenv("PIXLIT_FORCE_ISA");
+    if (v == nullptr) return cap;
+    const unsigned s = bit(Isa::scalar);
+    if (std::strcmp(v, "scalar") == 0) cap = {s, true};
+    else if (std::strcmp(v, "sse2") == 0) cap = {s | bit(Isa::sse2), true};
+    else if (std::strcmp(v, "avx2") == 0) cap = {s | bit(Isa::sse2) | bit(Isa::avx2), true};
+    else if (std::strcmp(v, "neon") == 0) cap = {s | bit(Isa::neon), true};
+#endif
+    return cap;
+}
+
+struct State {
+    unsigned mask;
+    bool forced;
+};
+
+const State& state() noexcept {
+    static const State s = [] {
+        const Cap cap = read_cap();
+        return State{detect_mask() & cap.allowed, cap.forced};
+    }();
+    return s;
+}
+
 }  // namespace
 
 bool isa_supported(Isa isa) noexcept {
-    static const unsigned mask = detect_mask();
-    return (mask >> static_cast<unsigned>(isa)) & 1u;
+    return (state().mask >> static_cast<unsigned>(isa)) & 1u;
 }
+
+bool isa_forced() noexcept { return state().forced; }
 
 Isa best_isa() noexcept {
     if (isa_supported(Isa::avx2)) return Isa::avx2;

@@ -1,1 +1,11 @@
-pixlit_add_test_suite(platform SOURCES platform_smoke_test.cpp)
+# Platform tests. The lane test runs one body (simd_test_body.inl) per backend; each backend's
+# TU gets its ISA's flags through pixlit_isa_source() and is left out when the build does not
+# enable that ISA. The checks themselves (simd_test.cpp) are compiled for the baseline.
+pixlit_add_test_suite(platform SOURCES
+  platform_smoke_test.cpp
+  simd_test.cpp
+  simd_scalar_test.cpp
+)
+pixlit_isa_source(pixlit-tests-platform sse2 simd_sse2_test.cpp)
+pixlit_isa_source(pixlit-tests-platform avx2 simd_avx2_test.cpp)
+pixlit_isa_source(pixlit-tests-platform neon simd_neon_test.cpp)

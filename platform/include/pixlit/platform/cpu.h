@@ -25,13 +25,23 @@ constexpr bool isa_compiled(Isa isa) noexcept {
     return false;
 }
 
-// True when isa is compiled in and the CPU running this process can execute it. The answer
-// is computed on first use and cached in a function-local static (read-only afterwards, so
-// two renderers may share it). PIXLIT_FORCE_ISA in the environment (host builds only) caps it.
+// True when isa is compiled in and the CPU running this process can execute it, within the
+// PIXLIT_FORCE_ISA cap below. The answer is computed on first use and cached in a
+// function-local static (read-only afterwards, so two renderers may share it).
+//
+// PIXLIT_FORCE_ISA (environment, hosted builds only; read once, at the first call of any
+// function here): scalar | sse2 | avx2 | neon caps the answer for tests and benchmarks.
+// The forced ISA, the ISAs it includes (avx2 includes sse2) and scalar stay supported if
+// the build and CPU have them; everything else reports false. Forcing an ISA never enables
+// one that the CPU or build lacks (PIXLIT_FORCE_ISA=avx2 on a pre-AVX2 CPU gives sse2).
+// Unset, empty or unrecognised values leave detection alone. Bare-metal builds ignore it.
 bool isa_supported(Isa isa) noexcept;
 
 // The widest ISA for which isa_supported() holds.
 Isa best_isa() noexcept;
+
+// True when PIXLIT_FORCE_ISA held a recognised value (so isa_supported() may be capped).
+bool isa_forced() noexcept;
 
 }  // namespace pixlit
 
