@@ -293,13 +293,15 @@ bool setup_triangle(const SetupContext& ctx, const WindowVertex* wv[3], const Cl
     const std::int64_t X0 = wv[0]->X, Y0 = wv[0]->Y;
     std::int64_t dX1 = wv[1]->X - X0, dY1 = wv[1]->Y - Y0;
     std::int64_t dX2 = wv[2]->X - X0, dY2 = wv[2]->Y - Y0;
-    std::int64_t area2 = dX1 * dY2 - dX2 * dY1;   // > 0: clockwise on screen (y down)
+    // Cross product in frame coordinates (y down): > 0 means clockwise as seen on screen.
+    std::int64_t area2 = dX1 * dY2 - dX2 * dY1;
     if (area2 == 0) {
         PIXLIT_RASTER_STAT(ctx.stats, rejected_zero_area, 1);
         return false;
     }
-    // GL winding: counter-clockwise with y up is clockwise with y down (area2 > 0).
-    const bool ccw = area2 > 0;
+    // GL winding is judged in window space as seen (NDC y up = screen up), so a triangle
+    // that is counter-clockwise on screen has area2 < 0 in y-down frame coordinates.
+    const bool ccw = area2 < 0;
     const bool front = ctx.call->state.front_face == FrontFace::ccw ? ccw : !ccw;
     const CullMode cull = ctx.call->state.cull;
     if ((cull == CullMode::back && !front) || (cull == CullMode::front && front)) {

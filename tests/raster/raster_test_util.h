@@ -3,6 +3,7 @@
 #ifndef PIXLIT_TESTS_RASTER_TEST_UTIL_H
 #define PIXLIT_TESTS_RASTER_TEST_UTIL_H
 
+#include <algorithm>
 #include <cmath>
 #include <cstdint>
 #include <cstring>
@@ -141,3 +142,49 @@ inline std::vector<Isa> supported_isas() {
 }  // namespace pixlit::test::raster
 
 #endif
+
+namespace pixlit::test::raster {
+
+// Draws every triangle of m on its own (flat colour) into img and adds 1 to counts for each
+// pixel it covered, so that counts ends up holding how many triangles covered each pixel.
+// Rotates through the supported ISAs. Returns the number of draws that failed.
+inline int accumulate_coverage(TestRasterizer& tr, const Mesh& m, const pr::RasterState& st, Image& img,
+                               std::vector<std::int32_t>& counts) {
+    const std::vector<Isa> isas = supported_isas();
+    int failures = 0;
+    std::vector<std::int32_t> fan(6 * pr::kMaxClipVertices);
+    for (std::size_t t = 0; t < m.idx.size() / 3; ++t) {
+        pr::DrawCall c = make_call(m, img.color(), nullptr, st);
+        c.indices.indices = m.idx.data() + 3 * t;
+        c.indices.count = 3;
+        std::int32_t n = 0;
+        if (tr.r.snapped_triangles(c, fan.data(), pr::kMaxClipVertices, &n) != Status::ok) ++failures;
+        if (draw_flat(tr.r, c, 0xFFFFFFFFu, isas[t % isas.size()]) != Status::ok) ++failures;
+        std::int64_t x0 = img.w, y0 = img.h, x1 = -1, y1 = -1;
+        for (std::int32_t k = 0; k < 3 * n; ++k) {
+            const std::int64_t X = fan[static_cast<std::size_t>(2 * k)] / 256, Y = fan[static_cast<std::size_t>(2 * k + 1)] / 256;
+            x0 = std::min<std::int64_t>(x0, X - 1);
+            x1 = std::max<std::int64_t>(x1, X + 1);
+            y0 = std::min<std::int64_t>(y0, Y - 1);
+            y1 = std::max<std::int64_t>(y1, Y + 1);
+        }
+        x0 = std::max<std::int64_t>(x0, 0);
+        y0 = std::max<std::int64_t>(y0, 0);
+        x1 = std::min<std::int64_t>(x1, img.w - 1);
+        y1 = std::min<std::int64_t>(y1, img.h - 1);
+        for (std::int64_t y = y0; y <= y1; ++y)
+            for (std::int64_t x = x0; x <= x1; ++x) {
+                std::uint32_t& p = img.at(static_cast<std::int32_t>(x), static_cast<std::int32_t>(y));
+                if (p != 0u) {
+                    ++counts[static_cast<std::size_t>(y * img.w + x)];
+                    p = 0u;
+                }
+            }
+    }
+    // Anything left outside the boxes is a stray write.
+    for (std::uint32_t p : img.rgba)
+        if (p != 0u) ++failures;
+    return failures;
+}
+
+}  // namespace pixlit::test::raster
