@@ -5,7 +5,19 @@ pixlit_add_test_suite(platform SOURCES
   platform_smoke_test.cpp
   simd_test.cpp
   simd_scalar_test.cpp
+  platform_sys_test.cpp
 )
 pixlit_isa_source(pixlit-tests-platform sse2 simd_sse2_test.cpp)
 pixlit_isa_source(pixlit-tests-platform avx2 simd_avx2_test.cpp)
 pixlit_isa_source(pixlit-tests-platform neon simd_neon_test.cpp)
+
+# The same binary with the ISA capped: the cpu test checks the cap, the lane test then runs
+# only what the cap allows (and says so).
+if(NOT PIXLIT_BARE_METAL)
+  add_test(NAME platform_force_scalar COMMAND pixlit-tests-platform -tc=cpu*,lanes:*every*)
+  set_tests_properties(platform_force_scalar PROPERTIES LABELS platform ENVIRONMENT PIXLIT_FORCE_ISA=scalar)
+  if(PIXLIT_ENABLE_SSE2)
+    add_test(NAME platform_force_sse2 COMMAND pixlit-tests-platform -tc=cpu*,lanes:*every*)
+    set_tests_properties(platform_force_sse2 PROPERTIES LABELS platform ENVIRONMENT PIXLIT_FORCE_ISA=sse2)
+  endif()
+endif()
