@@ -4,6 +4,7 @@
 #include <cmath>
 #include <cstdint>
 #include <cstring>
+#include <utility>
 #include <limits>
 #include <string>
 #include <vector>
@@ -118,6 +119,23 @@ TEST_CASE("GuardedBuffer detects a stray write before, after and in the row padd
     // A memset over a whole padded row (the classic stride bug) is caught.
     std::memset(buf.data(), 0x11, 32);
     CHECK(buf.check_guards().bad_bytes == 8u);
+}
+
+TEST_CASE("GuardedBuffer::for_color/for_depth size rows for the format") {
+    GuardedBuffer c = GuardedBuffer::for_color(PixelFormat::rgba_f32, 3, 2, 16);
+    CHECK(c.stride_bytes() == 3 * 16 + 16);
+    CHECK(reinterpret_cast<std::uintptr_t>(c.data()) % 16 == 0);
+    const ColorView cv = c.color_view(PixelFormat::rgba_f32);
+    CHECK(validate(cv) == Status::ok);
+    REQUIRE(clear(cv, RgbaF{1.0f, 2.0f, 3.0f, 4.0f}) == Status::ok);
+    CHECK(c.check_guards().ok());
+    GuardedBuffer d = GuardedBuffer::for_depth(DepthFormat::d16, 5, 7);
+    CHECK(d.stride_bytes() == 10);
+    CHECK(validate(d.depth_view(DepthFormat::d16)) == Status::ok);
+    // Move keeps the guards consistent (the data pointer moves with the storage).
+    GuardedBuffer moved = std::move(d);
+    CHECK(moved.check_guards().ok());
+    CHECK(validate(moved.depth_view(DepthFormat::d16)) == Status::ok);
 }
 
 TEST_CASE("image metrics on known images") {

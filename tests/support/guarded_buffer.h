@@ -36,6 +36,26 @@ public:
                   std::size_t misalign = 0, std::size_t guard_bytes = kDefaultGuard,
                   std::uint8_t pixel_fill = 0xCD);
 
+    // Not copyable: data() points into the storage. Moving keeps it valid (the vector's
+    // heap block moves with it).
+    GuardedBuffer(const GuardedBuffer&) = delete;
+    GuardedBuffer& operator=(const GuardedBuffer&) = delete;
+    GuardedBuffer(GuardedBuffer&&) noexcept = default;
+    GuardedBuffer& operator=(GuardedBuffer&&) noexcept = default;
+
+    // Buffers sized for a format, with row_padding_bytes after each row (a multiple of the
+    // format's alignment keeps the view valid).
+    static GuardedBuffer for_color(PixelFormat f, std::int32_t width, std::int32_t height,
+                                   std::int32_t row_padding_bytes = 0) {
+        return GuardedBuffer(width, height, bytes_per_pixel(f),
+                             width * bytes_per_pixel(f) + row_padding_bytes);
+    }
+    static GuardedBuffer for_depth(DepthFormat f, std::int32_t width, std::int32_t height,
+                                   std::int32_t row_padding_bytes = 0) {
+        return GuardedBuffer(width, height, bytes_per_depth(f),
+                             width * bytes_per_depth(f) + row_padding_bytes);
+    }
+
     std::uint8_t* data() noexcept { return data_; }
     const std::uint8_t* data() const noexcept { return data_; }
     std::int32_t width() const noexcept { return width_; }
