@@ -49,7 +49,7 @@ TEST_CASE("cpu: isa_supported, best_isa and PIXLIT_FORCE_ISA agree") {
                              std::strcmp(forced, "avx2") == 0 || std::strcmp(forced, "neon") == 0);
     CHECK(pixlit::isa_forced() == recognised);
     if (recognised) {
-        MESSAGE("PIXLIT_FORCE_ISA=", forced, " best_isa=", pixlit::isa_name(best));
+        MESSAGE("PIXLIT_FORCE_ISA=", doctest::String(forced), " best_isa=", doctest::String(pixlit::isa_name(best)));
         const bool sc = std::strcmp(forced, "scalar") == 0;
         const bool s2 = std::strcmp(forced, "sse2") == 0;
         const bool ne = std::strcmp(forced, "neon") == 0;
