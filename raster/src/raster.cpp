@@ -364,6 +364,14 @@ bool setup_triangle(const SetupContext& ctx, const WindowVertex* wv[3], const Cl
         rec->edge[k].a = static_cast<std::int32_t>(A);
         rec->edge[k].b = static_cast<std::int32_t>(B);
         rec->edge[k].c = floor_div(Cp, kSubpixelOne);
+        // E = E' + bias = 256 e + (C' - 256 q) + bias.
+        rec->edge_rem[k] = static_cast<std::int32_t>(Cp - rec->edge[k].c * kSubpixelOne) + (owned ? 0 : 1);
+    }
+    // Inside the triangle each E_k <= area2 < 2^49; shift so that E * inv_w (Q24) < 2^61.
+    {
+        int bits = 0;
+        while (bits < 62 && (area2 >> bits) != 0) ++bits;
+        rec->fixed_shift = bits > 37 ? bits - 37 : 0;
     }
 
     // Planes through the snapped vertices (so that they agree with coverage).
@@ -385,7 +393,7 @@ bool setup_triangle(const SetupContext& ctx, const WindowVertex* wv[3], const Cl
     const double qs[3] = {p[0]->q / qmax, p[1]->q / qmax, p[2]->q / qmax};
     rec->w_min = static_cast<float>(1.0 / qmax);
     for (int i = 0; i < 3; ++i) {
-        std::int32_t fq = static_cast<std::int32_t>(std::nearbyint(qs[i] * 32768.0));
+        std::int32_t fq = static_cast<std::int32_t>(std::nearbyint(qs[i] * 16777216.0));
         rec->fixed_inv_w[i] = fq < 1 ? 1 : fq;
     }
     auto* planes = reinterpret_cast<PlaneSetup*>(rec + 1);

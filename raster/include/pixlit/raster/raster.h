@@ -249,7 +249,12 @@ struct TriangleRecord {
     EdgeSetup edge[3];
     std::int32_t min_x = 0, min_y = 0, max_x = 0, max_y = 0;   // inclusive pixel bounds
     std::int32_t ref_x = 0, ref_y = 0;                         // snapped vertex 0 (Fx24_8 raw)
-    std::int32_t fixed_inv_w[3] = {0, 0, 0};                   // per vertex, see traverse.inl
+    // Integer-only varyings (traverse.inl, interpolate_fixed): per vertex 1/w in Q24
+    // normalised to the largest, the exact edge function at a pixel centre is
+    // 256 * e + edge_rem[k], and edge values are shifted right by fixed_shift first.
+    std::int32_t fixed_inv_w[3] = {0, 0, 0};
+    std::int32_t edge_rem[3] = {0, 0, 0};
+    std::int32_t fixed_shift = 0;
     float w_min = 1.0f;       // 1/w planes are scaled by this (the smallest vertex w)
     bool front_facing = true;
     PlaneSetup z;                                              // window depth

@@ -179,12 +179,12 @@ inline void write_color(const ::pixlit::ColorView& view, std::int32_t vx0, std::
 
 // Integer-only perspective-correct interpolation of the fixed varyings for the lanes in
 // mask (scalar per lane: this is the path for cores without an FPU, where lanes are plain
-// arrays anyway). Barycentric weight of vertex k+2 is the reduced edge value e_k (exact up to
-// the < 1 unit floor of the reduction); perspective weights u_i = lambda_i * inv_w_i with
-// inv_w_i in Q15 normalised to the largest; normalised to Q16 by one 64-bit division.
-// Error (docs/raster.md): |v - exact| <= (|f1 - f0| + |f2 - f0|) * 2^-15 + 1 LSB of the raw
-// format, plus the relative error of the reduction (1 / edge-sum, < 2^-8 for triangles of
-// at least 1 pixel of area).
+// arrays anyway; it needs 64-bit multiplies and one 64-bit division per pixel).
+// Barycentric weight of vertex k+2 is the exact edge function E_k at the pixel centre
+// (256 e + edge_rem); perspective weights u_i = E * inv_w_i with inv_w_i in Q24 normalised
+// to the largest; normalised to Q16 barycentrics by one division.
+// Error (docs/raster.md): |v - exact| <= (|f1 - f0| + |f2 - f0|) (2^-16 + 2^-23 w_max/w_min)
+// + 1 LSB of the raw format (the final floor), for w_max/w_min <= 2^20.
 inline void interpolate_fixed(const pr::TriangleRecord& tri, const std::int32_t* fixed,
                               std::int32_t fixed_count, std::int32_t px0, std::int32_t py,
                               std::uint32_t mask, pr::FragmentBlock<kN>& fb) {
@@ -197,19 +197,17 @@ inline void interpolate_fixed(const pr::TriangleRecord& tri, const std::int32_t*
         std::int64_t u[3];
         for (int k = 0; k < 3; ++k) {
             const pr::EdgeSetup& e = tri.edge[k];
-            std::int64_t ev = e.c + static_cast<std::int64_t>(e.a) * px + static_cast<std::int64_t>(e.b) * py;
-            if (ev < 0) ev = 0;
-            u[(k + 2) % 3] = ev;
+            const std::int64_t ev = e.c + static_cast<std::int64_t>(e.a) * px + static_cast<std::int64_t>(e.b) * py;
+            std::int64_t E = ev * 256 + tri.edge_rem[k];
+            if (E < 0) E = 0;
+            u[(k + 2) % 3] = (E >> tri.fixed_shift) * tri.fixed_inv_w[(k + 2) % 3];
         }
-        for (int k = 0; k < 3; ++k) u[k] *= tri.fixed_inv_w[k];
         std::int64_t s = u[0] + u[1] + u[2];
-        // Keep s < 2^40 so that (u << 16) fits int64.
-        while (s >= (std::int64_t{1} << 40)) {
-            u[0] >>= 1;
-            u[1] >>= 1;
-            u[2] >>= 1;
-            s = u[0] + u[1] + u[2];
-        }
+        // Keep s < 2^46 so that u * 2^16 fits int64.
+        int sh = 0;
+        while ((s >> sh) >= (std::int64_t{1} << 46)) ++sh;
+        for (int k = 0; k < 3; ++k) u[k] >>= sh;
+        s = u[0] + u[1] + u[2];
         if (s <= 0) s = 1;
         const std::int64_t b1 = (u[1] * 65536) / s;
         const std::int64_t b2 = (u[2] * 65536) / s;
