@@ -289,7 +289,7 @@ void fetch(const SetupContext& ctx, std::uint32_t index, ClipVertex* out) noexce
 // Fills rec (record_stride bytes) for window triangle (a, b, c) with clip vertices (ca, cb,
 // cc). Returns false if the triangle is rejected (zero area, culled, outside the region).
 bool setup_triangle(const SetupContext& ctx, const WindowVertex* wv[3], const ClipVertex* cv[3],
-                    std::uint8_t* rec_bytes) noexcept {
+                    std::uint8_t* rec_bytes, bool keep_outside = false) noexcept {
     const std::int64_t X0 = wv[0]->X, Y0 = wv[0]->Y;
     std::int64_t dX1 = wv[1]->X - X0, dY1 = wv[1]->Y - Y0;
     std::int64_t dX2 = wv[2]->X - X0, dY2 = wv[2]->Y - Y0;
@@ -336,7 +336,7 @@ bool setup_triangle(const SetupContext& ctx, const WindowVertex* wv[3], const Cl
     if (py0 < ctx.y0) py0 = ctx.y0;
     if (px1 > ctx.x1 - 1) px1 = ctx.x1 - 1;
     if (py1 > ctx.y1 - 1) py1 = ctx.y1 - 1;
-    if (px0 > px1 || py0 > py1) return false;   // no pixel centre of the region in the box
+    if ((px0 > px1 || py0 > py1) && !keep_outside) return false;   // no pixel centre of the region in the box
 
     auto* rec = reinterpret_cast<TriangleRecord*>(rec_bytes);
     *rec = TriangleRecord{};
@@ -535,7 +535,7 @@ Status Rasterizer::snapped_triangles(const DrawCall& call, std::int32_t* xy_out,
     std::int32_t n = 0;
     for (std::int32_t t = 0; t < call.indices.count / 3; ++t) {
         const bool go = process_triangle(ctx, t, [&](const WindowVertex* w3[3], const ClipVertex* c3[3]) {
-            if (!setup_triangle(ctx, w3, c3, rec)) return true;
+            if (!setup_triangle(ctx, w3, c3, rec, true)) return true;
             if (n >= max_triangles) return false;
             for (int i = 0; i < 3; ++i) {
                 xy_out[6 * n + 2 * i] = w3[i]->X;

@@ -3,4 +3,5 @@ pixlit_add_test_suite(raster SOURCES
   ${CMAKE_CURRENT_SOURCE_DIR}/coverage_test.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/watertight_test.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/perspective_test.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/clip_test.cpp
 )

@@ -326,8 +326,10 @@ public:
     const RasterStats& stats() const noexcept { return stats_; }
     void reset_stats() noexcept { stats_ = RasterStats{}; }
 
-    // For tests: the snapped triangles a draw would bin (after clip, cull and rejection),
-    // as Fx24_8 raw window positions (x, y per vertex), without drawing. Returns the count
+    // For tests: the snapped fan triangles of a draw after clipping, culling and rejection
+    // of zero-area and non-finite ones (including those with no pixel in the view), as Fx24_8
+    // raw frame positions (x, y per vertex, in the order of the clipped polygon's fan),
+    // without drawing. Returns the count
     // written (up to max_triangles) through *count.
     Status snapped_triangles(const DrawCall& call, std::int32_t* xy_out, std::int32_t max_triangles,
                              std::int32_t* count) noexcept;
