@@ -1,12 +1,18 @@
 # Platform tests. The lane test runs one body (simd_test_body.inl) per backend; each backend's
 # TU gets its ISA's flags through pixlit_isa_source() and is left out when the build does not
 # enable that ISA. The checks themselves (simd_test.cpp) are compiled for the baseline.
-pixlit_add_test_suite(platform SOURCES
+set(_pixlit_platform_test_sources
   platform_smoke_test.cpp
   simd_test.cpp
   simd_scalar_test.cpp
   platform_sys_test.cpp
 )
+set(_pixlit_platform_test_libs "")
+if(TARGET pixlit_platform_io)   # host builds with PIXLIT_HOST_IO
+  list(APPEND _pixlit_platform_test_sources image_io_test.cpp)
+  list(APPEND _pixlit_platform_test_libs pixlit::platform_io)
+endif()
+pixlit_add_test_suite(platform SOURCES ${_pixlit_platform_test_sources} LIBS ${_pixlit_platform_test_libs})
 pixlit_isa_source(pixlit-tests-platform sse2 simd_sse2_test.cpp)
 pixlit_isa_source(pixlit-tests-platform avx2 simd_avx2_test.cpp)
 pixlit_isa_source(pixlit-tests-platform neon simd_neon_test.cpp)
