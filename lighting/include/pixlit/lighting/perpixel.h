@@ -1,0 +1,81 @@
+// The per-pixel kernel's plain data: uniforms (shared by every ISA) and the varying layout
+// that the vertex stage (render.cpp) writes and the kernel reads. The kernel itself is
+// lighting/src/perpixel/kernel_body.inl, compiled once per ISA and per compiled variant.
+//
+// Spaces: texel_matrix and reference evaluate in eye space (positions, light vectors and
+// T, B, N rows in eye coordinates); surface_local evaluates in the tangent frame of the
+// vertex (l_tangent, v_tangent), with only light colours as uniforms.
+#ifndef PIXLIT_LIGHTING_PERPIXEL_H
+#define PIXLIT_LIGHTING_PERPIXEL_H
+
+#include <cstdint>
+
+#include "pixlit/lighting/combiners.h"
+#include "pixlit/lighting/cube_map.h"
+#include "pixlit/lighting/variant.h"
+
+namespace pixlit {
+namespace lighting {
+
+enum class TexFilter : std::uint8_t { nearest, bilinear };
+
+// A texture as the kernel reads it: RGBA8 texels packed little-endian in uint32 (R in bits
+// 0-7), wrapped (GL_REPEAT) in both directions.
+struct KernelTexture {
+    const std::uint32_t* texels = nullptr;
+    std::int32_t width = 0;
+    std::int32_t height = 0;
+    std::int32_t stride_texels = 0;
+};
+
+struct KernelLight {
+    float position_eye[4] = {0, 0, 1, 0};   // w = 0: xyz is the unit direction to the light
+    float spot_direction_eye[3] = {0, 0, -1};
+    float cos_cutoff = -1.0f;                // -1: no spot (cutoff 180)
+    float spot_exponent = 0.0f;
+    float k0 = 1.0f, k1 = 0.0f, k2 = 0.0f;
+    float ambient[3] = {0, 0, 0};            // a_cm * a_cl (material times light)
+    float diffuse[3] = {0, 0, 0};            // d_cm * d_cl
+    float specular[3] = {0, 0, 0};           // s_cm * s_cl
+    std::int32_t rc_ambient[3] = {0, 0, 0};  // the same as unsigned Rc9 (0..255, clamped)
+    std::int32_t rc_diffuse[3] = {0, 0, 0};
+    std::int32_t rc_specular[3] = {0, 0, 0};
+};
+
+// Varying slots (float indices into FragmentBlock::v); -1 when the variant has none.
+struct VaryingLayout {
+    std::int32_t count = 0;
+    std::int32_t uv = -1;                                  // 2
+    std::int32_t view = -1;                                // 3: v_tangent (surface-local)
+    std::int32_t light[kMaxPerPixelLights] = {-1, -1, -1}; // 3 each: l_tangent, unit per vertex
+    std::int32_t atten[kMaxPerPixelLights] = {-1, -1, -1}; // 1 each: att * spot per vertex
+    std::int32_t position = -1;                            // 3: p_eye (texel matrix, reference)
+    std::int32_t frame = -1;                               // 9: t_eye, b_eye, n_eye rows
+    std::int32_t primary = -1;                             // 3: per-vertex colours
+    std::int32_t secondary = -1;                           // 3
+};
+
+struct KernelUniforms {
+    VaryingLayout layout;
+    std::int32_t light_count = 0;
+    KernelLight light[kMaxPerPixelLights];
+    float base[3] = {0, 0, 0};     // e_cm + a_cm * a_cs
+    float alpha = 1.0f;            // d_cm.a
+    float shininess = 0.0f;
+    float self_shadow_scale = 8.0f;   // s = clamp(scale * L . n_geometric, 0, 1)
+    std::int32_t rc_base[3] = {0, 0, 0};
+    std::int32_t rc_alpha = 255;
+    std::int32_t rc_exponent = 1;  // round(shininess), clamped to [1, 128]
+    rc::CombinerBudget budget = rc::CombinerBudget::unlimited;
+    KernelTexture normal_map;      // tangent-space normals, n * 0.5 + 0.5 in RGB
+    KernelTexture base_texture;
+    TexFilter filter = TexFilter::bilinear;
+    const std::uint8_t* cube_texels = nullptr;   // cube_map.h RGB8 layout
+    std::int32_t cube_size = 0;
+    cube::Filter cube_filter = cube::Filter::bilinear;
+};
+
+}  // namespace lighting
+}  // namespace pixlit
+
+#endif

@@ -1,0 +1,691 @@
+// The per-pixel lighting kernel, written once against the platform lane API and compiled
+// per ISA (kernel_<isa>.cpp) and per compiled variant (variant_sets.inl). Include inside an
+// ISA namespace that defines `simd`, after pixlit/raster/traverse.inl. No #include here.
+//
+// The kernel is a pure function of the fragment block (interpolated varyings, coverage
+// mask) and the const KernelUniforms: no globals, no I/O, no allocation.
+//
+// Determinism: every float operation is an IEEE lane operation in a fixed order (no FMA,
+// -ffp-contract=off), texture and cube-map addressing convert with exact float->int lane
+// conversions, and the register-combiner rungs are integer-only after the conversion of
+// the interpolated varyings: the same input gives the same bytes on every ISA. The
+// reference path runs per lane in double.
+
+namespace pp_kernel {
+
+namespace pl = ::pixlit::lighting;
+namespace pr = ::pixlit::raster;
+using F = simd::F32;
+using I = simd::I32;
+using M = simd::M32;
+inline constexpr int kN = simd::kLanes;
+using Block = pr::FragmentBlock<kN>;
+using Out = pr::ColorBlock<kN>;
+
+struct V3 {
+    F x, y, z;
+};
+
+inline F splat(float f) { return simd::set1_f32(f); }
+inline I splat_i(std::int32_t v) { return simd::set1_i32(v); }
+inline F dot(const V3& a, const V3& b) { return (a.x * b.x + a.y * b.y) + a.z * b.z; }
+inline V3 add(const V3& a, const V3& b) { return {a.x + b.x, a.y + b.y, a.z + b.z}; }
+inline V3 scale(const V3& a, F s) { return {a.x * s, a.y * s, a.z * s}; }
+inline F clamp01(F x) { return simd::min(simd::max(x, splat(0.0f)), splat(1.0f)); }
+inline V3 load_v3(const Block& in, std::int32_t slot) {
+    const std::size_t s = static_cast<std::size_t>(slot);
+    return {simd::load_f32(in.v[s]), simd::load_f32(in.v[s + 1]), simd::load_f32(in.v[s + 2])};
+}
+inline F load_v(const Block& in, std::int32_t slot) {
+    return simd::load_f32(in.v[static_cast<std::size_t>(slot)]);
+}
+
+// ---- renormalisation rungs (float) -------------------------------------------------------
+
+// Smallest squared length renormalised: below it a vector is treated as 1e-30 long (its
+// direction is then meaningless, but no Inf or NaN reaches the colour).
+inline constexpr float kMinLength2 = 1e-30f;
+
+// float_fast: the lane twin of rsqrt.h's rsqrt_fast<1> (same operations, same order, so the
+// same bits): max relative error 1.752e-3 over normal floats.
+inline F rsqrt_fast1(F x) {
+    const I i = splat_i(static_cast<std::int32_t>(pl::kRsqrtMagic)) - simd::srl<1>(simd::as_i32(x));
+    const F y = simd::as_f32(i);
+    const F half_x = splat(0.5f) * x;
+    return y * (splat(1.5f) - half_x * y * y);
+}
+
+template <pl::Rung R>
+inline V3 normalize_float(const V3& v) {
+    const F len2 = simd::max(dot(v, v), splat(kMinLength2));
+    if constexpr (R == pl::Rung::float_fast) return scale(v, rsqrt_fast1(len2));
+    else return scale(v, splat(1.0f) / simd::sqrt(len2));
+}
+
+// Cube-map lookup per lane: the same face selection, addressing and rounding as
+// cube_map.h (a private copy: inline functions must not be shared with other ISA TUs).
+inline void cube_lookup_lane(const pl::KernelUniforms& u, float rx, float ry, float rz,
+                             std::int32_t out[3]) {
+    const float ax = rx < 0 ? -rx : rx, ay = ry < 0 ? -ry : ry, az = rz < 0 ? -rz : rz;
+    std::int32_t face;
+    float sc, tc, ma;
+    if (ax >= ay && ax >= az) {
+        face = rx >= 0 ? 0 : 1;
+        sc = rx >= 0 ? -rz : rz;
+        tc = -ry;
+        ma = ax;
+    } else if (ay >= az) {
+        face = ry >= 0 ? 2 : 3;
+        sc = rx;
+        tc = ry >= 0 ? rz : -rz;
+        ma = ay;
+    } else {
+        face = rz >= 0 ? 4 : 5;
+        sc = rz >= 0 ? rx : -rx;
+        tc = -ry;
+        ma = az;
+    }
+    float s = 0.5f, t = 0.5f;
+    if (ma > 0.0f && ma <= 3.4e38f) {
+        const float inv = 0.5f / ma;
+        s = sc * inv + 0.5f;
+        t = tc * inv + 0.5f;
+    } else {
+        face = 0;
+    }
+    const std::int32_t n = u.cube_size;
+    const float fn = static_cast<float>(n);
+    const std::uint8_t* base = u.cube_texels + static_cast<std::size_t>(face) *
+                                                   static_cast<std::size_t>(n) *
+                                                   static_cast<std::size_t>(n) * 3u;
+    const auto at = [&](std::int32_t i, std::int32_t j) {
+        return base + (static_cast<std::size_t>(j) * static_cast<std::size_t>(n) +
+                       static_cast<std::size_t>(i)) * 3u;
+    };
+    if (u.cube_filter == pl::cube::Filter::nearest) {
+        std::int32_t i = static_cast<std::int32_t>(s * fn), j = static_cast<std::int32_t>(t * fn);
+        i = i < 0 ? 0 : (i > n - 1 ? n - 1 : i);
+        j = j < 0 ? 0 : (j > n - 1 ? n - 1 : j);
+        const std::uint8_t* p = at(i, j);
+        for (int c = 0; c < 3; ++c) out[c] = p[c];
+        return;
+    }
+    const std::int32_t uu = static_cast<std::int32_t>(s * fn * 256.0f) - 128;
+    const std::int32_t vv = static_cast<std::int32_t>(t * fn * 256.0f) - 128;
+    const std::int32_t i0r = uu >> 8, j0r = vv >> 8, wu = uu & 255, wv = vv & 255;
+    const auto cl = [n](std::int32_t k) { return k < 0 ? 0 : (k > n - 1 ? n - 1 : k); };
+    const std::uint8_t* p00 = at(cl(i0r), cl(j0r));
+    const std::uint8_t* p10 = at(cl(i0r + 1), cl(j0r));
+    const std::uint8_t* p01 = at(cl(i0r), cl(j0r + 1));
+    const std::uint8_t* p11 = at(cl(i0r + 1), cl(j0r + 1));
+    const std::int32_t w00 = (256 - wu) * (256 - wv), w10 = wu * (256 - wv);
+    const std::int32_t w01 = (256 - wu) * wv, w11 = wu * wv;
+    for (int c = 0; c < 3; ++c)
+        out[c] = (p00[c] * w00 + p10[c] * w10 + p01[c] * w01 + p11[c] * w11 + 32768) >> 16;
+}
+
+// Cube-map renormalisation: bytes per lane (0..255), as I32 lanes.
+inline void cube_bytes(const pl::KernelUniforms& u, const V3& v, I out[3]) {
+    alignas(32) float x[kN], y[kN], z[kN];
+    alignas(32) std::int32_t b[3][kN];
+    simd::store(x, v.x);
+    simd::store(y, v.y);
+    simd::store(z, v.z);
+    for (int i = 0; i < kN; ++i) {
+        std::int32_t rgb[3];
+        cube_lookup_lane(u, x[i], y[i], z[i], rgb);
+        for (int c = 0; c < 3; ++c) b[c][i] = rgb[c];
+    }
+    for (int c = 0; c < 3; ++c) out[c] = simd::load_i32(b[c]);
+}
+
+inline V3 normalize_cube(const pl::KernelUniforms& u, const V3& v) {
+    I b[3];
+    cube_bytes(u, v, b);
+    const F k = splat(1.0f / 255.0f);
+    const auto dec = [&](I x) { return simd::to_f32(x + x - splat_i(255)) * k; };
+    return {dec(b[0]), dec(b[1]), dec(b[2])};
+}
+
+template <pl::Rung R>
+inline V3 renorm(const pl::KernelUniforms& u, const V3& v) {
+    if constexpr (R == pl::Rung::float_exact || R == pl::Rung::float_fast) return normalize_float<R>(v);
+    else if constexpr (R == pl::Rung::cube_map) return normalize_cube(u, v);
+    else return v;
+}
+
+// ---- pow in lanes --------------------------------------------------------------------------
+
+// pow(x, e) = exp2(e * log2(x)) for x in [0, 1], e in [0, 128].
+// log2: exponent + 2/ln2 atanh series in t = (m-1)/(m+1), m in [1, 2): |t| < 1/3, 5 terms,
+// truncation < 2e-7 absolute. exp2: 2^floor * Taylor(7) of 2^f, f in [0, 1): relative
+// truncation < 1.4e-6. Relative error of the power: < 2e-6 * (1 + e), measured by
+// perpixel_kernel_test (kPowMaxRelError); 0 for x <= 2^-126 (and 1 for e == 0).
+inline F log2_lanes(F x) {
+    const I bits = simd::as_i32(x);
+    const F expo = simd::to_f32(simd::srl<23>(bits) - splat_i(127));
+    const F m = simd::as_f32((bits & splat_i(0x007FFFFF)) | splat_i(0x3F800000));
+    const F t = (m - splat(1.0f)) / (m + splat(1.0f));
+    const F t2 = t * t;
+    F p = splat(1.0f / 9.0f);
+    p = p * t2 + splat(1.0f / 7.0f);
+    p = p * t2 + splat(1.0f / 5.0f);
+    p = p * t2 + splat(1.0f / 3.0f);
+    p = p * t2 + splat(1.0f);
+    return expo + p * t * splat(2.8853900817779268f);   // 2 / ln 2
+}
+
+inline F exp2_lanes(F y) {   // y in [-126, 0]
+    y = simd::max(y, splat(-126.0f));
+    const F fl = simd::floor(y);
+    const F f = (y - fl) * splat(0.6931471805599453f);
+    F p = splat(1.0f / 5040.0f);
+    p = p * f + splat(1.0f / 720.0f);
+    p = p * f + splat(1.0f / 120.0f);
+    p = p * f + splat(1.0f / 24.0f);
+    p = p * f + splat(1.0f / 6.0f);
+    p = p * f + splat(0.5f);
+    p = p * f + splat(1.0f);
+    p = p * f + splat(1.0f);
+    const I e = simd::sll<23>(simd::trunc_i32(fl) + splat_i(127));
+    return p * simd::as_f32(e);
+}
+
+inline F pow_lanes(F x, float e) {
+    if (e == 0.0f) return splat(1.0f);
+    const M tiny = x <= splat(1.17549435e-38f);
+    const F r = exp2_lanes(splat(e) * log2_lanes(simd::max(x, splat(1.17549435e-38f))));
+    return simd::select(tiny, splat(0.0f), r);
+}
+
+// ---- textures ------------------------------------------------------------------------------
+
+inline const std::int32_t* texel_base(const pl::KernelTexture& t) {
+    return reinterpret_cast<const std::int32_t*>(t.texels);
+}
+inline I channel(I texel, int c) {
+    I r = texel;
+    if (c == 1) r = simd::srl<8>(texel);
+    if (c == 2) r = simd::srl<16>(texel);
+    if (c == 3) r = simd::srl<24>(texel);
+    return r & splat_i(255);
+}
+
+// Wrapped integer texel coordinates for nearest (x0) or bilinear (x0, x1, frac in [0, 1)).
+inline I wrap_nearest(F u, std::int32_t size) {
+    const F fu = u - simd::floor(u);
+    return simd::min(simd::trunc_i32(fu * simd::to_f32(splat_i(size))), splat_i(size - 1));
+}
+inline void wrap_bilinear(F u, std::int32_t size, I& i0, I& i1, F& frac) {
+    const F x = (u - simd::floor(u)) * simd::to_f32(splat_i(size)) - splat(0.5f);
+    const F xf = simd::floor(x);
+    frac = x - xf;
+    i0 = simd::trunc_i32(xf);
+    i0 = simd::select(i0 < splat_i(0), i0 + splat_i(size), i0);
+    i1 = i0 + splat_i(1);
+    i1 = simd::select(i1 >= splat_i(size), i1 - splat_i(size), i1);
+}
+
+// RGBA in [0, 255] as floats.
+inline void fetch_float(const pl::KernelTexture& t, pl::TexFilter filter, F u, F v, F rgba[4]) {
+    const std::int32_t* base = texel_base(t);
+    if (filter == pl::TexFilter::nearest) {
+        const I idx = simd::mullo(wrap_nearest(v, t.height), splat_i(t.stride_texels)) + wrap_nearest(u, t.width);
+        const I tx = simd::gather_i32(base, idx);
+        for (int c = 0; c < 4; ++c) rgba[c] = simd::to_f32(channel(tx, c));
+        return;
+    }
+    I x0, x1, y0, y1;
+    F fx, fy;
+    wrap_bilinear(u, t.width, x0, x1, fx);
+    wrap_bilinear(v, t.height, y0, y1, fy);
+    const I r0 = simd::mullo(y0, splat_i(t.stride_texels)), r1 = simd::mullo(y1, splat_i(t.stride_texels));
+    const I t00 = simd::gather_i32(base, r0 + x0), t10 = simd::gather_i32(base, r0 + x1);
+    const I t01 = simd::gather_i32(base, r1 + x0), t11 = simd::gather_i32(base, r1 + x1);
+    for (int c = 0; c < 4; ++c) {
+        const F a = simd::to_f32(channel(t00, c)), b = simd::to_f32(channel(t10, c));
+        const F cc = simd::to_f32(channel(t01, c)), d = simd::to_f32(channel(t11, c));
+        const F top = a + (b - a) * fx;
+        const F bot = cc + (d - cc) * fx;
+        rgba[c] = top + (bot - top) * fy;
+    }
+}
+
+// RGBA bytes with 8-bit bilinear weights, rounded once: integers after the address
+// conversion, as the texture units of the GeForce2 did.
+inline void fetch_bytes(const pl::KernelTexture& t, pl::TexFilter filter, F u, F v, I rgba[4]) {
+    const std::int32_t* base = texel_base(t);
+    if (filter == pl::TexFilter::nearest) {
+        const I idx = simd::mullo(wrap_nearest(v, t.height), splat_i(t.stride_texels)) + wrap_nearest(u, t.width);
+        const I tx = simd::gather_i32(base, idx);
+        for (int c = 0; c < 4; ++c) rgba[c] = channel(tx, c);
+        return;
+    }
+    I x0, x1, y0, y1;
+    F fx, fy;
+    wrap_bilinear(u, t.width, x0, x1, fx);
+    wrap_bilinear(v, t.height, y0, y1, fy);
+    const I wx = simd::trunc_i32(fx * splat(256.0f)), wy = simd::trunc_i32(fy * splat(256.0f));
+    const I iwx = splat_i(256) - wx, iwy = splat_i(256) - wy;
+    const I w00 = simd::mullo(iwx, iwy), w10 = simd::mullo(wx, iwy);
+    const I w01 = simd::mullo(iwx, wy), w11 = simd::mullo(wx, wy);
+    const I r0 = simd::mullo(y0, splat_i(t.stride_texels)), r1 = simd::mullo(y1, splat_i(t.stride_texels));
+    const I t00 = simd::gather_i32(base, r0 + x0), t10 = simd::gather_i32(base, r0 + x1);
+    const I t01 = simd::gather_i32(base, r1 + x0), t11 = simd::gather_i32(base, r1 + x1);
+    for (int c = 0; c < 4; ++c) {
+        const I s = simd::mullo(channel(t00, c), w00) + simd::mullo(channel(t10, c), w10) +
+                    simd::mullo(channel(t01, c), w01) + simd::mullo(channel(t11, c), w11);
+        rgba[c] = simd::sra<16>(s + splat_i(32768));
+    }
+}
+
+// ---- register-combiner arithmetic in lanes (the twin of combiners.h) ----------------------
+
+inline I rc_clamp_s(I v) { return simd::min(simd::max(v, splat_i(-255)), splat_i(255)); }
+inline I rc_clamp_u(I v) { return simd::min(simd::max(v, splat_i(0)), splat_i(255)); }
+inline I rc_div255(I p) {
+    const I t = p + splat_i(128);
+    return simd::sra<8>(t + simd::sra<8>(t));
+}
+inline I rc_mul(I a, I b) {
+    const I m = rc_div255(simd::mullo(simd::abs(a), simd::abs(b)));
+    return simd::select((a ^ b) < splat_i(0), -m, m);
+}
+inline I rc_mul_u(I a, I b) { return rc_div255(simd::mullo(a, b)); }   // both >= 0
+inline I rc_dot3(const I a[3], const I b[3]) {
+    return rc_clamp_s((rc_mul(a[0], b[0]) + rc_mul(a[1], b[1])) + rc_mul(a[2], b[2]));
+}
+inline I rc_half(I v) {   // OutScale::half: round half away from zero
+    const I m = simd::sra<1>(simd::abs(v) + splat_i(1));
+    return simd::select(v < splat_i(0), -m, m);
+}
+inline void rc_newton(const I v[3], I out[3]) {
+    const I d = rc_clamp_u(rc_dot3(v, v));
+    const I one_minus_d = splat_i(255) - d;
+    for (int c = 0; c < 3; ++c) out[c] = rc_clamp_s(v[c] + rc_clamp_s(rc_half(rc_mul(v[c], one_minus_d))));
+}
+inline I to_rc(F x) { return rc_clamp_s(simd::round_i32(x * splat(255.0f))); }
+inline I to_rc_u(F x) { return rc_clamp_u(simd::round_i32(x * splat(255.0f))); }
+
+inline I rc_pow(I x, std::int32_t e) {   // e: reachable exponent, uniform; spec_pow's twin
+    I result = splat_i(255), base = x;
+    bool have = false;
+    while (e > 0) {
+        if (e & 1) {
+            result = have ? rc_mul_u(result, base) : base;
+            have = true;
+        }
+        e >>= 1;
+        if (e > 0) base = rc_mul_u(base, base);
+    }
+    return result;
+}
+
+// ---- the shader ----------------------------------------------------------------------------
+
+template <pl::VariantCode Code>
+struct PerPixelShader {
+    static constexpr pl::VariantKey K = pl::decode(Code);
+    static constexpr bool kInt = pl::is_integer_rung(K.rung);
+    static constexpr bool kWantsDerivatives = false;
+    static constexpr pr::ColorOutput kOutput = kInt ? pr::ColorOutput::rgba8 : pr::ColorOutput::float_rgba;
+    static constexpr bool has(std::uint16_t f) { return (K.features & f) != 0; }
+    static constexpr bool positional(int i) { return ((K.positional_mask >> i) & 1) != 0; }
+
+    const pl::KernelUniforms* u;
+
+    void shade(const Block& in, Out& out) const {
+        if constexpr (K.path == pl::Path::per_vertex) shade_per_vertex(in, out);
+        else if constexpr (K.path == pl::Path::reference) shade_reference(in, out);
+        else if constexpr (kInt) shade_combiners(in, out);
+        else shade_float(in, out);
+    }
+
+    void finish_float(const Block& in, F pri[3], F sec[3], Out& out) const {
+        F alpha = splat(u->alpha);
+        for (int c = 0; c < 3; ++c) {
+            pri[c] = clamp01(pri[c]);
+            sec[c] = clamp01(sec[c]);
+        }
+        if constexpr (has(pl::kFeatBaseTexture)) {
+            F tex[4];
+            fetch_float(u->base_texture, u->filter, load_v(in, u->layout.uv), load_v(in, u->layout.uv + 1), tex);
+            const F k = splat(1.0f / 255.0f);
+            for (int c = 0; c < 3; ++c) {
+                if constexpr (has(pl::kFeatSeparateSpecular)) pri[c] = pri[c] * (tex[c] * k) + sec[c];
+                else pri[c] = clamp01(pri[c] + sec[c]) * (tex[c] * k);
+            }
+            alpha = alpha * (tex[3] * k);
+        } else {
+            for (int c = 0; c < 3; ++c) pri[c] = pri[c] + sec[c];
+        }
+        simd::store(out.r, clamp01(pri[0]));
+        simd::store(out.g, clamp01(pri[1]));
+        simd::store(out.b, clamp01(pri[2]));
+        simd::store(out.a, clamp01(alpha));
+    }
+
+    void shade_per_vertex(const Block& in, Out& out) const {
+        F pri[3], sec[3];
+        for (int c = 0; c < 3; ++c) {
+            pri[c] = load_v(in, u->layout.primary + c);
+            sec[c] = u->layout.secondary >= 0 ? load_v(in, u->layout.secondary + c) : splat(0.0f);
+        }
+        finish_float(in, pri, sec, out);
+    }
+
+    void shade_float(const Block& in, Out& out) const {
+        constexpr bool kTm = K.path == pl::Path::texel_matrix;
+        const pl::KernelUniforms& uu = *u;
+        // Normal, geometric normal (self-shadowing), view vector, in the path's space.
+        V3 n, n_geom, view;
+        V3 p_eye{splat(0.0f), splat(0.0f), splat(0.0f)};
+        if constexpr (kTm) {
+            const V3 t_row = load_v3(in, uu.layout.frame);
+            const V3 b_row = load_v3(in, uu.layout.frame + 3);
+            const V3 n_row = load_v3(in, uu.layout.frame + 6);
+            p_eye = load_v3(in, uu.layout.position);
+            n_geom = K.rung == pl::Rung::none ? n_row : normalize_float<pl::Rung::float_exact>(n_row);
+            if constexpr (has(pl::kFeatNormalMap)) {
+                F tx[4];
+                fetch_float(uu.normal_map, uu.filter, load_v(in, uu.layout.uv), load_v(in, uu.layout.uv + 1), tx);
+                const F k = splat(1.0f / 255.0f);
+                const F nx = (tx[0] + tx[0] - splat(255.0f)) * k;
+                const F ny = (tx[1] + tx[1] - splat(255.0f)) * k;
+                const F nz = (tx[2] + tx[2] - splat(255.0f)) * k;
+                n = add(add(scale(t_row, nx), scale(b_row, ny)), scale(n_row, nz));
+            } else {
+                n = n_row;
+            }
+            n = renorm<K.rung>(uu, n);
+            if constexpr (has(pl::kFeatLocalViewer))
+                view = normalize_float<pl::Rung::float_exact>({-p_eye.x, -p_eye.y, -p_eye.z});
+            else
+                view = {splat(0.0f), splat(0.0f), splat(1.0f)};
+        } else {
+            n_geom = {splat(0.0f), splat(0.0f), splat(1.0f)};
+            if constexpr (has(pl::kFeatNormalMap)) {
+                F tx[4];
+                fetch_float(uu.normal_map, uu.filter, load_v(in, uu.layout.uv), load_v(in, uu.layout.uv + 1), tx);
+                const F k = splat(1.0f / 255.0f);
+                n = {(tx[0] + tx[0] - splat(255.0f)) * k, (tx[1] + tx[1] - splat(255.0f)) * k,
+                     (tx[2] + tx[2] - splat(255.0f)) * k};
+                // The map's normals are unit up to 8-bit rounding and filtering: the exact
+                // rungs renormalise them, the hardware rungs use them as fetched.
+                if constexpr (K.rung == pl::Rung::float_exact || K.rung == pl::Rung::float_fast)
+                    n = normalize_float<K.rung>(n);
+            } else {
+                n = n_geom;
+            }
+            view = renorm<K.rung>(uu, load_v3(in, uu.layout.view));
+        }
+
+        F pri[3] = {splat(uu.base[0]), splat(uu.base[1]), splat(uu.base[2])};
+        F sec[3] = {splat(0.0f), splat(0.0f), splat(0.0f)};
+        for (int i = 0; i < K.light_count; ++i) {
+            const pl::KernelLight& lt = uu.light[i];
+            V3 l;
+            F att = splat(1.0f);
+            if constexpr (kTm) {
+                if (positional(i)) {
+                    const V3 d{splat(lt.position_eye[0]) - p_eye.x, splat(lt.position_eye[1]) - p_eye.y,
+                               splat(lt.position_eye[2]) - p_eye.z};
+                    const F d2 = simd::max(dot(d, d), splat(kMinLength2));
+                    const F inv_len = splat(1.0f) / simd::sqrt(d2);
+                    l = K.rung == pl::Rung::float_fast ? scale(d, rsqrt_fast1(d2))
+                        : K.rung == pl::Rung::cube_map ? normalize_cube(uu, d)
+                                                       : scale(d, inv_len);
+                    if constexpr (has(pl::kFeatPerPixelAttenuation)) {
+                        if constexpr (has(pl::kFeatAttenuation)) {
+                            const F dist = d2 * inv_len;
+                            att = splat(1.0f) / (splat(lt.k0) + splat(lt.k1) * dist + splat(lt.k2) * d2);
+                        }
+                        if constexpr (has(pl::kFeatSpot)) {
+                            if (lt.cos_cutoff > -1.0f) {
+                                const V3 s{splat(lt.spot_direction_eye[0]), splat(lt.spot_direction_eye[1]),
+                                           splat(lt.spot_direction_eye[2])};
+                                const V3 le = scale(d, inv_len);
+                                const F c = -dot(le, s);
+                                const F sp = pow_lanes(simd::max(c, splat(0.0f)), lt.spot_exponent);
+                                att = att * simd::select(c >= splat(lt.cos_cutoff), sp, splat(0.0f));
+                            }
+                        }
+                    } else if (uu.layout.atten[i] >= 0) {
+                        att = load_v(in, uu.layout.atten[i]);
+                    }
+                } else {
+                    l = {splat(lt.position_eye[0]), splat(lt.position_eye[1]), splat(lt.position_eye[2])};
+                }
+            } else {
+                l = renorm<K.rung>(uu, load_v3(in, uu.layout.light[i]));
+                if (positional(i) && uu.layout.atten[i] >= 0) att = load_v(in, uu.layout.atten[i]);
+            }
+            const F ndl = dot(n, l);
+            F lit = simd::max(ndl, splat(0.0f));
+            F ss = splat(1.0f);
+            if constexpr (has(pl::kFeatSelfShadow)) ss = clamp01(splat(uu.self_shadow_scale) * dot(n_geom, l));
+            lit = lit * ss;
+            for (int c = 0; c < 3; ++c)
+                pri[c] = pri[c] + att * (splat(lt.ambient[c]) + lit * splat(lt.diffuse[c]));
+            if constexpr (has(pl::kFeatSpecular)) {
+                // H is formed per pixel from the (renormalised) L and V; with rung none it is
+                // normalised exactly, since it is not an interpolated vector here.
+                const V3 h = K.rung == pl::Rung::none ? normalize_float<pl::Rung::float_exact>(add(l, view))
+                                                      : renorm<K.rung>(uu, add(l, view));
+                const F ndh = simd::max(dot(n, h), splat(0.0f));
+                F sp = pow_lanes(ndh, uu.shininess);
+                sp = simd::select(ndl > splat(0.0f), sp * ss * att, splat(0.0f));
+                for (int c = 0; c < 3; ++c) sec[c] = sec[c] + sp * splat(lt.specular[c]);
+            }
+        }
+        finish_float(in, pri, sec, out);
+    }
+
+    // The GeForce2 register-combiner program (surface-local only): N from the map
+    // (expand_normal), L and H renormalised by the combiner Newton step or the cube map,
+    // dot3, self-shadowing by x8 scale and clamp, specular by repeated squaring, final
+    // combiner for the decal and the colour sum. Integers only after the varyings.
+    void shade_combiners(const Block& in, Out& out) const {
+        const pl::KernelUniforms& uu = *u;
+        I n[3];
+        if constexpr (has(pl::kFeatNormalMap)) {
+            I b[4];
+            fetch_bytes(uu.normal_map, uu.filter, load_v(in, uu.layout.uv), load_v(in, uu.layout.uv + 1), b);
+            for (int c = 0; c < 3; ++c) n[c] = b[c] + b[c] - splat_i(255);
+        } else {
+            n[0] = splat_i(0);
+            n[1] = splat_i(0);
+            n[2] = splat_i(255);
+        }
+        const V3 view_f = load_v3(in, uu.layout.view);
+        I view[3];
+        if constexpr (K.rung == pl::Rung::register_combiners) {
+            I b[3];
+            cube_bytes(uu, view_f, b);
+            for (int c = 0; c < 3; ++c) view[c] = b[c] + b[c] - splat_i(255);
+        } else {
+            const I v0[3] = {to_rc(view_f.x), to_rc(view_f.y), to_rc(view_f.z)};
+            rc_newton(v0, view);
+        }
+        I pri[3] = {splat_i(uu.rc_base[0]), splat_i(uu.rc_base[1]), splat_i(uu.rc_base[2])};
+        I sec[3] = {splat_i(0), splat_i(0), splat_i(0)};
+        const std::int32_t e = pl::rc::reachable_exponent(uu.rc_exponent, uu.budget);
+        for (int i = 0; i < K.light_count; ++i) {
+            const pl::KernelLight& lt = uu.light[i];
+            const V3 l_f = load_v3(in, uu.layout.light[i]);
+            I l[3], h[3];
+            if constexpr (K.rung == pl::Rung::register_combiners) {
+                I b[3];
+                cube_bytes(uu, l_f, b);
+                for (int c = 0; c < 3; ++c) l[c] = b[c] + b[c] - splat_i(255);
+                cube_bytes(uu, add(l_f, view_f), b);
+                for (int c = 0; c < 3; ++c) h[c] = b[c] + b[c] - splat_i(255);
+            } else {
+                const I l0[3] = {to_rc(l_f.x), to_rc(l_f.y), to_rc(l_f.z)};
+                rc_newton(l0, l);
+                // (L + V) / 2 is cos(angle / 2) long: two Newton steps bring it back.
+                I h0[3], h1[3];
+                for (int c = 0; c < 3; ++c) h0[c] = rc_clamp_s(rc_half(l[c] + view[c]));
+                rc_newton(h0, h1);
+                rc_newton(h1, h);
+            }
+            const I ndl = rc_dot3(n, l);
+            I diff = rc_clamp_u(ndl);
+            I ss = splat_i(255);
+            if constexpr (has(pl::kFeatSelfShadow)) ss = rc_clamp_u(simd::sll<3>(l[2]));   // x4 then x2
+            diff = rc_mul_u(diff, ss);
+            I att = splat_i(255);
+            if (positional(i) && uu.layout.atten[i] >= 0) att = to_rc_u(load_v(in, uu.layout.atten[i]));
+            I spec = splat_i(0);
+            if constexpr (has(pl::kFeatSpecular)) {
+                spec = rc_pow(rc_clamp_u(rc_dot3(n, h)), e);
+                spec = simd::select(ndl > splat_i(0), rc_mul_u(rc_mul_u(spec, ss), att), splat_i(0));
+            }
+            for (int c = 0; c < 3; ++c) {
+                const I lit = rc_clamp_u(splat_i(lt.rc_ambient[c]) + rc_mul_u(diff, splat_i(lt.rc_diffuse[c])));
+                pri[c] = rc_clamp_u(pri[c] + rc_mul_u(att, lit));
+                if constexpr (has(pl::kFeatSpecular))
+                    sec[c] = rc_clamp_u(sec[c] + rc_mul_u(spec, splat_i(lt.rc_specular[c])));
+            }
+        }
+        I alpha = splat_i(uu.rc_alpha);
+        I rgb[3];
+        if constexpr (has(pl::kFeatBaseTexture)) {
+            I tex[4];
+            fetch_bytes(uu.base_texture, uu.filter, load_v(in, uu.layout.uv), load_v(in, uu.layout.uv + 1), tex);
+            for (int c = 0; c < 3; ++c) {
+                // Final combiner A*B + (1-A)*C + D with A = colour, B = texel, C = 0, D = spec.
+                if constexpr (has(pl::kFeatSeparateSpecular)) rgb[c] = rc_clamp_u(rc_mul_u(pri[c], tex[c]) + sec[c]);
+                else rgb[c] = rc_mul_u(rc_clamp_u(pri[c] + sec[c]), tex[c]);
+            }
+            alpha = rc_mul_u(alpha, tex[3]);
+        } else {
+            for (int c = 0; c < 3; ++c) rgb[c] = rc_clamp_u(pri[c] + sec[c]);
+        }
+        const I packed = rgb[0] | simd::sll<8>(rgb[1]) | simd::sll<16>(rgb[2]) | simd::sll<24>(alpha);
+        simd::store(reinterpret_cast<std::int32_t*>(out.rgba8), packed);
+    }
+
+    // ---- reference: double, per lane --------------------------------------------------------
+    static double fetch_channel_ref(const pl::KernelTexture& t, pl::TexFilter filter, double uu,
+                                    double vv, int c) {
+        const auto texel = [&](std::int32_t x, std::int32_t y) {
+            const std::uint32_t p = t.texels[static_cast<std::size_t>(y) * static_cast<std::size_t>(t.stride_texels) +
+                                             static_cast<std::size_t>(x)];
+            return static_cast<double>((p >> (8 * c)) & 255u);
+        };
+        const double fu = uu - std::floor(uu), fv = vv - std::floor(vv);
+        if (filter == pl::TexFilter::nearest) {
+            std::int32_t x = static_cast<std::int32_t>(fu * t.width), y = static_cast<std::int32_t>(fv * t.height);
+            x = x > t.width - 1 ? t.width - 1 : x;
+            y = y > t.height - 1 ? t.height - 1 : y;
+            return texel(x, y);
+        }
+        const double x = fu * t.width - 0.5, y = fv * t.height - 0.5;
+        const double xf = std::floor(x), yf = std::floor(y);
+        const double ax = x - xf, ay = y - yf;
+        std::int32_t x0 = static_cast<std::int32_t>(xf), y0 = static_cast<std::int32_t>(yf);
+        x0 = x0 < 0 ? x0 + t.width : x0;
+        y0 = y0 < 0 ? y0 + t.height : y0;
+        const std::int32_t x1 = x0 + 1 >= t.width ? 0 : x0 + 1, y1 = y0 + 1 >= t.height ? 0 : y0 + 1;
+        const double top = texel(x0, y0) * (1 - ax) + texel(x1, y0) * ax;
+        const double bot = texel(x0, y1) * (1 - ax) + texel(x1, y1) * ax;
+        return top * (1 - ay) + bot * ay;
+    }
+
+    void shade_reference(const Block& in, Out& out) const {
+        const pl::KernelUniforms& uu = *u;
+        const auto V = [&](std::int32_t slot, int lane) {
+            return static_cast<double>(in.v[static_cast<std::size_t>(slot)][static_cast<std::size_t>(lane)]);
+        };
+        const auto norm = [](double v[3]) {
+            const double l = std::sqrt(v[0] * v[0] + v[1] * v[1] + v[2] * v[2]);
+            if (l > 0) for (int k = 0; k < 3; ++k) v[k] /= l;
+        };
+        const auto clampd = [](double x) { return x < 0 ? 0.0 : (x > 1 ? 1.0 : x); };
+        for (int i = 0; i < kN; ++i) {
+            double p[3], tr[3], br[3], nr[3], n[3], ng[3];
+            for (int k = 0; k < 3; ++k) {
+                p[k] = V(uu.layout.position + k, i);
+                tr[k] = V(uu.layout.frame + k, i);
+                br[k] = V(uu.layout.frame + 3 + k, i);
+                nr[k] = V(uu.layout.frame + 6 + k, i);
+                ng[k] = nr[k];
+            }
+            norm(ng);
+            const double tu = V(uu.layout.uv, i), tv = V(uu.layout.uv + 1, i);
+            if (has(pl::kFeatNormalMap)) {
+                double m[3];
+                for (int c = 0; c < 3; ++c) m[c] = (2.0 * fetch_channel_ref(uu.normal_map, uu.filter, tu, tv, c) - 255.0) / 255.0;
+                for (int k = 0; k < 3; ++k) n[k] = tr[k] * m[0] + br[k] * m[1] + nr[k] * m[2];
+            } else {
+                for (int k = 0; k < 3; ++k) n[k] = nr[k];
+            }
+            norm(n);
+            double view[3] = {0, 0, 1};
+            if (has(pl::kFeatLocalViewer)) {
+                for (int k = 0; k < 3; ++k) view[k] = -p[k];
+                norm(view);
+            }
+            double pri[3], sec[3] = {0, 0, 0};
+            for (int c = 0; c < 3; ++c) pri[c] = static_cast<double>(uu.base[c]);
+            for (int li = 0; li < K.light_count; ++li) {
+                const pl::KernelLight& lt = uu.light[li];
+                double l[3], att = 1.0;
+                if (positional(li)) {
+                    for (int k = 0; k < 3; ++k) l[k] = static_cast<double>(lt.position_eye[k]) - p[k];
+                    const double d = std::sqrt(l[0] * l[0] + l[1] * l[1] + l[2] * l[2]);
+                    norm(l);
+                    if (has(pl::kFeatAttenuation))
+                        att = 1.0 / (static_cast<double>(lt.k0) + static_cast<double>(lt.k1) * d +
+                                     static_cast<double>(lt.k2) * d * d);
+                    if (has(pl::kFeatSpot) && lt.cos_cutoff > -1.0f) {
+                        const double c = -(l[0] * static_cast<double>(lt.spot_direction_eye[0]) +
+                                           l[1] * static_cast<double>(lt.spot_direction_eye[1]) +
+                                           l[2] * static_cast<double>(lt.spot_direction_eye[2]));
+                        att *= c >= static_cast<double>(lt.cos_cutoff)
+                                   ? std::pow(c > 0 ? c : 0.0, static_cast<double>(lt.spot_exponent))
+                                   : 0.0;
+                    }
+                } else {
+                    for (int k = 0; k < 3; ++k) l[k] = static_cast<double>(lt.position_eye[k]);
+                }
+                const double ndl = n[0] * l[0] + n[1] * l[1] + n[2] * l[2];
+                double ss = 1.0;
+                if (has(pl::kFeatSelfShadow))
+                    ss = clampd(static_cast<double>(uu.self_shadow_scale) * (ng[0] * l[0] + ng[1] * l[1] + ng[2] * l[2]));
+                const double lit = (ndl > 0 ? ndl : 0.0) * ss;
+                for (int c = 0; c < 3; ++c)
+                    pri[c] += att * (static_cast<double>(lt.ambient[c]) + lit * static_cast<double>(lt.diffuse[c]));
+                if (has(pl::kFeatSpecular) && ndl > 0) {
+                    double h[3] = {l[0] + view[0], l[1] + view[1], l[2] + view[2]};
+                    norm(h);
+                    const double ndh = n[0] * h[0] + n[1] * h[1] + n[2] * h[2];
+                    const double sp = (uu.shininess == 0.0f ? 1.0 : std::pow(ndh > 0 ? ndh : 0.0, static_cast<double>(uu.shininess))) * ss * att;
+                    for (int c = 0; c < 3; ++c) sec[c] += sp * static_cast<double>(lt.specular[c]);
+                }
+            }
+            double alpha = static_cast<double>(uu.alpha);
+            double rgb[3];
+            for (int c = 0; c < 3; ++c) {
+                pri[c] = clampd(pri[c]);
+                sec[c] = clampd(sec[c]);
+            }
+            if (has(pl::kFeatBaseTexture)) {
+                double tex[4];
+                for (int c = 0; c < 4; ++c) tex[c] = fetch_channel_ref(uu.base_texture, uu.filter, tu, tv, c) / 255.0;
+                for (int c = 0; c < 3; ++c)
+                    rgb[c] = has(pl::kFeatSeparateSpecular) ? clampd(pri[c] * tex[c] + sec[c]) : clampd(pri[c] + sec[c]) * tex[c];
+                alpha *= tex[3];
+            } else {
+                for (int c = 0; c < 3; ++c) rgb[c] = clampd(pri[c] + sec[c]);
+            }
+            out.r[i] = static_cast<float>(rgb[0]);
+            out.g[i] = static_cast<float>(rgb[1]);
+            out.b[i] = static_cast<float>(rgb[2]);
+            out.a[i] = static_cast<float>(clampd(alpha));
+        }
+    }
+};
+
+}  // namespace pp_kernel

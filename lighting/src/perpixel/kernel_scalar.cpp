@@ -1,0 +1,35 @@
+// The per-pixel kernel compiled for scalar (one instantiation per compiled variant).
+#include <cmath>
+#include <cstddef>
+#include <cstdint>
+#include <utility>
+
+#include "pixlit/platform/simd_scalar.h"
+#include "pixlit/raster/raster.h"
+#include "kernel_isa.h"
+#include "pixlit/lighting/rsqrt.h"
+#include "variant_list.h"
+
+namespace pixlit {
+namespace lighting {
+namespace k_scalar {
+namespace simd = ::pixlit::simd::scalar;
+#include "kernel_tu.inl"
+}  // namespace k_scalar
+
+namespace detail {
+VariantTable variants_scalar() noexcept {
+    return {k_scalar::pp_tables::kTable.e, k_scalar::pp_tables::kCount};
+}
+
+void kernel_pow_scalar(const float* x, float e, float* out, int n) noexcept {
+    namespace simd = ::pixlit::simd::scalar;
+    for (int i = 0; i < n; i += simd::kLanes) {
+        const int m = n - i < simd::kLanes ? n - i : simd::kLanes;
+        const simd::F32 v = simd::load_partial_f32(x + i, m);
+        simd::store_partial(out + i, k_scalar::pp_kernel::pow_lanes(v, e), m);
+    }
+}
+}  // namespace detail
+}  // namespace lighting
+}  // namespace pixlit

@@ -1,0 +1,480 @@
+// The render entry point: validation, the vertex stage of every path (setup code, GLM
+// allowed), the variant lookup and the raster draw.
+#include "pixlit/lighting/render.h"
+
+#include <cmath>
+#include <cstring>
+
+#include "kernel_isa.h"
+#include "pixlit/lighting/tangent_frame.h"
+#include "pixlit/raster/raster.h"
+
+namespace pixlit {
+namespace lighting {
+
+namespace {
+
+constexpr std::int32_t kTrianglesPerFlush = 2048;
+constexpr std::size_t kAlign = 64;
+
+std::size_t align_up(std::size_t v) { return (v + kAlign - 1) & ~(kAlign - 1); }
+
+bool finite(float v) { return std::isfinite(v); }
+bool finite(const glm::vec3& v) { return finite(v.x) && finite(v.y) && finite(v.z); }
+bool finite(const glm::vec4& v) { return finite(v.x) && finite(v.y) && finite(v.z) && finite(v.w); }
+bool finite(const glm::mat4& m) {
+    for (int c = 0; c < 4; ++c)
+        if (!finite(m[c])) return false;
+    return true;
+}
+
+bool is_positional(const SceneLight& l) { return l.position_world.w != 0.0f; }
+
+VaryingLayout layout_for(const VariantKey& k) {
+    VaryingLayout l;
+    std::int32_t n = 0;
+    const bool textured = (k.features & (kFeatNormalMap | kFeatBaseTexture)) != 0;
+    switch (k.path) {
+        case Path::per_vertex:
+            l.primary = n;
+            n += 3;
+            l.secondary = n;
+            n += 3;
+            if (textured) {
+                l.uv = n;
+                n += 2;
+            }
+            break;
+        case Path::surface_local:
+            l.uv = n;
+            n += 2;
+            l.view = n;
+            n += 3;
+            for (int i = 0; i < k.light_count; ++i) {
+                l.light[i] = n;
+                n += 3;
+            }
+            for (int i = 0; i < k.light_count; ++i)
+                if ((k.positional_mask >> i) & 1) l.atten[i] = n++;
+            break;
+        case Path::texel_matrix:
+        case Path::reference:
+            l.uv = n;
+            n += 2;
+            l.position = n;
+            n += 3;
+            l.frame = n;
+            n += 9;
+            if (!(k.features & kFeatPerPixelAttenuation))
+                for (int i = 0; i < k.light_count; ++i)
+                    if ((k.positional_mask >> i) & 1) l.atten[i] = n++;
+            break;
+    }
+    l.count = n;
+    return l;
+}
+
+struct EyeLight {
+    glm::vec4 position;    // eye space; w = 0: unit direction to the light
+    glm::vec3 spot_dir;    // unit
+    float cos_cutoff;
+};
+
+EyeLight to_eye(const SceneLight& l, const glm::mat4& view) {
+    EyeLight e;
+    e.position = view * l.position_world;
+    if (e.position.w != 0.0f) {
+        e.position = glm::vec4(glm::vec3(e.position) / e.position.w, 1.0f);
+    } else {
+        const glm::vec3 d = glm::vec3(e.position);
+        const float len = glm::length(d);
+        e.position = glm::vec4(len > 0.0f ? d / len : glm::vec3(0, 0, 1), 0.0f);
+    }
+    const glm::vec3 s = glm::mat3(view) * l.spot_direction_world;
+    const float sl = glm::length(s);
+    e.spot_dir = sl > 0.0f ? s / sl : glm::vec3(0, 0, -1);
+    e.cos_cutoff = l.spot_cutoff_deg >= 180.0f ? -1.0f
+                                               : std::cos(l.spot_cutoff_deg * 3.14159265358979f / 180.0f);
+    return e;
+}
+
+// att * spot at an eye-space point (the GL per-vertex terms).
+float att_spot(const SceneLight& l, const EyeLight& e, const glm::vec3& p_eye) {
+    if (e.position.w == 0.0f) return 1.0f;
+    const glm::vec3 d = glm::vec3(e.position) - p_eye;
+    const float dist = glm::length(d);
+    float a = 1.0f / (l.k0 + l.k1 * dist + l.k2 * dist * dist);
+    if (e.cos_cutoff > -1.0f) {
+        const glm::vec3 ln = dist > 0.0f ? d / dist : glm::vec3(0, 0, 1);
+        const float c = -glm::dot(ln, e.spot_dir);
+        a *= c >= e.cos_cutoff ? (l.spot_exponent == 0.0f ? 1.0f : std::pow(c > 0.0f ? c : 0.0f, l.spot_exponent)) : 0.0f;
+    }
+    return a;
+}
+
+std::int32_t to_rc_u(float x) {
+    const float c = x < 0.0f ? 0.0f : (x > 1.0f ? 1.0f : x);
+    return static_cast<std::int32_t>(c * 255.0f + 0.5f);
+}
+
+KernelTexture kernel_texture(const TextureView& t) {
+    KernelTexture k;
+    k.texels = static_cast<const std::uint32_t*>(t.data);
+    k.width = t.width;
+    k.height = t.height;
+    k.stride_texels = t.stride_bytes / 4;
+    return k;
+}
+
+Status check_texture(const TextureView& t) {
+    if (t.data == nullptr) return Status::ok;
+    const Status s = validate(t);
+    if (s != Status::ok) return s;
+    if (t.format != TextureFormat::rgba8 || (t.stride_bytes % 4) != 0) return Status::unsupported_format;
+    if ((reinterpret_cast<std::uintptr_t>(t.data) & 3u) != 0) return Status::misaligned;
+    return Status::ok;
+}
+
+std::uint32_t required_attributes(const VariantKey& k) {
+    std::uint32_t r = kMeshNormals;
+    if (k.features & (kFeatNormalMap | kFeatBaseTexture)) r |= kMeshUvs;
+    if ((k.features & kFeatNormalMap) && k.path != Path::per_vertex) r |= kMeshTangents;
+    return r;
+}
+
+detail::VariantTable table_for(Isa isa) {
+    switch (isa) {
+#if PIXLIT_ENABLE_SSE2
+        case Isa::sse2: return detail::variants_sse2();
+#endif
+#if PIXLIT_ENABLE_AVX2
+        case Isa::avx2: return detail::variants_avx2();
+#endif
+#if PIXLIT_ENABLE_NEON
+        case Isa::neon: return detail::variants_neon();
+#endif
+        default: return detail::variants_scalar();
+    }
+}
+
+std::uint32_t max_vertices(const Scene& scene) {
+    std::uint32_t m = 0;
+    for (std::int32_t i = 0; i < scene.object_count; ++i)
+        if (scene.objects[i].mesh != nullptr && scene.objects[i].mesh->vertex_count > m)
+            m = scene.objects[i].mesh->vertex_count;
+    return m;
+}
+
+struct WorkspaceLayout {
+    std::size_t cube_offset = 0, cube_bytes = 0;
+    std::size_t vertex_offset = 0, vertex_bytes = 0;
+    std::size_t arena_offset = 0, arena_bytes = 0;
+    std::size_t total = 0;
+};
+
+WorkspaceLayout workspace_layout(const Scene& scene, const RenderOptions& opt, std::int32_t w,
+                                 std::int32_t h) {
+    WorkspaceLayout l;
+    if (uses_cube_map(opt.rung) && opt.cube_map == nullptr &&
+        (opt.path == Path::surface_local || opt.path == Path::texel_matrix))
+        l.cube_bytes = cube::cube_map_bytes(opt.cube_size);
+    l.vertex_offset = align_up(l.cube_bytes);
+    l.vertex_bytes = static_cast<std::size_t>(max_vertices(scene)) * (4u + raster::kMaxVaryings) * sizeof(float);
+    l.arena_offset = align_up(l.vertex_offset + l.vertex_bytes);
+    l.arena_bytes = raster::Rasterizer::arena_bytes_for(w, h, kTrianglesPerFlush, raster::kMaxVaryings, 0);
+    l.total = l.arena_offset + l.arena_bytes + kAlign;
+    return l;
+}
+
+}  // namespace
+
+VariantKey variant_for(const Scene& scene, const SceneObject& o, const RenderOptions& opt) noexcept {
+    VariantKey k;
+    k.path = opt.path;
+    k.rung = opt.rung;
+    const std::int32_t n = scene.light_count < 0 ? 0 : (scene.light_count > 3 ? 3 : scene.light_count);
+    k.light_count = static_cast<std::uint8_t>(n);
+    std::uint16_t f = 0;
+    for (std::int32_t i = 0; i < n; ++i) {
+        const SceneLight& l = scene.lights[i];
+        if (is_positional(l)) {
+            k.positional_mask = static_cast<std::uint8_t>(k.positional_mask | (1u << i));
+            if (l.spot_cutoff_deg < 180.0f) f |= kFeatSpot;
+            if (l.k0 != 1.0f || l.k1 != 0.0f || l.k2 != 0.0f) f |= kFeatAttenuation;
+        }
+    }
+    const glm::vec3& s = o.material.specular;
+    if (s.x > 0.0f || s.y > 0.0f || s.z > 0.0f) f |= kFeatSpecular;
+    if (scene.separate_specular) f |= kFeatSeparateSpecular;
+    if (scene.local_viewer) f |= kFeatLocalViewer;
+    if (o.normal_map.data != nullptr) f |= kFeatNormalMap;
+    if (o.base_texture.data != nullptr) f |= kFeatBaseTexture;
+    if (opt.self_shadow) f |= kFeatSelfShadow;
+    if (opt.per_pixel_attenuation) f |= kFeatPerPixelAttenuation;
+    k.features = f;
+    return canonical(k);
+}
+
+std::size_t render_workspace_bytes(const Scene& scene, const RenderOptions& opt, std::int32_t width,
+                                   std::int32_t height) noexcept {
+    if (width <= 0 || height <= 0 || width > kMaxViewDimension || height > kMaxViewDimension) return 0;
+    if (scene.object_count < 0 || (scene.object_count > 0 && scene.objects == nullptr)) return 0;
+    const std::int32_t fw = opt.frame_width > 0 ? opt.frame_width : width;
+    const std::int32_t fh = opt.frame_height > 0 ? opt.frame_height : height;
+    (void)fw;
+    (void)fh;
+    return workspace_layout(scene, opt, width, height).total;
+}
+
+Status render(const Scene& scene, const RenderOptions& opt, const ColorView& color, const DepthView* depth,
+              void* workspace, std::size_t workspace_bytes, VariantKey* missing_key) noexcept {
+    // ---- validation: nothing is written before all of it passed --------------------------
+    Status st = validate(color);
+    if (st != Status::ok) return st;
+    if (depth != nullptr) {
+        st = validate(*depth);
+        if (st != Status::ok) return st;
+        if (depth->width != color.width || depth->height != color.height) return Status::invalid_size;
+    }
+    if (workspace == nullptr) return Status::null_pointer;
+    if (scene.object_count < 0 || scene.light_count < 0) return Status::invalid_size;
+    if (scene.object_count > 0 && scene.objects == nullptr) return Status::null_pointer;
+    if (scene.light_count > 0 && scene.lights == nullptr) return Status::null_pointer;
+    if (scene.light_count > kMaxPerPixelLights) return Status::too_many_lights;
+    if (!isa_supported(opt.isa)) return Status::not_available;
+    if (!finite(scene.camera.view) || !finite(scene.camera.projection) || !finite(scene.global_ambient))
+        return Status::non_finite;
+    if (uses_cube_map(opt.rung) && (opt.cube_size < cube::kMinFaceSize || opt.cube_size > cube::kMaxFaceSize))
+        return Status::invalid_value;
+    for (std::int32_t i = 0; i < scene.light_count; ++i) {
+        const SceneLight& l = scene.lights[i];
+        if (!finite(l.position_world) || !finite(l.spot_direction_world) || !finite(l.ambient) ||
+            !finite(l.diffuse) || !finite(l.specular) || !finite(l.spot_cutoff_deg) ||
+            !finite(l.spot_exponent) || !finite(l.k0) || !finite(l.k1) || !finite(l.k2))
+            return Status::non_finite;
+        if (!((l.spot_cutoff_deg >= 0.0f && l.spot_cutoff_deg <= 90.0f) || l.spot_cutoff_deg == 180.0f))
+            return Status::invalid_value;
+        if (l.spot_exponent < 0.0f || l.spot_exponent > 128.0f) return Status::invalid_value;
+        if (l.k0 < 0.0f || l.k1 < 0.0f || l.k2 < 0.0f || (l.k0 + l.k1 + l.k2) <= 0.0f) return Status::invalid_value;
+    }
+    const detail::VariantTable table = table_for(opt.isa);
+    for (std::int32_t i = 0; i < scene.object_count; ++i) {
+        const SceneObject& o = scene.objects[i];
+        if (o.mesh == nullptr) return Status::null_pointer;
+        const VariantKey k = variant_for(scene, o, opt);
+        st = validate(*o.mesh, required_attributes(k));
+        if (st != Status::ok) return st;
+        if (o.mesh->vertex_count > 0xFFFFFFu) return Status::invalid_size;
+        if ((st = check_texture(o.normal_map)) != Status::ok) return st;
+        if ((st = check_texture(o.base_texture)) != Status::ok) return st;
+        if (!finite(o.model) || !finite(o.material.emission) || !finite(o.material.ambient) ||
+            !finite(o.material.diffuse) || !finite(o.material.specular) || !finite(o.material.alpha) ||
+            !finite(o.material.shininess))
+            return Status::non_finite;
+        if (o.material.shininess < 0.0f || o.material.shininess > 128.0f) return Status::invalid_value;
+        bool found = false;
+        const VariantCode code = encode(k);
+        for (std::size_t e = 0; e < table.count; ++e)
+            if (table.entries[e].code == code) found = true;
+        if (!found) {
+            if (missing_key != nullptr) *missing_key = k;
+            return Status::variant_not_compiled;
+        }
+        if (layout_for(k).count > raster::kMaxVaryings) return Status::too_many_varyings;
+    }
+    const WorkspaceLayout wl = workspace_layout(scene, opt, color.width, color.height);
+    if (workspace_bytes < wl.total) return Status::buffer_too_small;
+
+    // ---- workspace ------------------------------------------------------------------------
+    std::uint8_t* base = static_cast<std::uint8_t*>(workspace);
+    base += (kAlign - (reinterpret_cast<std::uintptr_t>(base) & (kAlign - 1))) & (kAlign - 1);
+    const std::uint8_t* cube_texels = opt.cube_map;
+    if (wl.cube_bytes > 0) {
+        cube::CubeMapView cv;
+        st = cube::generate_normalization_cube_map(base + wl.cube_offset, wl.cube_bytes, opt.cube_size, &cv);
+        if (st != Status::ok) return st;
+        cube_texels = cv.texels;
+    }
+    float* vbuf = reinterpret_cast<float*>(base + wl.vertex_offset);
+    raster::Rasterizer rast(base + wl.arena_offset, wl.arena_bytes);
+    st = rast.set_threads(opt.threads);
+    if (st != Status::ok) return st;
+
+    const std::int32_t frame_w = opt.frame_width > 0 ? opt.frame_width : color.width;
+    const std::int32_t frame_h = opt.frame_height > 0 ? opt.frame_height : color.height;
+    EyeLight eye_lights[kMaxPerPixelLights];
+    for (std::int32_t i = 0; i < scene.light_count; ++i) eye_lights[i] = to_eye(scene.lights[i], scene.camera.view);
+
+    for (std::int32_t oi = 0; oi < scene.object_count; ++oi) {
+        const SceneObject& o = scene.objects[oi];
+        const Mesh& mesh = *o.mesh;
+        const VariantKey k = variant_for(scene, o, opt);
+        const VaryingLayout lay = layout_for(k);
+        const SceneMaterial& mat = o.material;
+
+        KernelUniforms u;
+        u.layout = lay;
+        u.light_count = scene.light_count;
+        const glm::vec3 base_col = mat.emission + mat.ambient * scene.global_ambient;
+        for (int c = 0; c < 3; ++c) {
+            u.base[c] = base_col[c];
+            u.rc_base[c] = to_rc_u(base_col[c]);
+        }
+        u.alpha = mat.alpha;
+        u.rc_alpha = to_rc_u(mat.alpha);
+        u.shininess = mat.shininess;
+        u.rc_exponent = static_cast<std::int32_t>(mat.shininess + 0.5f);
+        if (u.rc_exponent < 1) u.rc_exponent = 1;
+        u.budget = opt.budget;
+        u.filter = opt.filter;
+        u.normal_map = kernel_texture(o.normal_map);
+        u.base_texture = kernel_texture(o.base_texture);
+        u.cube_texels = cube_texels;
+        u.cube_size = opt.cube_size;
+        u.cube_filter = opt.cube_filter;
+        for (std::int32_t i = 0; i < scene.light_count; ++i) {
+            const SceneLight& sl = scene.lights[i];
+            const EyeLight& el = eye_lights[i];
+            KernelLight& kl = u.light[i];
+            for (int c = 0; c < 4; ++c) kl.position_eye[c] = el.position[c];
+            for (int c = 0; c < 3; ++c) kl.spot_direction_eye[c] = el.spot_dir[c];
+            kl.cos_cutoff = el.cos_cutoff;
+            kl.spot_exponent = sl.spot_exponent;
+            kl.k0 = sl.k0;
+            kl.k1 = sl.k1;
+            kl.k2 = sl.k2;
+            for (int c = 0; c < 3; ++c) {
+                kl.ambient[c] = mat.ambient[c] * sl.ambient[c];
+                kl.diffuse[c] = mat.diffuse[c] * sl.diffuse[c];
+                kl.specular[c] = mat.specular[c] * sl.specular[c];
+                kl.rc_ambient[c] = to_rc_u(kl.ambient[c]);
+                kl.rc_diffuse[c] = to_rc_u(kl.diffuse[c]);
+                kl.rc_specular[c] = to_rc_u(kl.specular[c]);
+            }
+        }
+
+        // ---- vertex stage ------------------------------------------------------------------
+        const glm::mat4 mv = scene.camera.view * o.model;
+        const glm::mat4 mvp = scene.camera.projection * mv;
+        const glm::mat3 mv3(mv);
+        const glm::mat3 nm = glm::transpose(glm::inverse(mv3));
+        const glm::mat4 inv_mv = glm::inverse(mv);
+        const glm::vec3 eye_object = glm::vec3(inv_mv * glm::vec4(0, 0, 0, 1));
+        glm::vec3 view_dir_object = glm::mat3(inv_mv) * glm::vec3(0, 0, 1);
+        view_dir_object = glm::normalize(view_dir_object);
+        glm::vec4 light_object[kMaxPerPixelLights];
+        for (std::int32_t i = 0; i < scene.light_count; ++i) {
+            const glm::vec4& pe = eye_lights[i].position;
+            light_object[i] = inv_mv * pe;
+            if (pe.w == 0.0f) light_object[i] = glm::vec4(glm::normalize(glm::vec3(light_object[i])), 0.0f);
+        }
+        const std::size_t stride = 4u + static_cast<std::size_t>(lay.count);
+        for (std::uint32_t v = 0; v < mesh.vertex_count; ++v) {
+            float* out = vbuf + stride * v;
+            float* var = out + 4;
+            const glm::vec3 p = mesh.position(v);
+            const glm::vec4 clip = mvp * glm::vec4(p, 1.0f);
+            for (int c = 0; c < 4; ++c) out[c] = clip[c];
+            const glm::vec3 p_eye = glm::vec3(mv * glm::vec4(p, 1.0f));
+            const glm::vec3 n_obj = mesh.normal(v);
+            if (lay.uv >= 0) {
+                const glm::vec2 t = mesh.uvs ? mesh.uv(v) : glm::vec2(0.0f);
+                var[lay.uv] = t.x;
+                var[lay.uv + 1] = t.y;
+            }
+            if (k.path == Path::per_vertex) {
+                glm::vec3 n = nm * n_obj;
+                const float nl = glm::length(n);
+                n = nl > 0.0f ? n / nl : glm::vec3(0.0f);
+                const glm::vec3 view = scene.local_viewer ? glm::normalize(-p_eye) : glm::vec3(0, 0, 1);
+                glm::vec3 pri = base_col, sec(0.0f);
+                for (std::int32_t i = 0; i < scene.light_count; ++i) {
+                    const KernelLight& kl = u.light[i];
+                    const EyeLight& el = eye_lights[i];
+                    const glm::vec3 l = el.position.w != 0.0f ? glm::normalize(glm::vec3(el.position) - p_eye)
+                                                              : glm::vec3(el.position);
+                    const float a = att_spot(scene.lights[i], el, p_eye);
+                    const float ndl = glm::dot(n, l);
+                    const float d = ndl > 0.0f ? ndl : 0.0f;
+                    for (int c = 0; c < 3; ++c) pri[c] += a * (kl.ambient[c] + d * kl.diffuse[c]);
+                    if (ndl > 0.0f && (k.features & kFeatSpecular)) {
+                        const glm::vec3 h = glm::normalize(l + view);
+                        const float ndh = glm::dot(n, h);
+                        const float s = mat.shininess == 0.0f ? 1.0f : std::pow(ndh > 0.0f ? ndh : 0.0f, mat.shininess);
+                        for (int c = 0; c < 3; ++c) sec[c] += a * s * kl.specular[c];
+                    }
+                }
+                for (int c = 0; c < 3; ++c) {
+                    var[lay.primary + c] = pri[c] < 0 ? 0 : (pri[c] > 1 ? 1 : pri[c]);
+                    var[lay.secondary + c] = sec[c] < 0 ? 0 : (sec[c] > 1 ? 1 : sec[c]);
+                }
+                continue;
+            }
+            glm::vec3 t_obj(1, 0, 0), b_obj(0, 1, 0);
+            if (mesh.tangents != nullptr) {
+                const glm::vec4 t4 = mesh.tangent(v);
+                t_obj = glm::vec3(t4);
+                b_obj = t4.w * glm::cross(n_obj, t_obj);
+            }
+            if (k.path == Path::surface_local) {
+                // GeForce2 set-up: object-space L and V, moved into the tangent frame by its
+                // transpose. Under a non-uniform model scale the object-space angles are not
+                // the eye-space ones: the error this path is known for (tests measure it).
+                const auto to_tangent = [&](const glm::vec3& d) {
+                    return glm::vec3(glm::dot(t_obj, d), glm::dot(b_obj, d), glm::dot(n_obj, d));
+                };
+                const glm::vec3 v_obj = scene.local_viewer ? glm::normalize(eye_object - p) : view_dir_object;
+                const glm::vec3 vt = to_tangent(v_obj);
+                for (int c = 0; c < 3; ++c) var[lay.view + c] = vt[c];
+                for (std::int32_t i = 0; i < scene.light_count; ++i) {
+                    const glm::vec4& lo = light_object[i];
+                    const glm::vec3 l_obj = lo.w != 0.0f ? glm::normalize(glm::vec3(lo) / lo.w - p) : glm::vec3(lo);
+                    const glm::vec3 lt = to_tangent(l_obj);
+                    for (int c = 0; c < 3; ++c) var[lay.light[i] + c] = lt[c];
+                    if (lay.atten[i] >= 0) var[lay.atten[i]] = att_spot(scene.lights[i], eye_lights[i], p_eye);
+                }
+                continue;
+            }
+            // texel matrix and reference: T, B, N through the normal matrix (correct for any
+            // invertible modelview), scaled together so that the geometric normal is unit.
+            const glm::vec3 n_e = nm * n_obj;
+            const float len = glm::length(n_e);
+            const float s = len > 0.0f ? 1.0f / len : 1.0f;
+            const glm::vec3 t_e = nm * t_obj * s, b_e = nm * b_obj * s, nn_e = n_e * s;
+            for (int c = 0; c < 3; ++c) {
+                var[lay.position + c] = p_eye[c];
+                var[lay.frame + c] = t_e[c];
+                var[lay.frame + 3 + c] = b_e[c];
+                var[lay.frame + 6 + c] = nn_e[c];
+            }
+            for (std::int32_t i = 0; i < scene.light_count; ++i)
+                if (lay.atten[i] >= 0) var[lay.atten[i]] = att_spot(scene.lights[i], eye_lights[i], p_eye);
+        }
+
+        raster::DrawCall call;
+        call.state.viewport = Rect{0, 0, frame_w, frame_h};
+        call.state.cull = raster::CullMode::back;
+        call.state.depth_func = raster::DepthFunc::less;
+        call.vertices.positions = vbuf;
+        call.vertices.position_stride_bytes = static_cast<std::int32_t>(stride * sizeof(float));
+        call.vertices.vertex_count = static_cast<std::int32_t>(mesh.vertex_count);
+        call.vertices.varyings = vbuf + 4;
+        call.vertices.varying_stride_bytes = static_cast<std::int32_t>(stride * sizeof(float));
+        call.vertices.varying_count = lay.count;
+        call.indices.indices = mesh.indices;
+        call.indices.type = mesh.index_type == IndexType::u16 ? raster::IndexType::u16 : raster::IndexType::u32;
+        call.indices.count = static_cast<std::int32_t>(mesh.index_count);
+        call.color = color;
+        call.depth = depth;
+        const VariantCode code = encode(k);
+        detail::DrawFn fn = nullptr;
+        for (std::size_t e = 0; e < table.count; ++e)
+            if (table.entries[e].code == code) fn = table.entries[e].draw;
+        st = fn(rast, call, u);
+        if (st != Status::ok) return st;
+    }
+    return Status::ok;
+}
+
+}  // namespace lighting
+}  // namespace pixlit
