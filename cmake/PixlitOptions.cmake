@@ -105,8 +105,10 @@ add_library(pixlit_build_flags INTERFACE)
 if(CMAKE_CXX_COMPILER_ID MATCHES "GNU|Clang")
   target_compile_options(pixlit_build_flags INTERFACE
     -Wall -Wextra -Wpedantic -Wconversion -Wsign-conversion -Wshadow -Wdouble-promotion
-    -Wcast-align -Wnull-dereference
+    -Wnull-dereference
     $<$<COMPILE_LANGUAGE:CXX>:-Wnon-virtual-dtor -Woverloaded-virtual>
+    # Not -Wcast-align: it fires only on strict-alignment targets (32-bit Arm), on casts of
+    # byte row pointers whose alignment validate() has already checked for the pixel format.
     # Float kernels must give the same results whether or not a contraction to FMA exists.
     -ffp-contract=off)
   if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU" AND CMAKE_SYSTEM_PROCESSOR MATCHES "^arm")

@@ -1,0 +1,47 @@
+// footprint-requires: pixlit/raster/raster.h pixlit/raster/shaders.h
+// A 320x240 RGB565 frame with a 16-bit depth buffer, rendered whole with the raster's flat
+// shader (scalar kernel): the whole-frame RAM figure. Exit status 0 when a pixel checks out.
+#include <cstddef>
+#include <cstdint>
+
+#include "pixlit/core/color.h"
+#include "pixlit/raster/raster.h"
+#include "pixlit/raster/shaders.h"
+
+namespace {
+constexpr std::int32_t kWidth = 320;
+constexpr std::int32_t kHeight = 240;
+constexpr std::int32_t kTrianglesPerFlush = 64;
+alignas(8) std::uint16_t g_color[kWidth * kHeight];
+alignas(8) std::uint16_t g_depth[kWidth * kHeight];
+// Sized by arena_bytes_for() at run time; this bound is checked below.
+constexpr std::size_t kArenaBytes = 64 * 1024;
+alignas(16) unsigned char g_arena[kArenaBytes];
+}  // namespace
+
+int main() {
+    namespace pr = pixlit::raster;
+    if (pr::Rasterizer::arena_bytes_for(kWidth, kHeight, kTrianglesPerFlush, 0, 0) > kArenaBytes) return 3;
+    const pixlit::ColorView color =
+        pixlit::make_color_view(g_color, kWidth, kHeight, kWidth * 2, pixlit::PixelFormat::rgb565);
+    const pixlit::DepthView depth =
+        pixlit::make_depth_view(g_depth, kWidth, kHeight, kWidth * 2, pixlit::DepthFormat::d16);
+    if (pixlit::clear(color, pixlit::Rgba8{0, 0, 0, 255}) != pixlit::Status::ok) return 2;
+    if (pixlit::clear(depth, 1.0f) != pixlit::Status::ok) return 2;
+    static const float positions[] = {-0.9f, -0.9f, 0.2f, 1.0f, 0.9f, -0.9f, 0.2f, 1.0f,
+                                      0.0f, 0.9f, 0.2f, 1.0f};
+    static const std::uint16_t indices[] = {0, 1, 2};
+    pr::DrawCall call;
+    call.state.viewport = pixlit::Rect{0, 0, kWidth, kHeight};
+    call.vertices.positions = positions;
+    call.vertices.vertex_count = 3;
+    call.indices.indices = indices;
+    call.indices.type = pr::IndexType::u16;
+    call.indices.count = 3;
+    call.color = color;
+    call.depth = &depth;
+    pr::Rasterizer rasterizer(g_arena, kArenaBytes);
+    const pr::FlatUniforms white;
+    if (pr::draw_flat(rasterizer, call, white, pixlit::Isa::scalar) != pixlit::Status::ok) return 2;
+    return g_color[120 * kWidth + 160] == 0xFFFFu ? 0 : 1;
+}

@@ -1,0 +1,135 @@
+#!/usr/bin/env bash
+# Footprint report for the Cortex-M4F build of pixlit (arm-none-eabi, release at -Os and -O2):
+#  1. every module compiled: .text / .rodata / .data+.bss summed over each static library;
+#  2. linked configurations: the apps in tools/footprint/apps/, linked with --gc-sections,
+#     minus the empty baseline app, split per module from the linker map;
+#  3. RAM of a 320x240 RGB565 frame rendered whole versus as 16-row strips (16-bit depth).
+# Each app is also run under qemu-system-arm (mps2-an386) and must exit 0.
+#   tools/footprint/footprint.sh [work dir]     (default <clone>/build-footprint)
+# Needs: gcc-arm-none-eabi libnewlib-arm-none-eabi libstdc++-arm-none-eabi-newlib
+#        qemu-system-arm (optional: without it the apps are not run), cmake, ninja-build.
+set -euo pipefail
+root=$(cd "$(dirname "${BASH_SOURCE[0]}")/../.." && pwd)
+work=${1:-$root/build-footprint}
+mkdir -p "$work"
+size=arm-none-eabi-size
+fail=0
+
+# archive_sizes <lib.a>: "text rodata unwind data bss" summed over every member's sections
+archive_sizes() {
+  "$size" -A "$1" | awk '
+    $1 ~ /^\.text/ { t += $2 } $1 ~ /^\.rodata/ { r += $2 } $1 ~ /^\.ARM\.ex/ { u += $2 }
+    $1 ~ /^\.data/ { d += $2 } $1 ~ /^\.bss/ { b += $2 }
+    END { printf "%d %d %d %d %d\n", t, r, u, d, b }'
+}
+# elf_sizes <elf>: the same for a linked program
+elf_sizes() { archive_sizes "$1"; }
+
+# map_by_module <map>: "<group> text rodata unwind data bss" from a GNU ld map file
+map_by_module() {
+  awk '
+    /^Linker script and memory map/ { on = 1; next }
+    !on { next }
+    function hex(s,   i, n, c) {   # mawk has no strtonum
+      n = 0; s = tolower(substr(s, 3))
+      for (i = 1; i <= length(s); i++) { c = index("0123456789abcdef", substr(s, i, 1)) - 1; n = n * 16 + c }
+      return n
+    }
+    function add(sec, sz, file,   g, k) {
+      if (file ~ /libpixlit_[a-z_]+\.a\(/) { g = file; sub(/.*libpixlit_/, "", g); sub(/\.a\(.*/, "", g) }
+      else if (file ~ /apps\/.*\.obj/) g = "app"
+      else if (file ~ /startup/) g = "startup"
+      else if (file ~ /libstdc\+\+|libsupc\+\+/) g = "libstdc++"
+      else g = "newlib+libgcc"
+      if (sec ~ /^\.text/) k = 1; else if (sec ~ /^\.rodata/) k = 2; else if (sec ~ /^\.ARM\.ex/) k = 3
+      else if (sec ~ /^\.data/) k = 4; else if (sec ~ /^\.bss/ || sec ~ /^COMMON/) k = 5; else return
+      v[g, k] += sz; groups[g] = 1
+    }
+    # " .text.name 0xaddr 0xsize file" or a long name alone, then "   0xaddr 0xsize file"
+    /^ [.A-Z]/ && NF >= 4 && $2 ~ /^0x/ && $3 ~ /^0x/ { add($1, hex($3), $4); pending = ""; next }
+    /^ [.A-Z]/ && NF == 1 { pending = $1; next }
+    pending != "" && NF >= 3 && $1 ~ /^0x/ && $2 ~ /^0x/ { add(pending, hex($2), $3); pending = ""; next }
+    { pending = "" }
+    END { for (g in groups) printf "%s %d %d %d %d %d\n", g, v[g,1], v[g,2], v[g,3], v[g,4], v[g,5] }' "$1" | sort
+}
+
+have_qemu=0
+command -v qemu-system-arm >/dev/null 2>&1 && have_qemu=1
+
+for opt in Os O2; do
+  b=$work/m4f-$opt
+  echo "== Cortex-M4F (-mcpu=cortex-m4 -mfpu=fpv4-sp-d16 -mfloat-abi=hard), -$opt: building in $b"
+  cmake -S "$root/tools/footprint" -B "$b" -G Ninja \
+    -DCMAKE_TOOLCHAIN_FILE="$root/cmake/toolchains/arm-none-eabi.cmake" -DPIXLIT_MCU=cortex-m4f \
+    -DCMAKE_BUILD_TYPE=Release "-DCMAKE_CXX_FLAGS_RELEASE=-$opt -DNDEBUG" \
+    "-DCMAKE_C_FLAGS_RELEASE=-$opt -DNDEBUG" -DPIXLIT_WERROR=ON >"$b.log" 2>&1 ||
+    { cat "$b.log"; exit 1; }
+  cmake --build "$b" -j "${PIXLIT_JOBS:-2}" >>"$b.log" 2>&1 || { tail -n 40 "$b.log"; exit 1; }
+
+  echo
+  echo "### -$opt, every module compiled (sum over each static library, bytes)"
+  echo
+  echo "| module | .text | .rodata | unwind (.ARM.exidx/extab) | .data + .bss |"
+  echo "|---|---:|---:|---:|---:|"
+  tt=0; tr=0; tu=0; td=0
+  for m in platform core raster lighting; do
+    lib=$(find "$b" -name "libpixlit_$m.a" | head -n 1)
+    [ -n "$lib" ] || { echo "| $m | (not built) | | | |"; continue; }
+    read -r t r u d bs < <(archive_sizes "$lib")
+    echo "| $m | $t | $r | $u | $((d + bs)) |"
+    tt=$((tt + t)); tr=$((tr + r)); tu=$((tu + u)); td=$((td + d + bs))
+  done
+  echo "| **all** | **$tt** | **$tr** | **$tu** | **$td** |"
+
+  read -r bt br bu bd bb < <(elf_sizes "$b/fp-baseline.elf")
+  echo
+  echo "### -$opt, linked configurations (app minus the empty baseline app, --gc-sections, bytes)"
+  echo
+  echo "| app | flash (.text+.rodata+unwind) | .text | .rodata | RAM (.data+.bss) | runs on mps2-an386 |"
+  echo "|---|---:|---:|---:|---:|---|"
+  for elf in "$b"/fp-*.elf; do
+    app=$(basename "$elf" .elf); app=${app#fp-}
+    [ "$app" = baseline ] && continue
+    read -r t r u d bs < <(elf_sizes "$elf")
+    ran="not run (no qemu)"
+    if [ "$have_qemu" = 1 ]; then
+      if PIXLIT_MPS2_TIMEOUT=120 "$root/cmake/boards/mps2/run-mps2.sh" -M mps2-an386 "$elf" >"$b/$app.run.log" 2>&1; then
+        ran=ok
+      else
+        ran="FAILED (exit $?)"; fail=1
+      fi
+    fi
+    echo "| $app | $(( (t - bt) + (r - br) + (u - bu) )) | $((t - bt)) | $((r - br)) | $(( (d - bd) + (bs - bb) )) | $ran |"
+  done
+  echo
+  echo "Per module inside each linked app (from the linker map; bytes of .text / .rodata / .data+.bss):"
+  echo
+  for elf in "$b"/fp-*.elf; do
+    app=$(basename "$elf" .elf); app=${app#fp-}
+    [ "$app" = baseline ] && continue
+    line="- $app:"
+    while read -r g t r u d bs; do
+      case $g in platform|core|raster|lighting|app|libstdc++) line="$line $g $t/$r/$((d + bs));" ;; esac
+    done < <(map_by_module "$b/fp-$app.map")
+    echo "$line"
+  done
+  skipped=$(tr -d '\n' <"$b/skipped.txt")
+  if [ -n "${skipped// /}" ]; then
+    echo
+    echo "Apps not built (their headers are not in this checkout): $skipped"
+  fi
+  echo
+done
+
+cat <<EOF2
+### RAM for a 320x240 RGB565 frame with a 16-bit depth buffer (buffers only)
+
+| | colour | depth | total |
+|---|---:|---:|---:|
+| whole frame | $((320 * 240 * 2)) | $((320 * 240 * 2)) | $((320 * 240 * 4)) |
+| one 16-row strip | $((320 * 16 * 2)) | $((320 * 16 * 2)) | $((320 * 16 * 4)) |
+
+The raster_frame and raster_strips rows above add the rasterizer's arena and state to these
+(their RAM column minus these buffers is pixlit's own RAM, stack not included).
+EOF2
+exit "$fail"
