@@ -153,12 +153,13 @@ std::size_t Rasterizer::arena_bytes_for(std::int32_t width, std::int32_t height,
            per_tri * static_cast<std::size_t>(triangles_per_flush);
 }
 
-Status Rasterizer::set_threads(int count) noexcept {
-    if (count < 1 || count > kMaxThreads) return Status::invalid_value;
-    if (count > 1 && !detail::threads_available()) return Status::not_available;
-    threads_ = count;
+Status Rasterizer::set_thread_pool(ThreadPool* pool) noexcept {
+    if (pool != nullptr && !detail::threads_available()) return Status::not_available;
+    pool_ = pool;
     return Status::ok;
 }
+
+int Rasterizer::threads() const noexcept { return detail::pool_threads(pool_); }
 
 Status Rasterizer::validate(const DrawCall& c) const noexcept {
     Status s = ::pixlit::validate(c.color);
@@ -599,7 +600,7 @@ void Rasterizer::flush(Batch& b, const DrawCall& call, const TileKernel& kernel)
     set.y0 = b.y0;
     set.x1 = b.x1;
     set.y1 = b.y1;
-    detail::run_tiles(set, threads_, &stats_);
+    detail::run_tiles(set, pool_, &stats_);
     for (std::int32_t i = 0; i < tiles; ++i) b.tile_count[i] = 0;
     b.record_count = 0;
     b.bin_entries = 0;

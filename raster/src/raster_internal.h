@@ -25,10 +25,12 @@ struct TileSet {
 bool make_job(const TileSet& set, std::int32_t i, TileJob* job) noexcept;
 
 // Runs every non-empty tile once, on `threads` threads (tiles are disjoint, so the result
-// does not depend on the thread count); per-thread statistics are added to *stats.
-void run_tiles(const TileSet& set, int threads, RasterStats* stats) noexcept;
+// does not depend on the thread count); per-thread statistics are added to *stats in
+// worker order (sums, so the totals do not depend on the schedule either).
+void run_tiles(const TileSet& set, ThreadPool* pool, RasterStats* stats) noexcept;
 
 bool threads_available() noexcept;
+int pool_threads(const ThreadPool* pool) noexcept;
 
 }  // namespace pixlit::raster::detail
 

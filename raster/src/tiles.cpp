@@ -1,4 +1,9 @@
+#include "pixlit/config.h"
 #include "raster_internal.h"
+
+#if PIXLIT_HAVE_THREADS
+#include "pixlit/platform/threads.h"
+#endif
 
 namespace pixlit::raster::detail {
 
@@ -19,13 +24,50 @@ bool make_job(const TileSet& set, std::int32_t i, TileJob* job) noexcept {
     return true;
 }
 
-void run_tiles(const TileSet& set, int threads, RasterStats* stats) noexcept {
-    (void)threads;
+#if PIXLIT_HAVE_THREADS
+
+namespace {
+
+struct ParallelRun {
+    const TileSet* set;
+    RasterStats stats[ThreadPool::kMaxThreads];
+};
+
+void run_one(void* ctx, int task, int worker) noexcept {
+    auto* run = static_cast<ParallelRun*>(ctx);
+    TileJob job;
+    if (make_job(*run->set, task, &job)) run->set->kernel.fn(run->set->kernel.shader, job, &run->stats[worker]);
+}
+
+}  // namespace
+
+void run_tiles(const TileSet& set, ThreadPool* pool, RasterStats* stats) noexcept {
+    if (pool == nullptr || pool->thread_count() <= 1) {
+        TileJob job;
+        for (std::int32_t i = 0; i < set.tiles; ++i)
+            if (make_job(set, i, &job)) set.kernel.fn(set.kernel.shader, job, stats);
+        return;
+    }
+    ParallelRun run;
+    run.set = &set;
+    pool->run(set.tiles, &run_one, &run);
+    for (int w = 0; w < pool->thread_count(); ++w) stats->add(run.stats[w]);
+}
+
+bool threads_available() noexcept { return true; }
+int pool_threads(const ThreadPool* pool) noexcept { return pool != nullptr ? pool->thread_count() : 1; }
+
+#else
+
+void run_tiles(const TileSet& set, ThreadPool* /*pool*/, RasterStats* stats) noexcept {
     TileJob job;
     for (std::int32_t i = 0; i < set.tiles; ++i)
         if (make_job(set, i, &job)) set.kernel.fn(set.kernel.shader, job, stats);
 }
 
 bool threads_available() noexcept { return false; }
+int pool_threads(const ThreadPool* /*pool*/) noexcept { return 1; }
+
+#endif
 
 }  // namespace pixlit::raster::detail

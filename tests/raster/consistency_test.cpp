@@ -9,6 +9,10 @@
 #include <vector>
 
 #include "guarded_buffer.h"
+#include "pixlit/config.h"
+#if PIXLIT_HAVE_THREADS
+#include "pixlit/platform/threads.h"
+#endif
 #include "raster_test_util.h"
 #include "rng.h"
 #include "test_scale.h"
@@ -121,16 +125,20 @@ TEST_CASE("raster: every ISA kernel, thread count and arena size gives the scala
                         CAPTURE(threads);
                         CAPTURE(arena);
                         pr::Rasterizer& r = arena == 0 ? big.r : small.r;
-                        const Status ts = r.set_threads(threads);
-                        if (threads > 1 && ts == Status::not_available) continue;
-                        REQUIRE(ts == Status::ok);
+#if PIXLIT_HAVE_THREADS
+                        ThreadPool pool(threads);
+                        REQUIRE(r.set_thread_pool(&pool) == Status::ok);
+                        CHECK(r.threads() == threads);
+#else
+                        if (threads > 1) continue;
+#endif
                         Target t(W, H, cf, df, 0, 0);
                         REQUIRE(render(r, m, t, vp, isa) == Status::ok);
                         CHECK(region(t.color, 0, 0, W, H) == ref_c);
                         CHECK(region(t.depth, 0, 0, W, H) == ref_d);
                         CHECK(t.color.check_guards().ok());
                         CHECK(t.depth.check_guards().ok());
-                        REQUIRE(r.set_threads(1) == Status::ok);
+                        REQUIRE(r.set_thread_pool(nullptr) == Status::ok);
                     }
         }
     CHECK(small.r.stats().flushes > 10 * small.r.stats().triangles_setup / 1000);
@@ -280,8 +288,6 @@ TEST_CASE("raster: bad input returns a status before anything is drawn") {
     std::vector<std::uint8_t> tiny(64);
     pr::Rasterizer tiny_r(tiny.data(), tiny.size());
     CHECK(pr::draw_varying_color(tiny_r, good, u, Isa::scalar) == Status::buffer_too_small);
-    CHECK(tr.r.set_threads(0) == Status::invalid_value);
-    CHECK(tr.r.set_threads(pr::kMaxThreads + 1) == Status::invalid_value);
     CHECK(untouched());
     // And the good call draws.
     CHECK(draw(good) == Status::ok);

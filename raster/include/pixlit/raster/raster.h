@@ -57,6 +57,10 @@
 #include "pixlit/core/view.h"
 #include "pixlit/platform/cpu.h"
 
+namespace pixlit {
+class ThreadPool;   // pixlit/platform/threads.h (hosted builds with PIXLIT_HAVE_THREADS only)
+}
+
 namespace pixlit::raster {
 
 // ---- Fixed-point formats and the limits derived from them ----------------------------------
@@ -92,7 +96,6 @@ static_assert(kMaxViewDimension >= 4096, "the raster must support 4096 x 4096 vi
 
 inline constexpr int kMaxVaryings = 16;        // float varyings per vertex
 inline constexpr int kMaxFixedVaryings = 8;    // int32 varyings per vertex (integer rungs)
-inline constexpr int kMaxThreads = 8;          // worker threads a Rasterizer may use
 // A triangle clipped against 7 planes (near, far, w > 0, 4 guard band) has at most 3 + 7 = 10
 // vertices: 8 fan triangles.
 inline constexpr int kMaxClipVertices = 10;
@@ -314,10 +317,14 @@ public:
                                        std::int32_t varying_count = kMaxVaryings,
                                        std::int32_t fixed_count = 0) noexcept;
 
-    // Tiles are rendered by this many threads (1..kMaxThreads; > 1 needs
-    // PIXLIT_HAVE_THREADS, else not_available). Output does not depend on it.
-    Status set_threads(int count) noexcept;
-    int threads() const noexcept { return threads_; }
+    // Tiles of each flush are rendered on the pool's threads (the caller's thread included);
+    // null renders on the calling thread only. The pool must outlive the draws that use it;
+    // it is the caller's (pixlit/platform/threads.h), so two rasterizers may share one but
+    // not draw at the same time through it. Output does not depend on the thread count:
+    // tiles are disjoint and each sees its triangles in draw order. not_available when the
+    // build has no threads (PIXLIT_HAVE_THREADS == 0) and pool is not null.
+    Status set_thread_pool(ThreadPool* pool) noexcept;
+    int threads() const noexcept;
 
     // Validates everything (views, state, strides, indices, varying counts), then draws.
     // On a non-ok status nothing was written.
@@ -341,7 +348,7 @@ private:
 
     std::uint8_t* arena_ = nullptr;
     std::size_t arena_bytes_ = 0;
-    int threads_ = 1;
+    ThreadPool* pool_ = nullptr;
     RasterStats stats_;
 };
 
