@@ -9,6 +9,7 @@
 #include <cmath>
 #include <cstdint>
 #include <cstdio>
+#include <cstdlib>
 #include <cstring>
 #include <vector>
 
@@ -25,7 +26,19 @@ namespace sc = pixlit::simd::scalar;
 using pixlit::Isa;
 using pixlit::test::Rng;
 
-constexpr int kVectorsPerOp = static_cast<int>(pixlit::test::scaled_count(100000, 1500));
+// Vectors per op and backend: 100k on hosted builds, 1500 on bare metal. Hosted runs under a
+// slow emulator (qemu-arm: about 3 minutes at 100k) may lower it with PIXLIT_LANE_VECTORS.
+int vectors_per_op_default() {
+    int n = static_cast<int>(pixlit::test::scaled_count(100000, 1500));
+#if !PIXLIT_BARE_METAL
+    if (const char* env = std::getenv("PIXLIT_LANE_VECTORS")) {
+        const long v = std::strtol(env, nullptr, 10);
+        if (v >= 1000 && v <= 10000000) n = static_cast<int>(v);
+    }
+#endif
+    return n;
+}
+const int kVectorsPerOp = vectors_per_op_default();
 
 struct OpInfo {
     const char* name;

@@ -28,7 +28,7 @@ enum Flags : std::uint8_t { kNone = 0, kFloatIn = 1, kFloatOut = 2 };
     X(set1_i32, bcast, kNone)                                                \
     X(set1_i16, bcast, kNone)                                                \
     X(iota_i32, special, kNone)                                              \
-    X(iota_f32, special, kFloatIn)                                           \
+    X(iota_f32, special, kFloatIn | kFloatOut)                               \
     X(mask_true, chunk, kNone)                                               \
     X(mask_false, chunk, kNone)                                              \
     X(mask_first_n, special, kNone)                                          \
