@@ -9,8 +9,10 @@
 //   F32  kLanes floats          I32  kLanes int32_t
 //   M32  kLanes lane masks; every lane is all-ones or all-zeros (canonical). A mask can only
 //        be made by the functions below, so it is always canonical.
-//   I16  2*kLanes int16_t. Lane 2i and 2i+1 share the bytes of I32 lane i (low half first):
-//        as_i16()/as_i32() reinterpret, and the targets are little-endian (static_assert).
+//   I16  2*kLanes int16_t. as_i16()/as_i32() reinterpret the vector's bytes in memory
+//        order (storing one type and loading the other gives the same). On little-endian
+//        targets, which every SIMD backend's target is, I16 lane 2i is the low half of I32
+//        lane i; on a big-endian target (scalar backend only, e.g. s390x) it is the high half.
 //
 // Semantics, identical bit for bit on every backend (SSE semantics where ISAs differ):
 //   Memory. load_*/store/store_bytes: unaligned, whole vector. load_partial_*/store_partial
@@ -58,7 +60,7 @@
 //   Packing. pack_i16(a, b): I32 -> I16 saturating, lanes a[0..kLanes) then b[0..kLanes).
 //     widen_lo(I16)/widen_hi(I16): I16 lanes [0, kLanes) / [kLanes, 2 kLanes) sign-extended.
 //     pack_u8(a, b): I16 -> uint8 saturating to [0, 255]; the 4*kLanes bytes a[..] then b[..]
-//     are returned in an I32 in memory order (byte j in lane j/4, bits 8*(j%4)..): store it
+//     are returned in an I32 in memory order (byte j is memory byte j%4 of lane j/4): store it
 //     with store_bytes(). unpack_u8_lo/hi(I32): bytes [0, 2 kLanes) / [2 kLanes, 4 kLanes) of
 //     the vector zero-extended to I16 (the inverse of pack_u8 for in-range values).
 //   Gather. gather_i32(base, index), gather_f32(base, index): lane i = base[index[i]]; every
@@ -75,10 +77,6 @@
 #include <cstring>
 
 #include "pixlit/platform/cpu.h"
-
-#if defined(__BYTE_ORDER__) && __BYTE_ORDER__ != __ORDER_LITTLE_ENDIAN__
-#error "pixlit lanes assume a little-endian target"
-#endif
 
 #ifndef PIXLIT_SIMD_TU_NS
 #if defined(__AVX512F__)
