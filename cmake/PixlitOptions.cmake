@@ -132,7 +132,10 @@ if(CMAKE_CXX_COMPILER_ID MATCHES "GNU|Clang")
     $<$<COMPILE_LANGUAGE:CXX>:-fno-exceptions -fno-rtti>)
 endif()
 if(_pixlit_bare_metal)
-  target_compile_options(pixlit_library_flags INTERFACE -ffunction-sections -fdata-sections)
+  # No threads on bare metal, so function-local statics need no thread-safe guard: the guard
+  # (__cxa_guard_acquire) would pull about 4 KiB of libstdc++ exception support into the app.
+  target_compile_options(pixlit_library_flags INTERFACE -ffunction-sections -fdata-sections
+    $<$<COMPILE_LANGUAGE:CXX>:-fno-threadsafe-statics>)
 endif()
 
 set(PIXLIT_BARE_METAL ${_pixlit_bare_metal})
