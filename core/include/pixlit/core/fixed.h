@@ -70,23 +70,41 @@ constexpr T shr_round_half_up(T v, int s) noexcept {
     return static_cast<T>(shr_floor(v, s) + (shr_floor(v, s - 1) & 1));
 }
 
-// Clamp any integer to the range of storage type S.
+// Clamp any integer to the range of storage type S. Compares in 32 bits whenever both
+// ranges fit there (so 16-bit formats never need 64-bit arithmetic on a 32-bit core).
 template <class S, class T>
 constexpr S saturate_cast(T v) noexcept {
     using L = std::numeric_limits<S>;
+    constexpr int s_value_bits = std::numeric_limits<S>::digits;  // excluding a sign bit
     if constexpr (std::is_signed<T>::value) {
-        const std::int64_t w = static_cast<std::int64_t>(v);
-        if (w < static_cast<std::int64_t>(L::min())) return L::min();
-        if constexpr (bits_of<S>() < 64) {
-            if (w > static_cast<std::int64_t>(L::max())) return L::max();
+        constexpr bool narrow = bits_of<T>() <= 32 && s_value_bits <= 31;
+        using W = std::conditional_t<narrow, std::int32_t, std::int64_t>;
+        const W w = static_cast<W>(v);
+        if constexpr (std::is_signed<S>::value) {
+            if constexpr (s_value_bits < std::numeric_limits<T>::digits) {
+                if (w < static_cast<W>(L::min())) return L::min();
+                if (w > static_cast<W>(L::max())) return L::max();
+            }
+        } else {
+            if (w < 0) return S(0);
+            if constexpr (s_value_bits < std::numeric_limits<T>::digits) {
+                if (w > static_cast<W>(L::max())) return L::max();
+            }
         }
         return static_cast<S>(w);
     } else {
-        const std::uint64_t w = static_cast<std::uint64_t>(v);
-        if (w > static_cast<std::uint64_t>(L::max())) return L::max();
+        using W = std::conditional_t<(bits_of<T>() <= 32), std::uint32_t, std::uint64_t>;
+        const W w = static_cast<W>(v);
+        if constexpr (s_value_bits < std::numeric_limits<T>::digits) {
+            if (w > static_cast<W>(L::max())) return L::max();
+        }
         return static_cast<S>(w);
     }
 }
+
+// The integer type for a sum or difference of two S: 32 bits for <= 16-bit storage.
+template <class S>
+using sum_t = std::conditional_t<(bits_of<S>() <= 16), std::int32_t, std::int64_t>;
 
 // 2^e as an exact floating-point value (|e| <= 64).
 template <class F>
@@ -229,17 +247,19 @@ using Fx24_8 = Fixed<24, 8, std::int32_t>;
 template <int I, int F, class S>
 constexpr Fixed<I, F, S> add_sat(Fixed<I, F, S> a, Fixed<I, F, S> b) noexcept {
     return Fixed<I, F, S>::from_raw(fixed_detail::saturate_cast<S>(
-        static_cast<std::int64_t>(a.raw) + static_cast<std::int64_t>(b.raw)));
+        static_cast<fixed_detail::sum_t<S>>(static_cast<fixed_detail::sum_t<S>>(a.raw) +
+                                           static_cast<fixed_detail::sum_t<S>>(b.raw))));
 }
 template <int I, int F, class S>
 constexpr Fixed<I, F, S> sub_sat(Fixed<I, F, S> a, Fixed<I, F, S> b) noexcept {
     return Fixed<I, F, S>::from_raw(fixed_detail::saturate_cast<S>(
-        static_cast<std::int64_t>(a.raw) - static_cast<std::int64_t>(b.raw)));
+        static_cast<fixed_detail::sum_t<S>>(static_cast<fixed_detail::sum_t<S>>(a.raw) -
+                                           static_cast<fixed_detail::sum_t<S>>(b.raw))));
 }
 template <int I, int F, class S>
 constexpr Fixed<I, F, S> neg_sat(Fixed<I, F, S> a) noexcept {
     return Fixed<I, F, S>::from_raw(
-        fixed_detail::saturate_cast<S>(-static_cast<std::int64_t>(a.raw)));
+        fixed_detail::saturate_cast<S>(-static_cast<fixed_detail::sum_t<S>>(a.raw)));
 }
 
 // Wrapping a + b, a - b: two's complement modulo 2^bits (computed unsigned, so no UB).
