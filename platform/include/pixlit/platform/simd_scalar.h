@@ -5,6 +5,8 @@
 // backend is 4 lanes of plain arrays, so the same kernel body fits every backend; it compiles
 // anywhere (bare metal, no FPU: float ops become soft-float calls with the same IEEE results).
 //
+// Constants: kIsa (the pixlit::Isa of the namespace), kLanes, kFlushesDenormals (true only
+// for armv7 NEON, see simd_neon.h).
 // Types (kLanes = 4 here and for sse2/neon, 8 for avx2):
 //   F32  kLanes floats          I32  kLanes int32_t
 //   M32  kLanes lane masks; every lane is all-ones or all-zeros (canonical). A mask can only
