@@ -20,14 +20,18 @@ TEST_CASE("a failing image comparison writes actual, expected and diff images") 
     CHECK_FALSE(images_match("support_selftest", a.view(), e.view(), 0));
     const char* suffixes[] = {"actual", "expected", "diff"};
     for (const char* s : suffixes) {
-        const std::string path = test_output_dir() + "/support_selftest_" + s + ".ppm";
+        const std::string path = test_output_dir() + "/support_selftest_" + s + failure_image_extension();
         std::FILE* f = std::fopen(path.c_str(), "rb");
         REQUIRE_MESSAGE(f != nullptr, path);
         char header[16] = {};
         const std::size_t n = std::fread(header, 1, 11, f);
         std::fclose(f);
         CHECK(n == 11u);
-        CHECK(std::strncmp(header, "P6\n3 2\n255\n", 11) == 0);
+        if (std::string(failure_image_extension()) == ".png") {
+            CHECK(std::memcmp(header, "\x89PNG\r\n\x1a\n", 8) == 0);
+        } else {
+            CHECK(std::strncmp(header, "P6\n3 2\n255\n", 11) == 0);
+        }
     }
     CHECK(images_match("support_selftest_equal", e.view(), e.view(), 0));
 }

@@ -6,10 +6,17 @@
 
 #include "pixlit/config.h"
 
+#ifndef PIXLIT_TEST_HAVE_PNG
+#define PIXLIT_TEST_HAVE_PNG 0
+#endif
+
 #if PIXLIT_HAVE_HOST_IO
 #include <cerrno>
 #include <sys/stat.h>
 #include <sys/types.h>
+#endif
+#if PIXLIT_HAVE_HOST_IO && PIXLIT_TEST_HAVE_PNG
+#include "pixlit/platform/image_io.h"
 #endif
 
 #ifndef PIXLIT_TEST_OUTPUT_DEFAULT
@@ -101,6 +108,16 @@ std::string describe(const CompareReport& r) {
     return std::string(buf);
 }
 
+const char* failure_image_extension() {
+#if PIXLIT_HAVE_HOST_IO && PIXLIT_TEST_HAVE_PNG
+    return ".png";
+#elif PIXLIT_HAVE_HOST_IO
+    return ".ppm";
+#else
+    return "";
+#endif
+}
+
 std::string test_output_dir() {
     const char* e = std::getenv("PIXLIT_TEST_OUTPUT");
     if (e != nullptr && e[0] != '\0') return std::string(e);
@@ -123,7 +140,17 @@ bool make_dirs(const std::string& path) {
     return true;
 }
 
-bool write_ppm(const std::string& path, const Image8& img) {
+#if PIXLIT_TEST_HAVE_PNG
+constexpr const char* kImageExtension = ".png";
+bool write_file(const std::string& path, const Image8& img) {
+    // Rgba8 is four bytes r, g, b, a: the layout write_png takes.
+    static_assert(sizeof(Rgba8) == 4, "Rgba8 must be 4 packed bytes");
+    return write_png(path.c_str(), reinterpret_cast<const std::uint8_t*>(img.pixels.data()),
+                     img.width, img.height, img.width * 4) == Status::ok;
+}
+#else
+constexpr const char* kImageExtension = ".ppm";
+bool write_file(const std::string& path, const Image8& img) {
     std::FILE* f = std::fopen(path.c_str(), "wb");
     if (f == nullptr) return false;
     std::fprintf(f, "P6\n%d %d\n255\n", static_cast<int>(img.width), static_cast<int>(img.height));
@@ -134,18 +161,20 @@ bool write_ppm(const std::string& path, const Image8& img) {
     }
     return std::fclose(f) == 0 && ok;
 }
+#endif
 
 std::string image_path(const char* name, const char* suffix) {
-    return test_output_dir() + "/" + name + "_" + suffix + ".ppm";
+    return test_output_dir() + "/" + name + "_" + suffix + kImageExtension;
 }
 
 }  // namespace
 
 bool write_image(const char* name, const char* suffix, const ColorView& v) {
-    const Image8 img = Image8::from_view(v);
+    Image8 img = Image8::from_view(v);
+    for (Rgba8& p : img.pixels) p.a = 255;  // opaque, so a viewer shows the colour channels
     if (img.pixels.empty() || !make_dirs(test_output_dir())) return false;
     const std::string path = image_path(name, suffix);
-    const bool ok = write_ppm(path, img);
+    const bool ok = write_file(path, img);
     if (ok) std::printf("wrote %s\n", path.c_str());
     return ok;
 }

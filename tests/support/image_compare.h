@@ -61,9 +61,12 @@ std::string describe(const CompareReport& r);
 
 // The directory failure images go to: $PIXLIT_TEST_OUTPUT, else the build's test-output/.
 std::string test_output_dir();
+// ".png", ".ppm", or "" without host I/O.
+const char* failure_image_extension();
 
-// Host builds: write <dir>/<name>_<suffix>.ppm (binary PPM, RGB, alpha dropped; creates
-// the directory if needed) and return true. Without host I/O, return false.
+// Host builds: write <dir>/<name>_<suffix>.png (through pixlit::platform_io when the build
+// has it) or else .ppm (binary PPM written here), opaque (alpha is not shown), creating the
+// directory if needed, and return true. Without host I/O, return false.
 bool write_image(const char* name, const char* suffix, const ColorView& v);
 // <name>_actual, <name>_expected and <name>_diff (|a - e| per channel, scaled by 8 and
 // clamped; pixels over the tolerance are drawn magenta if their scaled difference is dark).
