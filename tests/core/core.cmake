@@ -5,4 +5,5 @@ list(APPEND PIXLIT_CORE_TEST_SOURCES
   ${CMAKE_CURRENT_LIST_DIR}/view_test.cpp
   ${CMAKE_CURRENT_LIST_DIR}/support_test.cpp
   ${CMAKE_CURRENT_LIST_DIR}/support_host_io_test.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/core_golden_test.cpp
 )
