@@ -10,7 +10,8 @@ root=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
 
 pixlit_ensure_packages $pixlit_host_packages
 pixlit_configure_release "$root"
-if ! ninja -C "$root/build" -t targets all 2>/dev/null | grep -q '^pixlit-demo:'; then
+targets=$(ninja -C "$root/build" -t targets all 2>/dev/null || true)   # no pipe: grep -q + pipefail
+if ! grep -q '^pixlit-demo:' <<<"$targets"; then
   echo "pixlit demo.sh: this checkout has no pixlit-demo target yet (examples/demo.cmake)" >&2
   exit 1
 fi

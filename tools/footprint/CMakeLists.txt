@@ -4,7 +4,8 @@
 # application would take it. Driven by tools/footprint/footprint.sh; configure with the
 # bare-metal toolchain (cmake/toolchains/arm-none-eabi.cmake).
 # An app lists the headers it needs in a "// footprint-requires: <header>..." line; apps whose
-# headers do not exist yet in this checkout are skipped (and reported as missing).
+# headers do not exist yet in this checkout are skipped (and reported as missing). The
+# pixlit_<module> library targets are built one by one by footprint.sh for the per-module table.
 cmake_minimum_required(VERSION 3.25)
 project(pixlit_footprint LANGUAGES C CXX)
 set(PIXLIT_SOURCE_DIR ${CMAKE_CURRENT_SOURCE_DIR}/../.. CACHE PATH "pixlit source tree")
@@ -40,8 +41,18 @@ foreach(_src IN LISTS _apps)
   if(NOT _ok)
     continue()
   endif()
+  # "// footprint-links: raster" links only those modules (default: pixlit::pixlit), so an app
+  # measures what it uses and builds even while another module does not.
+  file(STRINGS ${_src} _links REGEX "^// footprint-links:")
+  set(_libs pixlit::pixlit)
+  if(_links)
+    string(REGEX REPLACE "^// footprint-links:[ ]*" "" _links "${_links}")
+    separate_arguments(_links)
+    list(TRANSFORM _links PREPEND "pixlit::" OUTPUT_VARIABLE _libs)
+    list(REMOVE_ITEM _libs pixlit::none)
+  endif()
   add_executable(fp-${_name} ${_src})
-  target_link_libraries(fp-${_name} PRIVATE pixlit::pixlit footprint_startup)
+  target_link_libraries(fp-${_name} PRIVATE ${_libs} footprint_startup)
   target_compile_options(fp-${_name} PRIVATE -fno-exceptions -fno-rtti)
   target_link_options(fp-${_name} PRIVATE
     -Wl,-Map=${CMAKE_CURRENT_BINARY_DIR}/fp-${_name}.map -Wl,--print-memory-usage)

@@ -64,7 +64,24 @@ for opt in Os O2; do
     -DCMAKE_BUILD_TYPE=Release "-DCMAKE_CXX_FLAGS_RELEASE=-$opt -DNDEBUG" \
     "-DCMAKE_C_FLAGS_RELEASE=-$opt -DNDEBUG" -DPIXLIT_WERROR=ON >"$b.log" 2>&1 ||
     { cat "$b.log"; exit 1; }
-  cmake --build "$b" -j "${PIXLIT_JOBS:-2}" >>"$b.log" 2>&1 || { tail -n 40 "$b.log"; exit 1; }
+  # Each module on its own, so that one that does not build is reported and the rest measured.
+  broken=""
+  for m in platform core raster lighting; do
+    cmake --build "$b" -j "${PIXLIT_JOBS:-2}" --target "pixlit_$m" >>"$b.log" 2>&1 || broken="$broken $m"
+  done
+  # Then the apps, one by one for the same reason.
+  apps_failed=""
+  targets=$(ninja -C "$b" -t targets all 2>/dev/null || true)
+  for src in "$root"/tools/footprint/apps/*.cpp; do
+    app=$(basename "$src" .cpp)
+    if grep -q "^fp-$app.elf:" <<<"$targets"; then
+      cmake --build "$b" -j "${PIXLIT_JOBS:-2}" --target "fp-$app" >>"$b.log" 2>&1 || apps_failed="$apps_failed $app"
+    fi
+  done
+  if [ -n "$broken$apps_failed" ]; then
+    echo "NOT BUILT at -$opt: modules:${broken:- none} apps:${apps_failed:- none} (see $b.log)"
+    fail=1
+  fi
 
   echo
   echo "### -$opt, every module compiled (sum over each static library, bytes)"
@@ -74,7 +91,8 @@ for opt in Os O2; do
   tt=0; tr=0; tu=0; td=0
   for m in platform core raster lighting; do
     lib=$(find "$b" -name "libpixlit_$m.a" | head -n 1)
-    [ -n "$lib" ] || { echo "| $m | (not built) | | | |"; continue; }
+    case " $broken " in *" $m "*) lib="" ;; esac
+    [ -n "$lib" ] || { echo "| $m | (does not build) | | | |"; continue; }
     read -r t r u d bs < <(archive_sizes "$lib")
     echo "| $m | $t | $r | $u | $((d + bs)) |"
     tt=$((tt + t)); tr=$((tr + r)); tu=$((tu + u)); td=$((td + d + bs))
@@ -109,7 +127,7 @@ for opt in Os O2; do
     [ "$app" = baseline ] && continue
     line="- $app:"
     while read -r g t r u d bs; do
-      case $g in platform|core|raster|lighting|app|libstdc++) line="$line $g $t/$r/$((d + bs));" ;; esac
+      line="$line $g $t/$r/$((d + bs));"
     done < <(map_by_module "$b/fp-$app.map")
     echo "$line"
   done

@@ -1,4 +1,5 @@
 // footprint-requires: pixlit/raster/raster.h pixlit/raster/shaders.h
+// footprint-links: raster
 // A 320x240 RGB565 frame with a 16-bit depth buffer, rendered whole with the raster's flat
 // shader (scalar kernel): the whole-frame RAM figure. Exit status 0 when a pixel checks out.
 #include <cstddef>

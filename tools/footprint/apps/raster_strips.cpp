@@ -1,4 +1,5 @@
 // footprint-requires: pixlit/raster/raster.h pixlit/raster/shaders.h
+// footprint-links: raster
 // A 320x240 RGB565 frame with a 16-bit depth buffer, rendered as 15 strips of 16 rows into one
 // colour strip and one depth strip (reused) with the raster's flat shader (scalar kernel): the
 // strip RAM figure. Exit status 0 when the frame's centre pixel checks out.
