@@ -188,6 +188,34 @@ TEST_CASE("image metrics on known images") {
     CHECK(compare_images(v565, ref.view(), 0).max_diff == 0);
 }
 
+TEST_CASE("float image metrics: known differences, NaN, mixed formats") {
+    ImageF a(5, 2, RgbaF{0.5f, 0.25f, 0.0f, 1.0f}), e(5, 2, RgbaF{0.5f, 0.25f, 0.0f, 1.0f});
+    CompareReportF r = compare_images_f32(a.view(), e.view(), 0.0);
+    CHECK(r.max_diff == 0.0);
+    CHECK(r.within());
+    a.at(4, 1).b = 0.125f;
+    r = compare_images_f32(a.view(), e.view(), 0.1);
+    CHECK(r.max_diff == 0.125);
+    CHECK(r.max_diff_x == 4);
+    CHECK(r.max_diff_y == 1);
+    CHECK(r.pixels_over_tolerance == 1);
+    CHECK(r.rmse == doctest::Approx(std::sqrt(0.125 * 0.125 / 40.0)));
+    CHECK(compare_images_f32(a.view(), e.view(), 0.125).within());
+    a.at(0, 0).g = std::numeric_limits<float>::quiet_NaN();
+    r = compare_images_f32(a.view(), e.view(), 1.0);
+    CHECK(r.non_finite_pixels == 1);
+    CHECK(r.pixels_over_tolerance == 1);
+    CHECK(r.first_bad_x == 0);
+    CHECK(describe(r).find("1 non-finite") != std::string::npos);
+    // An 8-bit image against a float reference: 128/255 vs 0.5 differs by 0.5/255.
+    Image8 b(5, 2, Rgba8{128, 64, 0, 255});
+    ImageF ref(5, 2, RgbaF{0.5f, 0.25f, 0.0f, 1.0f});
+    r = compare_images_f32(b.view(), ref.view(), 1.0 / 255.0);
+    CHECK(r.within());
+    CHECK(r.max_diff == doctest::Approx(0.5 / 255.0).epsilon(1e-3));
+    CHECK(compare_images_f32(b.view(), ImageF(4, 2).view(), 1.0).size_mismatch);
+}
+
 TEST_CASE("Rng: deterministic across platforms, bounded, roughly uniform") {
     Rng r1(42), r2(42), r3(43);
     // These values are the same on every platform (pure 64-bit integer arithmetic); the same

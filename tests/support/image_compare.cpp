@@ -92,6 +92,78 @@ CompareReport compare_images(const ColorView& actual, const ColorView& expected,
                           include_alpha);
 }
 
+ImageF::ImageF(std::int32_t w, std::int32_t h, RgbaF fill)
+    : width(w > 0 ? w : 0),
+      height(h > 0 ? h : 0),
+      pixels(static_cast<std::size_t>(width) * static_cast<std::size_t>(height), fill) {}
+
+ColorView ImageF::view() noexcept {
+    static_assert(sizeof(RgbaF) == 16, "RgbaF must be 4 packed floats (the rgba_f32 layout)");
+    return make_color_view(pixels.empty() ? nullptr : pixels.data(), width, height, width * 16,
+                           PixelFormat::rgba_f32);
+}
+
+CompareReportF compare_images_f32(const ColorView& actual, const ColorView& expected,
+                                  double tolerance, bool include_alpha) {
+    CompareReportF r;
+    r.tolerance = tolerance;
+    if (validate(actual) != Status::ok || validate(expected) != Status::ok ||
+        actual.width != expected.width || actual.height != expected.height) {
+        r.size_mismatch = true;
+        return r;
+    }
+    r.width = actual.width;
+    r.height = actual.height;
+    const int nch = include_alpha ? 4 : 3;
+    double sum_sq = 0.0;
+    std::int64_t channels = 0;
+    for (std::int32_t y = 0; y < r.height; ++y) {
+        for (std::int32_t x = 0; x < r.width; ++x) {
+            RgbaF a, e;
+            read_pixel(actual, x, y, &a);
+            read_pixel(expected, x, y, &e);
+            const float av[4] = {a.r, a.g, a.b, a.a}, ev[4] = {e.r, e.g, e.b, e.a};
+            double px_max = 0.0;
+            bool finite = true;
+            for (int c = 0; c < nch; ++c) {
+                if (!std::isfinite(av[c]) || !std::isfinite(ev[c])) {
+                    finite = false;
+                    continue;
+                }
+                const double d = std::fabs(static_cast<double>(av[c]) - static_cast<double>(ev[c]));
+                px_max = d > px_max ? d : px_max;
+                sum_sq += d * d;
+                ++channels;
+            }
+            if (!finite) ++r.non_finite_pixels;
+            if (px_max > r.max_diff) r.max_diff = px_max, r.max_diff_x = x, r.max_diff_y = y;
+            if (!finite || px_max > tolerance) {
+                if (r.pixels_over_tolerance == 0) r.first_bad_x = x, r.first_bad_y = y;
+                ++r.pixels_over_tolerance;
+            }
+        }
+    }
+    r.rmse = channels > 0 ? std::sqrt(sum_sq / static_cast<double>(channels)) : 0.0;
+    return r;
+}
+
+std::string describe(const CompareReportF& r) {
+    char buf[256];
+    if (r.size_mismatch) {
+        std::snprintf(buf, sizeof buf, "size mismatch or invalid view: nothing compared");
+    } else {
+        std::snprintf(buf, sizeof buf,
+                      "%dx%d tol %g: max diff %g at (%d,%d), rmse %g, %lld px over (first "
+                      "(%d,%d)), %lld non-finite",
+                      static_cast<int>(r.width), static_cast<int>(r.height), r.tolerance,
+                      r.max_diff, static_cast<int>(r.max_diff_x), static_cast<int>(r.max_diff_y),
+                      r.rmse, static_cast<long long>(r.pixels_over_tolerance),
+                      static_cast<int>(r.first_bad_x), static_cast<int>(r.first_bad_y),
+                      static_cast<long long>(r.non_finite_pixels));
+    }
+    return std::string(buf);
+}
+
 std::string describe(const CompareReport& r) {
     char buf[256];
     if (r.size_mismatch) {

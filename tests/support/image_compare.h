@@ -33,6 +33,24 @@ struct Image8 {
     static Image8 from_view(const ColorView& v);
 };
 
+// An owned float RGBA image (tight rows): a reference for float or 8-bit results.
+struct ImageF {
+    std::int32_t width = 0, height = 0;
+    std::vector<RgbaF> pixels;
+
+    ImageF() = default;
+    ImageF(std::int32_t w, std::int32_t h, RgbaF fill = RgbaF{});
+    RgbaF& at(std::int32_t x, std::int32_t y) {
+        return pixels[static_cast<std::size_t>(y) * static_cast<std::size_t>(width) +
+                      static_cast<std::size_t>(x)];
+    }
+    const RgbaF& at(std::int32_t x, std::int32_t y) const {
+        return pixels[static_cast<std::size_t>(y) * static_cast<std::size_t>(width) +
+                      static_cast<std::size_t>(x)];
+    }
+    ColorView view() noexcept;  // rgba_f32 over pixels
+};
+
 struct CompareReport {
     bool size_mismatch = false;      // different sizes or an invalid view: nothing compared
     std::int32_t width = 0, height = 0;
@@ -55,6 +73,28 @@ CompareReport compare_images(const ColorView& actual, const ColorView& expected,
                              int tolerance = 0, bool include_alpha = true);
 CompareReport compare_images(const Image8& actual, const Image8& expected, int tolerance = 0,
                              bool include_alpha = true);
+
+// Float comparison (any formats, unpacked to RgbaF: 8-bit channels become v / 255).
+// A non-finite channel in either image counts as a pixel over the tolerance.
+struct CompareReportF {
+    bool size_mismatch = false;
+    std::int32_t width = 0, height = 0;
+    double tolerance = 0.0;
+    double max_diff = 0.0;           // max |actual - expected| over compared channels
+    std::int32_t max_diff_x = -1, max_diff_y = -1;
+    double rmse = 0.0;               // over finite compared channels
+    std::int64_t pixels_over_tolerance = 0;
+    std::int64_t non_finite_pixels = 0;
+    std::int32_t first_bad_x = -1, first_bad_y = -1;
+
+    bool within(std::int64_t max_bad_pixels = 0) const noexcept {
+        return !size_mismatch && pixels_over_tolerance <= max_bad_pixels;
+    }
+};
+
+CompareReportF compare_images_f32(const ColorView& actual, const ColorView& expected,
+                                  double tolerance, bool include_alpha = true);
+std::string describe(const CompareReportF& r);
 
 // One line: "64x64 tol 2: max diff 7 at (3,9), rmse 0.41, psnr 55.9 dB, 3 px over (first (3,9))".
 std::string describe(const CompareReport& r);
