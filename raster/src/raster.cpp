@@ -161,6 +161,21 @@ Status Rasterizer::set_thread_pool(ThreadPool* pool) noexcept {
 
 int Rasterizer::threads() const noexcept { return detail::pool_threads(pool_); }
 
+Rasterizer::~Rasterizer() { detail::destroy_pool(owned_pool_); }
+
+Status Rasterizer::set_threads(int count) noexcept {
+    if (count < 1 || count > 64) return Status::invalid_value;
+    if (count > 1 && !detail::threads_available()) return Status::not_available;
+    if (pool_ == owned_pool_) pool_ = nullptr;
+    detail::destroy_pool(owned_pool_);
+    owned_pool_ = nullptr;
+    if (count == 1) return Status::ok;
+    owned_pool_ = detail::create_pool(count);
+    if (owned_pool_ == nullptr) return Status::not_available;
+    pool_ = owned_pool_;
+    return Status::ok;
+}
+
 Status Rasterizer::validate(const DrawCall& c) const noexcept {
     Status s = ::pixlit::validate(c.color);
     if (s != Status::ok) return s;

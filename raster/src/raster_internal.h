@@ -31,6 +31,8 @@ void run_tiles(const TileSet& set, ThreadPool* pool, RasterStats* stats) noexcep
 
 bool threads_available() noexcept;
 int pool_threads(const ThreadPool* pool) noexcept;
+ThreadPool* create_pool(int count) noexcept;   // null if threads are unavailable
+void destroy_pool(ThreadPool* pool) noexcept;
 
 }  // namespace pixlit::raster::detail
 

@@ -2,6 +2,8 @@
 #include "raster_internal.h"
 
 #if PIXLIT_HAVE_THREADS
+#include <new>
+
 #include "pixlit/platform/threads.h"
 #endif
 
@@ -56,6 +58,8 @@ void run_tiles(const TileSet& set, ThreadPool* pool, RasterStats* stats) noexcep
 
 bool threads_available() noexcept { return true; }
 int pool_threads(const ThreadPool* pool) noexcept { return pool != nullptr ? pool->thread_count() : 1; }
+ThreadPool* create_pool(int count) noexcept { return new (std::nothrow) ThreadPool(count); }
+void destroy_pool(ThreadPool* pool) noexcept { delete pool; }
 
 #else
 
@@ -67,6 +71,8 @@ void run_tiles(const TileSet& set, ThreadPool* /*pool*/, RasterStats* stats) noe
 
 bool threads_available() noexcept { return false; }
 int pool_threads(const ThreadPool* /*pool*/) noexcept { return 1; }
+ThreadPool* create_pool(int /*count*/) noexcept { return nullptr; }
+void destroy_pool(ThreadPool* /*pool*/) noexcept {}
 
 #endif
 

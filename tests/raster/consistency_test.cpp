@@ -139,6 +139,16 @@ TEST_CASE("raster: every ISA kernel, thread count and arena size gives the scala
                         CHECK(t.color.check_guards().ok());
                         CHECK(t.depth.check_guards().ok());
                         REQUIRE(r.set_thread_pool(nullptr) == Status::ok);
+#if PIXLIT_HAVE_THREADS
+                        // The owned-pool convenience gives the same bytes.
+                        if (threads > 1 && isa == Isa::scalar) {
+                            REQUIRE(r.set_threads(threads) == Status::ok);
+                            Target t2(W, H, cf, df, 0, 0);
+                            REQUIRE(render(r, m, t2, vp, isa) == Status::ok);
+                            CHECK(region(t2.color, 0, 0, W, H) == ref_c);
+                            REQUIRE(r.set_threads(1) == Status::ok);
+                        }
+#endif
                     }
         }
     CHECK(small.r.stats().flushes > 10 * small.r.stats().triangles_setup / 1000);
@@ -288,6 +298,8 @@ TEST_CASE("raster: bad input returns a status before anything is drawn") {
     std::vector<std::uint8_t> tiny(64);
     pr::Rasterizer tiny_r(tiny.data(), tiny.size());
     CHECK(pr::draw_varying_color(tiny_r, good, u, Isa::scalar) == Status::buffer_too_small);
+    CHECK(tr.r.set_threads(0) == Status::invalid_value);
+    CHECK(tr.r.set_threads(65) == Status::invalid_value);
     CHECK(untouched());
     // And the good call draws.
     CHECK(draw(good) == Status::ok);

@@ -309,6 +309,9 @@ class Rasterizer {
 public:
     Rasterizer() noexcept = default;
     Rasterizer(void* arena, std::size_t arena_bytes) noexcept;
+    ~Rasterizer();
+    Rasterizer(const Rasterizer&) = delete;
+    Rasterizer& operator=(const Rasterizer&) = delete;
 
     // Arena size that renders up to triangles_per_flush triangles (of the given varying
     // counts) between flushes, into a view of width x height pixels.
@@ -324,6 +327,11 @@ public:
     // tiles are disjoint and each sees its triangles in draw order. not_available when the
     // build has no threads (PIXLIT_HAVE_THREADS == 0) and pool is not null.
     Status set_thread_pool(ThreadPool* pool) noexcept;
+    // Convenience: a pool of count threads (the caller's included) owned by this Rasterizer,
+    // created here (the one heap allocation, at configuration, never during a draw) and
+    // joined by the destructor; 1 means no pool. invalid_value outside [1, 64];
+    // not_available for count > 1 in builds without threads.
+    Status set_threads(int count) noexcept;
     int threads() const noexcept;
 
     // Validates everything (views, state, strides, indices, varying counts), then draws.
@@ -349,6 +357,7 @@ private:
     std::uint8_t* arena_ = nullptr;
     std::size_t arena_bytes_ = 0;
     ThreadPool* pool_ = nullptr;
+    ThreadPool* owned_pool_ = nullptr;
     RasterStats stats_;
 };
 
