@@ -32,6 +32,44 @@ int absdiff(int a, int b) { return a > b ? a - b : b - a; }
 
 }  // namespace
 
+TEST_CASE("integer unorm8_from_float equals the double reference Unorm8::from_float") {
+    std::int64_t bad = 0, checked = 0;
+    auto check = [&](std::uint32_t bits) {
+        float f;
+        std::memcpy(&f, &bits, 4);
+        if (unorm8_from_float(f) != Unorm8::from_float(f).raw) ++bad;
+        ++checked;
+    };
+    // Every float within 2048 ulps of each k/255 and (k + 1/2)/255, where rounding turns.
+    const std::uint32_t span = pixlit::test::kBareMetal ? 64u : 2048u;
+    for (int k = 0; k <= 255; ++k) {
+        for (double t : {k / 255.0, (k + 0.5) / 255.0}) {
+            const float c = static_cast<float>(t);
+            std::uint32_t cb;
+            std::memcpy(&cb, &c, 4);
+            for (std::uint32_t d = 0; d <= 2 * span; ++d) check(cb - span + d);
+        }
+    }
+    // Denormals, tiny values, 1.0 and its neighbours, signed zeros, Inf and NaNs.
+    for (std::uint32_t b = 0; b < 0x00800000u; b += 4099u) check(b);
+    for (std::uint32_t b : {0x00000000u, 0x80000000u, 0x3F7FFFFFu, 0x3F800000u, 0x3F800001u,
+                            0x7F800000u, 0xFF800000u, 0x7FC00000u, 0xFFC00000u, 0x7F800001u,
+                            0x33000000u, 0x3B000000u, 0x3B008081u, 0x3AFFFFFFu})
+        check(b);
+    // Random bit patterns over the whole float range, and random values in [0, 1).
+    Rng rng(0xB175u);
+    const std::int64_t n = pixlit::test::scaled_count(1000000, 20000);
+    for (std::int64_t i = 0; i < n; ++i) {
+        check(rng.next_u32());
+        const float u = rng.uniform01f();
+        std::uint32_t ub;
+        std::memcpy(&ub, &u, 4);
+        check(ub);
+    }
+    CHECK(bad == 0);
+    MESSAGE("unorm8_from_float: " << checked << " floats compared");
+}
+
 TEST_CASE("8-bit to 5/6-bit quantisation and back round exactly, every value") {
     for (std::uint32_t v = 0; v < 256; ++v) {
         REQUIRE(quantize8_to5(v) == static_cast<std::uint32_t>(round_ref(v * 31 / 255.0)));

@@ -21,6 +21,7 @@
 #define PIXLIT_CORE_COLOR_H
 
 #include <cstdint>
+#include <cstring>
 
 #include "pixlit/core/fixed.h"
 #include "pixlit/core/pixel_format.h"
@@ -43,10 +44,26 @@ struct RgbaF {
     float r = 0.0f, g = 0.0f, b = 0.0f, a = 0.0f;
 };
 
-constexpr std::uint8_t unorm8_from_float(float v) noexcept { return Unorm8::from_float(v).raw; }
+// round(clamp(v, 0, 1) * 255), ties up, NaN -> 0: bit-identical to Unorm8::from_float
+// (tested), but in 32-bit integers only, from the float's bits: v = m * 2^-s, so
+// v * 255 = (255 m) * 2^-s exactly with 255 m < 2^32. No FPU or double arithmetic needed
+// (Unorm8::from_float is the constexpr reference; it computes in double).
+inline std::uint8_t unorm8_from_float(float v) noexcept {
+    std::uint32_t bits;
+    std::memcpy(&bits, &v, sizeof bits);
+    if ((bits & 0x80000000u) != 0 || bits > 0x7F800000u) return 0;  // negative, -0, NaN
+    if (bits >= 0x3F800000u) return 255;                              // >= 1, +Inf
+    const std::uint32_t e = bits >> 23;  // biased exponent, 0..126
+    const std::uint32_t m = e != 0 ? (bits & 0x7FFFFFu) | 0x800000u : bits & 0x7FFFFFu;
+    const std::uint32_t s = e != 0 ? 150u - e : 149u;  // v = m * 2^-s, s >= 24
+    if (s > 32u) return 0;  // v * 255 < 2^32 * 2^-33 = 1/2
+    const std::uint32_t p = m * 255u;
+    if (s == 32u) return static_cast<std::uint8_t>(p >> 31);
+    return static_cast<std::uint8_t>((p >> s) + ((p >> (s - 1u)) & 1u));
+}
 constexpr float unorm8_to_float(std::uint8_t v) noexcept { return Unorm8::from_raw(v).to_float(); }
 
-constexpr Rgba8 to_rgba8(RgbaF c) noexcept {
+inline Rgba8 to_rgba8(RgbaF c) noexcept {
     return Rgba8{unorm8_from_float(c.r), unorm8_from_float(c.g), unorm8_from_float(c.b),
                  unorm8_from_float(c.a)};
 }

@@ -127,13 +127,18 @@ constexpr S round_scaled(F scaled) noexcept {
     constexpr F hi = pow2<F>(std::is_signed<S>::value ? bits_of<S>() - 1 : bits_of<S>());
     if (scaled <= lo) return L::min();
     if (scaled >= hi) return L::max();
-    // lo < scaled < hi <= 2^63 here, so truncation fits int64 and scaled - t is exact.
-    const std::int64_t t = static_cast<std::int64_t>(scaled);
+    // lo < scaled < hi here, so truncation fits I (int32 whenever the storage range fits it,
+    // avoiding a float -> int64 library call on 32-bit cores) and scaled - t is exact.
+    using I = std::conditional_t<(bits_of<S>() < 32 || (bits_of<S>() == 32 && std::is_signed<S>::value)),
+                                 std::int32_t, std::int64_t>;
+    const I t = static_cast<I>(scaled);
     const F frac = scaled - static_cast<F>(t);
-    std::int64_t r = t;
-    if (frac > F(0.5) || (frac == F(0.5) && (t & 1) != 0)) r = t + 1;
-    if (frac < F(-0.5) || (frac == F(-0.5) && (t & 1) != 0)) r = t - 1;
-    return saturate_cast<S>(r);
+    if (frac > F(0.5) || (frac == F(0.5) && (t & 1) != 0)) {
+        if (t == std::numeric_limits<I>::max()) return L::max();
+        return saturate_cast<S>(static_cast<I>(t + 1));
+    }
+    if (frac < F(-0.5) || (frac == F(-0.5) && (t & 1) != 0)) return saturate_cast<S>(static_cast<I>(t - 1));
+    return saturate_cast<S>(t);
 }
 
 }  // namespace fixed_detail
