@@ -1,1 +1,3 @@
-# list(APPEND PIXLIT_LIGHTING_TEST_SOURCES <file>_test.cpp)
+list(APPEND PIXLIT_LIGHTING_TEST_SOURCES
+  ${CMAKE_CURRENT_LIST_DIR}/surface_tangent_test.cpp
+)

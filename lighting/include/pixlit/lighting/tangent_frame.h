@@ -85,9 +85,11 @@ glm::mat4 surface_local_matrix(const SurfaceFrame& f) noexcept;
 
 // Object space to surface-local by the transpose: exact when T, B, N are orthonormal (what
 // compute_tangents() produces). Directions: (T . d, B . d, N . d); points: the same on x - P.
-// For a frame that is orthonormal only to within e = ||M^T M - I|| (Frobenius, e.g. one
-// interpolated across a triangle), the result differs from the true inverse by at most
-// about e |d| (first order: M^-1 = (M^T M)^-1 M^T ~ (I - E) M^T).
+// For a frame M = [T B N] that is orthonormal only to within e = ||M^T M - I|| (Frobenius,
+// e.g. one interpolated across a triangle) with e < 1, the result differs from the true
+// inverse's by at most e sqrt(1 + e) / (1 - e) |d|: with E = M^T M - I,
+// M^-1 d - M^T d = -(I + E)^-1 E M^T d, ||(I + E)^-1|| <= 1 / (1 - e), |M^T d| <= sqrt(1 + e) |d|.
+// (Tested on random perturbed frames.)
 glm::vec3 object_to_surface_dir(const SurfaceFrame& f, glm::vec3 d_object) noexcept;
 glm::vec3 object_to_surface_point(const SurfaceFrame& f, glm::vec3 x_object) noexcept;
 

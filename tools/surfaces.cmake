@@ -1,0 +1,5 @@
+# Surface tools: frame diagnostics report, mesh baker.
+add_executable(pixlit-frame-report ${CMAKE_CURRENT_LIST_DIR}/surfaces/frame_report.cpp)
+target_include_directories(pixlit-frame-report PRIVATE ${CMAKE_CURRENT_LIST_DIR}/surfaces)
+target_link_libraries(pixlit-frame-report PRIVATE pixlit::lighting)
+pixlit_use_build_flags(pixlit-frame-report)
