@@ -1,0 +1,167 @@
+// pixlit-bench-raster: throughput of the raster with the built-in flat shader.
+//   small: 100k triangles of about 10 pixels per frame at 1920x1080, depth test -> Mtri/s
+//   fill:  two triangles covering 1920x1080, depth test lequal + write -> Mpixel/s
+// for every supported ISA kernel and 1 and 2 threads, plus memset of the same colour and
+// depth buffers (the bandwidth limit) and fill rate as a fraction of it.
+// Usage: pixlit-bench-raster [--json] [--quick]
+#include <algorithm>
+#include <cstdint>
+#include <cstdio>
+#include <cstring>
+#include <vector>
+
+#include "pixlit/config.h"
+#include "pixlit/platform/clock.h"
+#include "pixlit/platform/cpu.h"
+#include "pixlit/raster/raster.h"
+#include "pixlit/raster/shaders.h"
+
+using namespace pixlit;
+namespace pr = pixlit::raster;
+
+namespace {
+
+constexpr std::int32_t kW = 1920, kH = 1080;
+
+struct Scene {
+    std::vector<float> pos;
+    std::vector<std::uint32_t> idx;
+};
+
+// Deterministic LCG (benchmark input only).
+struct Lcg {
+    std::uint64_t s;
+    double next() {
+        s = s * 6364136223846793005ull + 1442695040888963407ull;
+        return static_cast<double>(s >> 11) * (1.0 / 9007199254740992.0);
+    }
+};
+
+Scene small_triangles(int n) {
+    Scene s;
+    Lcg rng{12345};
+    for (int t = 0; t < n; ++t) {
+        // Right triangles with legs of 4.5 px: area ~10 px.
+        const double x = rng.next() * (kW - 6), y = rng.next() * (kH - 6);
+        const double z = rng.next() * 2.0 - 1.0;
+        const double px[3] = {x, x + 4.5, x}, py[3] = {y, y, y + 4.5};
+        for (int i = 0; i < 3; ++i) {
+            s.pos.push_back(static_cast<float>(px[i] / (kW * 0.5) - 1.0));
+            s.pos.push_back(static_cast<float>(1.0 - py[i] / (kH * 0.5)));
+            s.pos.push_back(static_cast<float>(z));
+            s.pos.push_back(1.0f);
+            s.idx.push_back(static_cast<std::uint32_t>(3 * t + i));
+        }
+    }
+    return s;
+}
+
+Scene full_screen() {
+    Scene s;
+    const float v[4][2] = {{-1, -1}, {1, -1}, {1, 1}, {-1, 1}};
+    for (const auto& p : v) {
+        s.pos.push_back(p[0]);
+        s.pos.push_back(p[1]);
+        s.pos.push_back(0.0f);
+        s.pos.push_back(1.0f);
+    }
+    s.idx = {0, 1, 2, 0, 2, 3};
+    return s;
+}
+
+pr::DrawCall make_call(const Scene& s, const ColorView& c, const DepthView* d, pr::DepthFunc f) {
+    pr::DrawCall call;
+    call.state.viewport = Rect{0, 0, kW, kH};
+    call.state.depth_func = f;
+    call.vertices.positions = s.pos.data();
+    call.vertices.vertex_count = static_cast<std::int32_t>(s.pos.size() / 4);
+    call.indices.indices = s.idx.data();
+    call.indices.count = static_cast<std::int32_t>(s.idx.size());
+    call.color = c;
+    call.depth = d;
+    return call;
+}
+
+struct Row {
+    const char* test;
+    Isa isa;
+    int threads;
+    double rate;       // Mtri/s or Mpixel/s
+    double fraction;   // of memset (fill only), else 0
+};
+
+}  // namespace
+
+int main(int argc, char** argv) {
+    bool json = false, quick = false;
+    for (int i = 1; i < argc; ++i) {
+        if (std::strcmp(argv[i], "--json") == 0) json = true;
+        if (std::strcmp(argv[i], "--quick") == 0) quick = true;
+    }
+    const int reps = quick ? 2 : 10;
+    std::vector<std::uint32_t> color(static_cast<std::size_t>(kW) * kH);
+    std::vector<float> depth(static_cast<std::size_t>(kW) * kH, 1.0f);
+    const ColorView cv = make_color_view(color.data(), kW, kH, kW * 4, PixelFormat::rgba8888);
+    const DepthView dv = make_depth_view(depth.data(), kW, kH, kW * 4, DepthFormat::f32);
+    const std::size_t arena_bytes = pr::Rasterizer::arena_bytes_for(kW, kH, 16384, 0);
+    std::vector<std::uint8_t> arena(arena_bytes);
+    pr::Rasterizer rast(arena.data(), arena.size());
+    pr::FlatUniforms u;
+
+    // memset limit: colour + depth written once, best of reps.
+    double memset_s = 1e30;
+    for (int r = 0; r < reps + 2; ++r) {
+        const double t0 = now_seconds();
+        std::memset(color.data(), r & 0xFF, color.size() * 4);
+        std::memset(depth.data(), 0x3F, depth.size() * 4);
+        memset_s = std::min(memset_s, now_seconds() - t0);
+    }
+    const double memset_mpix = static_cast<double>(kW) * kH / memset_s * 1e-6;
+
+    const Scene small = small_triangles(quick ? 20000 : 100000);
+    const Scene fill = full_screen();
+    std::vector<Row> rows;
+    for (Isa isa : {Isa::scalar, Isa::sse2, Isa::avx2, Isa::neon}) {
+        if (!isa_supported(isa)) continue;
+        for (int threads = 1; threads <= 2; ++threads) {
+            if (rast.set_threads(threads) != Status::ok) continue;
+            // Small triangles, depth less against a cleared buffer each frame.
+            double best = 1e30;
+            for (int r = 0; r < reps; ++r) {
+                std::fill(depth.begin(), depth.end(), 1.0f);
+                const double t0 = now_seconds();
+                if (pr::draw_flat(rast, make_call(small, cv, &dv, pr::DepthFunc::less), u, isa) != Status::ok) return 1;
+                best = std::min(best, now_seconds() - t0);
+            }
+            rows.push_back({"small_tri_mtri_s", isa, threads, static_cast<double>(small.idx.size() / 3) / best * 1e-6, 0.0});
+            best = 1e30;
+            for (int r = 0; r < reps; ++r) {
+                const double t0 = now_seconds();
+                if (pr::draw_flat(rast, make_call(fill, cv, &dv, pr::DepthFunc::lequal), u, isa) != Status::ok) return 1;
+                best = std::min(best, now_seconds() - t0);
+            }
+            const double mpix = static_cast<double>(kW) * kH / best * 1e-6;
+            rows.push_back({"fill_mpix_s", isa, threads, mpix, mpix / memset_mpix});
+        }
+    }
+    (void)rast.set_threads(1);
+
+    if (json) {
+        std::printf("{\"bench\":\"raster\",\"width\":%d,\"height\":%d,\"quick\":%s,\"memset_mpix_s\":%.1f,\"results\":[", kW, kH,
+                    quick ? "true" : "false", memset_mpix);
+        for (std::size_t i = 0; i < rows.size(); ++i)
+            std::printf("%s{\"test\":\"%s\",\"isa\":\"%s\",\"threads\":%d,\"rate\":%.3f,\"fraction_of_memset\":%.3f}",
+                        i ? "," : "", rows[i].test, isa_name(rows[i].isa), rows[i].threads, rows[i].rate, rows[i].fraction);
+        std::printf("]}\n");
+    } else {
+        std::printf("pixlit-bench-raster  %dx%d  rgba8888 + f32 depth  (memset colour+depth: %.1f Mpixel/s)\n", kW, kH, memset_mpix);
+        std::printf("%-18s %-7s %-7s %12s %16s\n", "test", "isa", "threads", "rate", "of memset");
+        for (const Row& r : rows) {
+            if (r.fraction > 0.0)
+                std::printf("%-18s %-7s %-7d %9.1f Mp/s %15.1f%%\n", r.test, isa_name(r.isa), r.threads, r.rate, 100.0 * r.fraction);
+            else
+                std::printf("%-18s %-7s %-7d %9.2f Mt/s %16s\n", r.test, isa_name(r.isa), r.threads, r.rate, "-");
+        }
+    }
+    return 0;
+}
