@@ -89,10 +89,11 @@ TEST_CASE("8-bit to 5/6-bit quantisation and back round exactly, every value") {
 }
 
 TEST_CASE("RGB565: every 16-bit value unpacks and packs back to itself") {
+    std::int64_t bad = 0;
     for (std::uint32_t p = 0; p < 65536; ++p) {
         const Rgba8 c = unpack_rgb565(static_cast<std::uint16_t>(p));
-        REQUIRE(c.a == 255);
-        REQUIRE(pack_rgb565(c) == p);
+        if (!(c.a == 255)) ++bad;
+        if (!(pack_rgb565(c) == p)) ++bad;
     }
     // Round trip 8 -> 565 -> 8 errs by at most half a step: 255/62 -> 4, 255/126 -> 2.
     int max_rb = 0, max_g = 0;
@@ -108,6 +109,7 @@ TEST_CASE("RGB565: every 16-bit value unpacks and packs back to itself") {
     CHECK(pack_rgb565(Rgba8{255, 0, 0, 0}) == 0xF800);
     CHECK(pack_rgb565(Rgba8{0, 255, 0, 0}) == 0x07E0);
     CHECK(pack_rgb565(Rgba8{0, 0, 255, 0}) == 0x001F);
+    CHECK(bad == 0);
 }
 
 TEST_CASE("pack_pixel byte order per format, round trips and the float path") {
@@ -196,6 +198,7 @@ TEST_CASE("bad format values and null pointers are rejected without writing") {
 }
 
 TEST_CASE("RGB565 ordered dither: exact ends, monotonic, unbiased over a 4x4 block") {
+    std::int64_t bad = 0;
     double worst_rb = 0.0, worst_g = 0.0;
     for (int v = 0; v < 256; ++v) {
         const std::uint8_t b = static_cast<std::uint8_t>(v);
@@ -204,13 +207,13 @@ TEST_CASE("RGB565 ordered dither: exact ends, monotonic, unbiased over a 4x4 blo
             for (int x = 0; x < 4; ++x) {
                 const std::uint16_t p = pack_rgb565_dither(Rgba8{b, b, b, 255}, x, y);
                 const int r5 = p >> 11, g6 = (p >> 5) & 63, b5 = p & 31;
-                REQUIRE(r5 == b5);
+                if (!(r5 == b5)) ++bad;
                 // Always one of the two nearest levels.
-                REQUIRE(std::fabs(r5 - v * 31 / 255.0) < 1.0);
-                REQUIRE(std::fabs(g6 - v * 63 / 255.0) < 1.0);
+                if (!(std::fabs(r5 - v * 31 / 255.0) < 1.0)) ++bad;
+                if (!(std::fabs(g6 - v * 63 / 255.0) < 1.0)) ++bad;
                 if (v > 0) {
                     const std::uint16_t q = pack_rgb565_dither(Rgba8{static_cast<std::uint8_t>(v - 1), 0, 0, 0}, x, y);
-                    REQUIRE((q >> 11) <= r5);
+                    if (!((q >> 11) <= r5)) ++bad;
                 }
                 sum_r += r5;
                 sum_g += g6;
@@ -234,6 +237,7 @@ TEST_CASE("RGB565 ordered dither: exact ends, monotonic, unbiased over a 4x4 blo
     for (int y = 0; y < 4; ++y)
         for (int x = 0; x < 4; ++x) seen |= 1u << bayer4(x, y);
     CHECK(seen == 0xFFFFu);
+    CHECK(bad == 0);
 }
 
 TEST_CASE("dithered rows written as strips and tiles equal the whole frame") {
@@ -326,9 +330,10 @@ TEST_CASE("clear rejects non-finite colours and invalid views before writing") {
 }
 
 TEST_CASE("depth conversions: d16 exact for every value, d32 against double") {
+    std::int64_t bad = 0;
     for (std::uint32_t d = 0; d < 65536; ++d) {
         const float z = depth_from_d16(static_cast<std::uint16_t>(d));
-        REQUIRE(depth_to_d16(z) == d);
+        if (!(depth_to_d16(z) == d)) ++bad;
     }
     Rng rng(0xDE97u);
     const std::int64_t n = pixlit::test::scaled_count(1000000, 20000);
@@ -346,6 +351,7 @@ TEST_CASE("depth conversions: d16 exact for every value, d32 against double") {
     CHECK(depth_to_d32(1.0f) == 0xFFFFFFFFu);
     CHECK(depth_to_d32(0.5f) == 0x80000000u);  // 2147483647.5 rounds up
     CHECK(depth_to_d16(0.5f) == 32768);
+    CHECK(bad == 0);
 }
 
 TEST_CASE("depth clear and single-depth helpers, every format, guards intact") {

@@ -56,25 +56,29 @@ T random_fixed(Rng& rng) {
 #define PIXLIT_FIXED_FORMATS Q1_15, Q2_14, Q4_12, Q8_8, Q16_16, Fx28_4, Fx24_8, UQ0_8, UQ0_16, UQ8_8
 
 TEST_CASE("Q1_15: every value converts exactly to double and float and back") {
+    std::int64_t bad = 0;
     for (std::int32_t raw = -32768; raw <= 32767; ++raw) {
         const Q1_15 q = Q1_15::from_raw(static_cast<std::int16_t>(raw));
         const double d = raw / 32768.0;
-        REQUIRE(q.to_double() == d);
-        REQUIRE(static_cast<double>(q.to_float()) == d);
-        REQUIRE(Q1_15::from_double(d).raw == raw);
-        REQUIRE(Q1_15::from_float(static_cast<float>(d)).raw == raw);
+        if (!(q.to_double() == d)) ++bad;
+        if (!(static_cast<double>(q.to_float()) == d)) ++bad;
+        if (!(Q1_15::from_double(d).raw == raw)) ++bad;
+        if (!(Q1_15::from_float(static_cast<float>(d)).raw == raw)) ++bad;
     }
+    CHECK(bad == 0);
 }
 
 TEST_CASE("Q1_15: every midpoint rounds to even, every near-midpoint to nearest") {
+    std::int64_t bad = 0;
     for (std::int32_t raw = -32768; raw <= 32767; ++raw) {
         const double mid = (raw + 0.5) / 32768.0;
         const std::int32_t even = (raw & 1) == 0 ? raw : raw + 1;
-        REQUIRE(Q1_15::from_double(mid).raw == (even > 32767 ? 32767 : even));
+        if (!(Q1_15::from_double(mid).raw == (even > 32767 ? 32767 : even))) ++bad;
         const double below = std::nextafter(mid, -10.0), above = std::nextafter(mid, 10.0);
-        REQUIRE(Q1_15::from_double(below).raw == raw);
-        REQUIRE(Q1_15::from_double(above).raw == (raw + 1 > 32767 ? 32767 : raw + 1));
+        if (!(Q1_15::from_double(below).raw == raw)) ++bad;
+        if (!(Q1_15::from_double(above).raw == (raw + 1 > 32767 ? 32767 : raw + 1))) ++bad;
     }
+    CHECK(bad == 0);
 }
 
 TEST_CASE_TEMPLATE("from_double/from_float match nearest-even with saturation", T, PIXLIT_FIXED_FORMATS) {
@@ -161,16 +165,18 @@ TEST_CASE_TEMPLATE("add_sat/sub_sat/neg_sat saturate, add_wrap/sub_wrap wrap", T
 }
 
 TEST_CASE("UQ0_8: every pair multiplies exactly (wide), rounded and floored") {
+    std::int64_t bad = 0;
     for (int a = 0; a < 256; ++a) {
         for (int b = 0; b < 256; ++b) {
             const UQ0_8 x = UQ0_8::from_raw(static_cast<std::uint8_t>(a));
             const UQ0_8 y = UQ0_8::from_raw(static_cast<std::uint8_t>(b));
             const double p = static_cast<double>(a * b);
-            REQUIRE(mul_wide(x, y).to_double() == x.to_double() * y.to_double());
-            REQUIRE(mul_round(x, y).raw == clamp_raw<UQ0_8>(ref_round_half_up(p, 8)));
-            REQUIRE(mul_floor(x, y).raw == static_cast<std::int64_t>(std::floor(p / 256.0)));
+            if (!(mul_wide(x, y).to_double() == x.to_double() * y.to_double())) ++bad;
+            if (!(mul_round(x, y).raw == clamp_raw<UQ0_8>(ref_round_half_up(p, 8)))) ++bad;
+            if (!(mul_floor(x, y).raw == static_cast<std::int64_t>(std::floor(p / 256.0)))) ++bad;
         }
     }
+    CHECK(bad == 0);
 }
 
 TEST_CASE("Q1_15: products of all pairs of 8-bit-significant values, and random pairs") {
@@ -255,23 +261,27 @@ TEST_CASE("convert between formats rounds half up and saturates") {
 }
 
 TEST_CASE("div255_round and div255_floor are exact over their stated domains") {
+    std::int64_t bad = 0;
     for (std::uint32_t x = 0; x <= 65534u + 127u; ++x)
-        REQUIRE(div255_round(x) == static_cast<std::uint32_t>(std::floor(x / 255.0 + 0.5)));
-    for (std::uint32_t x = 0; x <= 65534u; ++x) REQUIRE(div255_floor(x) == x / 255u);
+        if (!(div255_round(x) == static_cast<std::uint32_t>(std::floor(x / 255.0 + 0.5)))) ++bad;
+    for (std::uint32_t x = 0; x <= 65534u; ++x) if (!(div255_floor(x) == x / 255u)) ++bad;
+    CHECK(bad == 0);
 }
 
 TEST_CASE("Unorm8: every pair multiplies to the nearest a*b/255; saturating add/sub") {
+    std::int64_t bad = 0;
     for (int a = 0; a < 256; ++a) {
         for (int b = 0; b < 256; ++b) {
             const Unorm8 x = Unorm8::from_raw(static_cast<std::uint8_t>(a));
             const Unorm8 y = Unorm8::from_raw(static_cast<std::uint8_t>(b));
             const double exact = a * b / 255.0;
             const int got = mul(x, y).raw;
-            REQUIRE(std::fabs(got - exact) < 0.5);  // strictly: a*b/255 is never a tie
-            REQUIRE(add_sat(x, y).raw == (a + b > 255 ? 255 : a + b));
-            REQUIRE(sub_sat(x, y).raw == (a - b < 0 ? 0 : a - b));
+            if (!(std::fabs(got - exact) < 0.5)) ++bad;  // strictly: a*b/255 is never a tie
+            if (!(add_sat(x, y).raw == (a + b > 255 ? 255 : a + b))) ++bad;
+            if (!(sub_sat(x, y).raw == (a - b < 0 ? 0 : a - b))) ++bad;
         }
     }
+    CHECK(bad == 0);
 }
 
 TEST_CASE("Unorm8 from_float is round(clamp(v,0,1)*255) for every float near a step") {
