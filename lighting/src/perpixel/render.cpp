@@ -297,7 +297,7 @@ Status render(const Scene& scene, const RenderOptions& opt, const ColorView& col
     }
     float* vbuf = reinterpret_cast<float*>(base + wl.vertex_offset);
     raster::Rasterizer rast(base + wl.arena_offset, wl.arena_bytes);
-    st = rast.set_threads(opt.threads);
+    st = rast.set_thread_pool(opt.pool);
     if (st != Status::ok) return st;
 
     const std::int32_t frame_w = opt.frame_width > 0 ? opt.frame_width : color.width;

@@ -24,6 +24,8 @@
 #include "pixlit/platform/cpu.h"
 
 namespace pixlit {
+class ThreadPool;   // pixlit/platform/threads.h (hosted builds with threads)
+
 namespace lighting {
 
 struct SceneMaterial {
@@ -83,7 +85,7 @@ struct RenderOptions {
     const std::uint8_t* cube_map = nullptr;  // a map of cube_size from cube_map.h, or null:
                                              // generated into the workspace
     Isa isa = best_isa();
-    int threads = 1;
+    ThreadPool* pool = nullptr;              // pixlit/platform/threads.h; null: this thread only
     std::int32_t frame_width = 0;            // 0: the colour view is the whole frame
     std::int32_t frame_height = 0;
 };
