@@ -214,6 +214,8 @@ TEST_CASE("float image metrics: known differences, NaN, mixed formats") {
     CHECK(r.within());
     CHECK(r.max_diff == doctest::Approx(0.5 / 255.0).epsilon(1e-3));
     CHECK(compare_images_f32(b.view(), ImageF(4, 2).view(), 1.0).size_mismatch);
+    CHECK(images_match_f32("support_f32_equal", b.view(), ref.view(), 1.0 / 255.0));
+    CHECK_FALSE(images_match_f32("support_f32_differs", b.view(), ref.view(), 1e-4));
 }
 
 TEST_CASE("Rng: deterministic across platforms, bounded, roughly uniform") {

@@ -293,4 +293,13 @@ bool images_match(const char* name, const ColorView& actual, const ColorView& ex
     return false;
 }
 
+bool images_match_f32(const char* name, const ColorView& actual, const ColorView& expected,
+                      double tolerance, std::int64_t max_bad_pixels, bool include_alpha) {
+    const CompareReportF r = compare_images_f32(actual, expected, tolerance, include_alpha);
+    if (r.within(max_bad_pixels)) return true;
+    std::printf("image '%s' differs: %s\n", name, describe(r).c_str());
+    write_failure_images(name, actual, expected, 0);
+    return false;
+}
+
 }  // namespace pixlit::test

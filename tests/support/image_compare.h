@@ -118,6 +118,12 @@ bool write_failure_images(const char* name, const ColorView& actual, const Color
 bool images_match(const char* name, const ColorView& actual, const ColorView& expected,
                   int tolerance = 0, std::int64_t max_bad_pixels = 0, bool include_alpha = true);
 
+// Float flavour: compare_images_f32, and on failure print the report and write the images
+// (converted to 8 bits for viewing).
+bool images_match_f32(const char* name, const ColorView& actual, const ColorView& expected,
+                      double tolerance, std::int64_t max_bad_pixels = 0,
+                      bool include_alpha = true);
+
 }  // namespace pixlit::test
 
 #endif
