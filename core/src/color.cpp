@@ -88,6 +88,12 @@ Status check_span(const ColorView& v, std::int32_t x, std::int32_t y, std::int32
     return Status::ok;
 }
 
+// Frame coordinate origin + x reduced mod 4 (all the Bayer matrix uses), computed unsigned
+// so that an origin near INT32_MAX cannot overflow.
+std::int32_t frame_mod4(std::int32_t origin, std::int32_t x) noexcept {
+    return static_cast<std::int32_t>((static_cast<std::uint32_t>(origin) + static_cast<std::uint32_t>(x)) & 3u);
+}
+
 Status check_depth(float z) noexcept {
     if (!is_finite(z)) return Status::non_finite;
     if (z < 0.0f || z > 1.0f) return Status::invalid_value;
@@ -157,7 +163,7 @@ Status write_pixel(const ColorView& v, std::int32_t x, std::int32_t y, Rgba8 c,
     if (s != Status::ok) return s;
     std::uint8_t* p = pixel_address(v, x, y);
     if (dither == Dither::ordered && v.format == PixelFormat::rgb565) {
-        store_u16(p, pack_rgb565_dither(c, v.origin_x + x, v.origin_y + y));
+        store_u16(p, pack_rgb565_dither(c, frame_mod4(v.origin_x, x), frame_mod4(v.origin_y, y)));
     } else {
         pack_known(v.format, c, p);
     }
@@ -194,9 +200,9 @@ Status write_row(const ColorView& v, std::int32_t x, std::int32_t y, const Rgba8
     std::uint8_t* p = pixel_address(v, x, y);
     const std::size_t bpp = static_cast<std::size_t>(bytes_per_pixel(v.format));
     if (dither == Dither::ordered && v.format == PixelFormat::rgb565) {
-        const std::int32_t fx = v.origin_x + x, fy = v.origin_y + y;
+        const std::int32_t fy = frame_mod4(v.origin_y, y);
         for (std::int32_t i = 0; i < count; ++i, p += bpp)
-            store_u16(p, pack_rgb565_dither(src[i], fx + i, fy));
+            store_u16(p, pack_rgb565_dither(src[i], frame_mod4(v.origin_x, x + i), fy));
     } else {
         for (std::int32_t i = 0; i < count; ++i, p += bpp) pack_known(v.format, src[i], p);
     }

@@ -263,6 +263,16 @@ TEST_CASE("dithered rows written as strips and tiles equal the whole frame") {
     }
     for (std::int32_t y = 0; y < h; ++y)
         CHECK(std::memcmp(vw.row(y), vp.row(y), static_cast<std::size_t>(w * 2)) == 0);
+    // An origin at the end of the int32 range dithers like its position mod 4 (no overflow).
+    ColorView far = vp;
+    far.origin_x = std::numeric_limits<std::int32_t>::max() - 1;  // 2 mod 4
+    far.origin_y = std::numeric_limits<std::int32_t>::max();
+    REQUIRE(write_row(far, 0, 0, src.data(), w, Dither::ordered) == Status::ok);
+    for (std::int32_t x = 0; x < w; ++x) {
+        std::uint16_t got;
+        std::memcpy(&got, pixel_address(far, x, 0), 2);
+        CHECK(got == pack_rgb565_dither(src[static_cast<std::size_t>(x)], (2 + x) & 3, 3));
+    }
     CHECK(whole.check_guards().ok());
     CHECK(parts.check_guards().ok());
 }
