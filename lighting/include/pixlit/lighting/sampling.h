@@ -91,7 +91,7 @@ Status build_mip_chain(const TextureView& base, void* memory, std::size_t bytes,
 // Level of detail from the raster's UV derivatives per pixel (OpenGL 3.8.9):
 // lod = log2(max(|(du/dx, dv/dx) * size|, |(du/dy, dv/dy) * size|)) with size = level 0's
 // (width, height). <= 0 magnifies (level 0). Non-finite or zero derivatives give 0; the
-// result is clamped to [-32, 32].
+// result is clamped to [-32, 32]; derivatives whose squares underflow count as zero.
 float mip_lod(std::int32_t width, std::int32_t height, float dudx, float dvdx, float dudy,
               float dvdy) noexcept;
 
