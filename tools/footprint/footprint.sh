@@ -103,8 +103,8 @@ for opt in Os O2; do
   echo
   echo "### -$opt, linked configurations (app minus the empty baseline app, --gc-sections, bytes)"
   echo
-  echo "| app | flash (.text+.rodata+unwind) | .text | .rodata | RAM (.data+.bss) | runs on mps2-an386 |"
-  echo "|---|---:|---:|---:|---:|---|"
+  echo "| app | flash (.text+.rodata+unwind) | .text | .rodata | RAM (.data+.bss) | stack high-water | runs on mps2-an386 |"
+  echo "|---|---:|---:|---:|---:|---:|---|"
   for elf in "$b"/fp-*.elf; do
     app=$(basename "$elf" .elf); app=${app#fp-}
     [ "$app" = baseline ] && continue
@@ -117,7 +117,9 @@ for opt in Os O2; do
         ran="FAILED (exit $?)"; fail=1
       fi
     fi
-    echo "| $app | $(( (t - bt) + (r - br) + (u - bu) )) | $((t - bt)) | $((r - br)) | $(( (d - bd) + (bs - bb) )) | $ran |"
+    stack=$(sed -n 's/^stack_bytes=//p' "$b/$app.run.log" 2>/dev/null | head -n 1)
+    extra=$(grep -E '^(arena_bytes_needed|rasterizer_bytes)=' "$b/$app.run.log" 2>/dev/null | tr '\n' ' ' || true)
+    echo "| $app | $(( (t - bt) + (r - br) + (u - bu) )) | $((t - bt)) | $((r - br)) | $(( (d - bd) + (bs - bb) )) | ${stack:-n/a} | $ran ${extra:+($extra)} |"
   done
   echo
   echo "Per module inside each linked app (from the linker map; bytes of .text / .rodata / .data+.bss):"

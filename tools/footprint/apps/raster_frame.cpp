@@ -9,6 +9,8 @@
 #include "pixlit/raster/raster.h"
 #include "pixlit/raster/shaders.h"
 
+#include "footprint_probe.h"
+
 namespace {
 constexpr std::int32_t kWidth = 320;
 constexpr std::int32_t kHeight = 240;
@@ -42,7 +44,12 @@ int main() {
     call.color = color;
     call.depth = &depth;
     pr::Rasterizer rasterizer(g_arena, kArenaBytes);
+    footprint::paint_stack();
     const pr::FlatUniforms white;
     if (pr::draw_flat(rasterizer, call, white, pixlit::Isa::scalar) != pixlit::Status::ok) return 2;
+    footprint::report("stack_bytes", footprint::stack_used());
+    footprint::report("arena_bytes_needed",
+                      pr::Rasterizer::arena_bytes_for(kWidth, kHeight, kTrianglesPerFlush, 0, 0));
+    footprint::report("rasterizer_bytes", sizeof(pr::Rasterizer));
     return g_color[120 * kWidth + 160] == 0xFFFFu ? 0 : 1;
 }

@@ -10,6 +10,8 @@
 #include "pixlit/raster/raster.h"
 #include "pixlit/raster/shaders.h"
 
+#include "footprint_probe.h"
+
 namespace {
 constexpr std::int32_t kWidth = 320;
 constexpr std::int32_t kHeight = 240;
@@ -30,6 +32,7 @@ int main() {
                                       0.0f, 0.9f, 0.2f, 1.0f};
     static const std::uint16_t indices[] = {0, 1, 2};
     pr::Rasterizer rasterizer(g_arena, kArenaBytes);
+    footprint::paint_stack();
     const pr::FlatUniforms white;
     for (std::int32_t y0 = 0; y0 < kHeight; y0 += kStripRows) {
         pixlit::ColorView color = pixlit::make_color_view(g_color, kWidth, kStripRows, kWidth * 2,
@@ -52,5 +55,9 @@ int main() {
         if (pr::draw_flat(rasterizer, call, white, pixlit::Isa::scalar) != pixlit::Status::ok) return 2;
         if (y0 <= 120 && 120 < y0 + kStripRows) g_centre = g_color[(120 - y0) * kWidth + 160];
     }
+    footprint::report("stack_bytes", footprint::stack_used());
+    footprint::report("arena_bytes_needed",
+                      pr::Rasterizer::arena_bytes_for(kWidth, kStripRows, kTrianglesPerFlush, 0, 0));
+    footprint::report("rasterizer_bytes", sizeof(pr::Rasterizer));
     return g_centre == 0xFFFFu ? 0 : 1;
 }
