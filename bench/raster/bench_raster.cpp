@@ -103,7 +103,7 @@ int main(int argc, char** argv) {
     std::vector<float> depth(static_cast<std::size_t>(kW) * kH, 1.0f);
     const ColorView cv = make_color_view(color.data(), kW, kH, kW * 4, PixelFormat::rgba8888);
     const DepthView dv = make_depth_view(depth.data(), kW, kH, kW * 4, DepthFormat::f32);
-    const std::size_t arena_bytes = pr::Rasterizer::arena_bytes_for(kW, kH, 16384, 0);
+    const std::size_t arena_bytes = pr::Rasterizer::arena_bytes_for(kW, kH, 4096, 0);
     std::vector<std::uint8_t> arena(arena_bytes);
     pr::Rasterizer rast(arena.data(), arena.size());
     pr::FlatUniforms u;

@@ -79,6 +79,14 @@ inline simd::M32 depth_compare(pr::DepthFunc f, T frag, T stored) {
     return simd::mask_false();
 }
 
+// Bit count of a lane mask without a libgcc call on ISAs without popcnt.
+inline std::uint64_t count_bits(std::uint32_t m) {
+    m = m - ((m >> 1) & 0x55555555u);
+    m = (m & 0x33333333u) + ((m >> 2) & 0x33333333u);
+    m = (m + (m >> 4)) & 0x0F0F0F0Fu;
+    return static_cast<std::uint64_t>((m * 0x01010101u) >> 24);
+}
+
 inline float clamp_unit(float x) { return x < 0.0f ? 0.0f : (x > 1.0f ? 1.0f : x); }
 
 // Float colour channel -> 8 bits: clamp to [0, 1] (NaN -> 0, as core/color.h), then
@@ -108,8 +116,21 @@ inline void pack_rgba8(const pr::ColorBlock<kN>& c, std::uint32_t* out) {
 // view for lanes outside [lo, hi): never dereferenced there).
 template <class Shader>
 inline void write_color(const ::pixlit::ColorView& view, std::int32_t vx0, std::int32_t vy,
-                        std::uint32_t mask, const pr::ColorBlock<kN>& c) {
+                        std::uint32_t mask, bool full, const pr::ColorBlock<kN>& c) {
     std::uint8_t* row = view.row(vy);
+    if (full && (view.format == ::pixlit::PixelFormat::rgba8888 || view.format == ::pixlit::PixelFormat::bgra8888)) {
+        // Every lane is inside the view: blend with the old pixels and store whole vectors.
+        alignas(32) std::uint32_t px[kN];
+        pack_rgba8<Shader>(c, px);
+        simd::I32 v = simd::load_i32(reinterpret_cast<const std::int32_t*>(px));
+        if (view.format == ::pixlit::PixelFormat::bgra8888)
+            v = (v & simd::set1_i32(static_cast<std::int32_t>(0xFF00FF00u))) |
+                simd::sll<16>(v & simd::set1_i32(0xFF)) | (simd::srl<16>(v) & simd::set1_i32(0xFF));
+        std::uint8_t* d = row + static_cast<std::ptrdiff_t>(vx0) * 4;
+        if (mask != (1u << kN) - 1u) v = simd::select(simd::mask_from_bits(mask), v, simd::load_bytes(d));
+        simd::store_bytes(d, v);
+        return;
+    }
     switch (view.format) {
         case ::pixlit::PixelFormat::rgba8888:
         case ::pixlit::PixelFormat::bgra8888: {
@@ -255,6 +276,16 @@ void rasterize_tile(const Shader& shader, const pr::TileJob& job, pr::RasterStat
     for (std::int32_t ti = 0; ti < job.triangle_count; ++ti) {
         const auto* tri = reinterpret_cast<const pr::TriangleRecord*>(
             job.records + static_cast<std::size_t>(job.triangles[ti]) * static_cast<std::size_t>(job.record_stride));
+#if defined(__GNUC__)
+        // Records are visited in bin order, scattered over the arena: fetch ahead.
+        if (ti + 2 < job.triangle_count) {
+            const std::uint8_t* next = job.records + static_cast<std::size_t>(job.triangles[ti + 2]) *
+                                                         static_cast<std::size_t>(job.record_stride);
+            __builtin_prefetch(next);
+            __builtin_prefetch(next + 64);
+            __builtin_prefetch(next + 128);
+        }
+#endif
         const std::int32_t rx0 = tri->min_x > job.x0 ? tri->min_x : job.x0;
         const std::int32_t ry0 = tri->min_y > job.y0 ? tri->min_y : job.y0;
         const std::int32_t rx1 = tri->max_x + 1 < job.x1 ? tri->max_x + 1 : job.x1;
@@ -324,15 +355,25 @@ void rasterize_tile(const Shader& shader, const pr::TileJob& job, pr::RasterStat
                 const std::int32_t vy = py - job.color.origin_y;
                 const int lo = rx0 > bx ? rx0 - bx : 0;             // lanes [lo, hi) in the view
                 const int hi = rx1 - bx < kN ? rx1 - bx : kN;
+                // Whole-vector loads and stores are allowed when every lane is inside the
+                // rectangle this tile job owns.
+                const bool full = lo == 0 && hi == kN;
                 if (job.has_depth) {
                     std::uint8_t* drow = job.depth.row(vy);
                     const std::uint32_t before = mask;
                     switch (job.depth.format) {
                         case ::pixlit::DepthFormat::d16: {
                             std::uint16_t* d = reinterpret_cast<std::uint16_t*>(drow) + vx0;
+                            const simd::I32 q = depth_to_d16(z);
+                            if (full) {
+                                const simd::I32 old = simd::load_u16(d);
+                                mask &= simd::movemask(depth_compare(job.depth_func, q, old));
+                                if (job.depth_write && mask != 0)
+                                    simd::store_u16(d, simd::select(simd::mask_from_bits(mask), q, old));
+                                break;
+                            }
                             alignas(32) std::int32_t old[kN] = {};
                             for (int i = lo; i < hi; ++i) old[i] = d[i];
-                            const simd::I32 q = depth_to_d16(z);
                             mask &= simd::movemask(depth_compare(job.depth_func, q, simd::load_i32(old)));
                             if (job.depth_write && mask != 0) {
                                 alignas(32) std::int32_t nq[kN];
@@ -344,10 +385,19 @@ void rasterize_tile(const Shader& shader, const pr::TileJob& job, pr::RasterStat
                         }
                         case ::pixlit::DepthFormat::d32: {
                             std::uint32_t* d = reinterpret_cast<std::uint32_t*>(drow) + vx0;
+                            const simd::I32 q = depth_to_d32_biased(z);
+                            if (full) {
+                                const simd::I32 bias = simd::set1_i32(static_cast<std::int32_t>(0x80000000u));
+                                const simd::I32 old = simd::load_i32(reinterpret_cast<const std::int32_t*>(d)) ^ bias;
+                                mask &= simd::movemask(depth_compare(job.depth_func, q, old));
+                                if (job.depth_write && mask != 0)
+                                    simd::store(reinterpret_cast<std::int32_t*>(d),
+                                                simd::select(simd::mask_from_bits(mask), q, old) ^ bias);
+                                break;
+                            }
                             alignas(32) std::int32_t old[kN] = {};
                             for (int i = lo; i < hi; ++i)
                                 old[i] = static_cast<std::int32_t>(d[i] ^ 0x80000000u);
-                            const simd::I32 q = depth_to_d32_biased(z);
                             mask &= simd::movemask(depth_compare(job.depth_func, q, simd::load_i32(old)));
                             if (job.depth_write && mask != 0) {
                                 alignas(32) std::int32_t nq[kN];
@@ -360,6 +410,13 @@ void rasterize_tile(const Shader& shader, const pr::TileJob& job, pr::RasterStat
                         }
                         case ::pixlit::DepthFormat::f32: {
                             float* d = reinterpret_cast<float*>(drow) + vx0;
+                            if (full) {
+                                const simd::F32 old = simd::load_f32(d);
+                                mask &= simd::movemask(depth_compare(job.depth_func, z, old));
+                                if (job.depth_write && mask != 0)
+                                    simd::store(d, simd::select(simd::mask_from_bits(mask), z, old));
+                                break;
+                            }
                             alignas(32) float old[kN] = {};
                             for (int i = lo; i < hi; ++i) old[i] = d[i];
                             mask &= simd::movemask(depth_compare(job.depth_func, z, simd::load_f32(old)));
@@ -372,7 +429,7 @@ void rasterize_tile(const Shader& shader, const pr::TileJob& job, pr::RasterStat
                             break;
                         }
                     }
-                    depth_failed += static_cast<std::uint64_t>(__builtin_popcount(before & ~mask));
+                    depth_failed += count_bits(before & ~mask);
                     if (mask == 0) continue;
                 }
 
@@ -404,8 +461,8 @@ void rasterize_tile(const Shader& shader, const pr::TileJob& job, pr::RasterStat
                     interpolate_fixed(*tri, fixed, job.fixed_count, bx, py, mask, fb);
 
                 shader.shade(fb, cb);
-                write_color<Shader>(job.color, bx - job.color.origin_x, vy, mask, cb);
-                shaded += static_cast<std::uint64_t>(__builtin_popcount(mask));
+                write_color<Shader>(job.color, bx - job.color.origin_x, vy, mask, full, cb);
+                shaded += count_bits(mask);
             }
         }
     }
