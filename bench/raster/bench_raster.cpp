@@ -103,11 +103,13 @@ int main(int argc, char** argv) {
     std::vector<float> depth(static_cast<std::size_t>(kW) * kH, 1.0f);
     const ColorView cv = make_color_view(color.data(), kW, kH, kW * 4, PixelFormat::rgba8888);
     const DepthView dv = make_depth_view(depth.data(), kW, kH, kW * 4, DepthFormat::f32);
-    const std::size_t arena_bytes = pr::Rasterizer::arena_bytes_for(kW, kH, 4096, 0);
+    const std::size_t arena_bytes = pr::Rasterizer::arena_bytes_for(kW, kH, 110000, 0);
     std::vector<std::uint8_t> arena(arena_bytes);
     pr::Rasterizer rast(arena.data(), arena.size());
     pr::FlatUniforms u;
 
+    // The arena holds a whole frame of small triangles: one flush, so each tile's colour
+    // and depth are fetched once (smaller arenas re-touch every tile per flush).
     // memset limit: colour + depth written once, best of reps.
     double memset_s = 1e30;
     for (int r = 0; r < reps + 2; ++r) {

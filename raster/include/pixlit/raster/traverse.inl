@@ -332,6 +332,23 @@ void rasterize_tile(const Shader& shader, const pr::TileJob& job, pr::RasterStat
         const std::int32_t bx_begin = job.tile_x + ((rx0 - job.tile_x) / kN) * kN;
         for (std::int32_t py = ry0; py < ry1; ++py) {
             const float fj = static_cast<float>(py - job.tile_y);
+#if defined(__GNUC__)
+            // Tile rows are a stride apart, which hardware prefetchers follow poorly: fetch
+            // the colour and depth bytes of the row two ahead.
+            if (py + 2 < ry1) {
+                const std::int32_t vyp = py + 2 - job.color.origin_y;
+                const std::uint8_t* cp = job.color.row(vyp) +
+                    static_cast<std::ptrdiff_t>(rx0 - job.color.origin_x) * ::pixlit::bytes_per_pixel(job.color.format);
+                const std::ptrdiff_t cbytes = static_cast<std::ptrdiff_t>(rx1 - rx0) * ::pixlit::bytes_per_pixel(job.color.format);
+                for (std::ptrdiff_t o = 0; o < cbytes; o += 64) __builtin_prefetch(cp + o, 1);
+                if (job.has_depth) {
+                    const std::uint8_t* dp = job.depth.row(vyp) +
+                        static_cast<std::ptrdiff_t>(rx0 - job.depth.origin_x) * ::pixlit::bytes_per_depth(job.depth.format);
+                    const std::ptrdiff_t dbytes = static_cast<std::ptrdiff_t>(rx1 - rx0) * ::pixlit::bytes_per_depth(job.depth.format);
+                    for (std::ptrdiff_t o = 0; o < dbytes; o += 64) __builtin_prefetch(dp + o, 1);
+                }
+            }
+#endif
             simd::I32 erow[3];
             for (int k = 0; k < live; ++k)
                 erow[k] = simd::set1_i32(wrap_i32(ec[k] + static_cast<std::int64_t>(ea[k]) * bx_begin +
