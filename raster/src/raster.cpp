@@ -20,6 +20,25 @@ constexpr std::int64_t floor_div(std::int64_t a, std::int64_t b) noexcept {
 
 bool finite(double x) noexcept { return std::isfinite(x); }
 
+// Round to nearest, ties to even (= nearbyint in the default rounding mode) for
+// |x| < 2^51, without a libm call: adding and subtracting 1.5 * 2^52 leaves no fraction bits.
+double round_even(double x) noexcept {
+    constexpr double kMagic = 6755399441055744.0;
+    return (x + kMagic) - kMagic;
+}
+
+// 2^-floor(log2(m)) for finite m > 0 whose exponent is in [-1022, 1022] (every float is),
+// built from the exponent bits: exact, and no ilogb/ldexp library calls.
+double pow2_scale(double m) noexcept {
+    std::uint64_t bits;
+    std::memcpy(&bits, &m, sizeof bits);
+    const std::int64_t e = static_cast<std::int64_t>((bits >> 52) & 0x7FFu) - 1023;
+    const std::uint64_t sbits = static_cast<std::uint64_t>(1023 - e) << 52;
+    double r;
+    std::memcpy(&r, &sbits, sizeof r);
+    return r;
+}
+
 // A clip-space vertex scaled by a positive factor s (homogeneous: the same point): inputs are
 // scaled by a power of two so that max(|x|, |y|, |z|, |w|) is in [1, 2), which keeps every
 // plane distance and intersection well conditioned even for 1e30 coordinates. Varyings are
@@ -114,11 +133,11 @@ std::int32_t snap(double v) noexcept {
     // Round to nearest (ties away from zero): a fixed rule that the reference in the tests
     // reproduces. The guard band keeps |v| < 2^(kCoordBits - 8); clamp anyway for the
     // rounding slack of the clipper.
-    double s = std::nearbyint(v * kSubpixelOne);
     const double lim = static_cast<double>((std::int32_t{1} << kCoordBits) - 1);
+    double s = v * kSubpixelOne;
     if (s > lim) s = lim;
     if (s < -lim) s = -lim;
-    return static_cast<std::int32_t>(s);
+    return static_cast<std::int32_t>(round_even(s));
 }
 
 }  // namespace
@@ -280,9 +299,7 @@ void fetch(const SetupContext& ctx, std::uint32_t index, ClipVertex* out) noexce
     if (std::fabs(out->z) > m) m = std::fabs(out->z);
     if (std::fabs(out->w) > m) m = std::fabs(out->w);
     if (m > 0.0 && std::isfinite(m)) {
-        // Exact power-of-two scale.
-        const int e = std::ilogb(m);
-        out->s = std::ldexp(1.0, -e);
+        out->s = pow2_scale(m);   // exact power of two
         out->x *= out->s;
         out->y *= out->s;
         out->z *= out->s;
@@ -409,7 +426,7 @@ bool setup_triangle(const SetupContext& ctx, const WindowVertex* wv[3], const Cl
     const double qs[3] = {p[0]->q / qmax, p[1]->q / qmax, p[2]->q / qmax};
     rec->w_min = static_cast<float>(1.0 / qmax);
     for (int i = 0; i < 3; ++i) {
-        std::int32_t fq = static_cast<std::int32_t>(std::nearbyint(qs[i] * 16777216.0));
+        std::int32_t fq = static_cast<std::int32_t>(round_even(qs[i] * 16777216.0));
         rec->fixed_inv_w[i] = fq < 1 ? 1 : fq;
     }
     auto* planes = reinterpret_cast<PlaneSetup*>(rec + 1);
