@@ -10,6 +10,8 @@
 #include <cstring>
 #include <vector>
 
+#include <time.h>   // clock_gettime (host-only benchmark)
+
 #include "pixlit/config.h"
 #include "pixlit/platform/clock.h"
 #include "pixlit/platform/cpu.h"
@@ -20,6 +22,14 @@ using namespace pixlit;
 namespace pr = pixlit::raster;
 
 namespace {
+
+// Process CPU seconds (all threads): rates per CPU second are per-core rates, and unlike
+// wall-clock they hold on a machine shared with other jobs.
+double cpu_seconds() {
+    timespec t;
+    clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &t);
+    return static_cast<double>(t.tv_sec) + static_cast<double>(t.tv_nsec) * 1e-9;
+}
 
 constexpr std::int32_t kW = 1920, kH = 1080;
 
@@ -86,8 +96,10 @@ struct Row {
     const char* test;
     Isa isa;
     int threads;
-    double rate;       // Mtri/s or Mpixel/s
+    double rate;       // Mtri/s or Mpixel/s, wall clock
     double fraction;   // of memset (fill only), else 0
+    double per_core;   // Mtri or Mpixel per CPU second
+    double core_fraction;   // per-core fill rate / per-core memset rate
 };
 
 }  // namespace
@@ -111,14 +123,16 @@ int main(int argc, char** argv) {
     // The arena holds a whole frame of small triangles: one flush, so each tile's colour
     // and depth are fetched once (smaller arenas re-touch every tile per flush).
     // memset limit: colour + depth written once, best of reps.
-    double memset_s = 1e30;
+    double memset_s = 1e30, memset_cpu = 1e30;
     for (int r = 0; r < reps + 2; ++r) {
-        const double t0 = now_seconds();
+        const double t0 = now_seconds(), c0 = cpu_seconds();
         std::memset(color.data(), r & 0xFF, color.size() * 4);
         std::memset(depth.data(), 0x3F, depth.size() * 4);
         memset_s = std::min(memset_s, now_seconds() - t0);
+        memset_cpu = std::min(memset_cpu, cpu_seconds() - c0);
     }
     const double memset_mpix = static_cast<double>(kW) * kH / memset_s * 1e-6;
+    const double memset_core = static_cast<double>(kW) * kH / memset_cpu * 1e-6;
 
     const Scene small = small_triangles(quick ? 20000 : 100000);
     const Scene fill = full_screen();
@@ -128,41 +142,52 @@ int main(int argc, char** argv) {
         for (int threads = 1; threads <= 2; ++threads) {
             if (rast.set_threads(threads) != Status::ok) continue;
             // Small triangles, depth less against a cleared buffer each frame.
-            double best = 1e30;
+            double best = 1e30, best_cpu = 1e30;
             for (int r = 0; r < reps; ++r) {
                 std::fill(depth.begin(), depth.end(), 1.0f);
-                const double t0 = now_seconds();
+                const double t0 = now_seconds(), c0 = cpu_seconds();
                 if (pr::draw_flat(rast, make_call(small, cv, &dv, pr::DepthFunc::less), u, isa) != Status::ok) return 1;
                 best = std::min(best, now_seconds() - t0);
+                best_cpu = std::min(best_cpu, cpu_seconds() - c0);
             }
-            rows.push_back({"small_tri_mtri_s", isa, threads, static_cast<double>(small.idx.size() / 3) / best * 1e-6, 0.0});
+            const double ntri = static_cast<double>(small.idx.size() / 3);
+            rows.push_back({"small_tri_mtri_s", isa, threads, ntri / best * 1e-6, 0.0, ntri / best_cpu * 1e-6, 0.0});
             best = 1e30;
+            best_cpu = 1e30;
             for (int r = 0; r < reps; ++r) {
-                const double t0 = now_seconds();
+                const double t0 = now_seconds(), c0 = cpu_seconds();
                 if (pr::draw_flat(rast, make_call(fill, cv, &dv, pr::DepthFunc::lequal), u, isa) != Status::ok) return 1;
                 best = std::min(best, now_seconds() - t0);
+                best_cpu = std::min(best_cpu, cpu_seconds() - c0);
             }
             const double mpix = static_cast<double>(kW) * kH / best * 1e-6;
-            rows.push_back({"fill_mpix_s", isa, threads, mpix, mpix / memset_mpix});
+            const double mpix_core = static_cast<double>(kW) * kH / best_cpu * 1e-6;
+            rows.push_back({"fill_mpix_s", isa, threads, mpix, mpix / memset_mpix, mpix_core, mpix_core / memset_core});
         }
     }
     (void)rast.set_threads(1);
 
     if (json) {
-        std::printf("{\"bench\":\"raster\",\"width\":%d,\"height\":%d,\"quick\":%s,\"memset_mpix_s\":%.1f,\"results\":[", kW, kH,
-                    quick ? "true" : "false", memset_mpix);
+        std::printf("{\"bench\":\"raster\",\"width\":%d,\"height\":%d,\"quick\":%s,\"memset_mpix_s\":%.1f,"
+                    "\"memset_mpix_per_cpu_s\":%.1f,\"results\":[", kW, kH, quick ? "true" : "false", memset_mpix, memset_core);
         for (std::size_t i = 0; i < rows.size(); ++i)
-            std::printf("%s{\"test\":\"%s\",\"isa\":\"%s\",\"threads\":%d,\"rate\":%.3f,\"fraction_of_memset\":%.3f}",
-                        i ? "," : "", rows[i].test, isa_name(rows[i].isa), rows[i].threads, rows[i].rate, rows[i].fraction);
+            std::printf("%s{\"test\":\"%s\",\"isa\":\"%s\",\"threads\":%d,\"rate\":%.3f,\"fraction_of_memset\":%.4f,"
+                        "\"rate_per_cpu_s\":%.3f,\"per_core_fraction_of_memset\":%.4f}",
+                        i ? "," : "", rows[i].test, isa_name(rows[i].isa), rows[i].threads, rows[i].rate, rows[i].fraction,
+                        rows[i].per_core, rows[i].core_fraction);
         std::printf("]}\n");
     } else {
-        std::printf("pixlit-bench-raster  %dx%d  rgba8888 + f32 depth  (memset colour+depth: %.1f Mpixel/s)\n", kW, kH, memset_mpix);
-        std::printf("%-18s %-7s %-7s %12s %16s\n", "test", "isa", "threads", "rate", "of memset");
+        std::printf("pixlit-bench-raster  %dx%d  rgba8888 + f32 depth  (memset colour+depth: %.1f Mpixel/s wall, "
+                    "%.1f Mpixel per CPU s)\n", kW, kH, memset_mpix, memset_core);
+        std::printf("%-18s %-7s %-7s %14s %10s %16s %10s\n", "test", "isa", "threads", "wall rate", "of memset", "per CPU second",
+                    "of memset");
         for (const Row& r : rows) {
             if (r.fraction > 0.0)
-                std::printf("%-18s %-7s %-7d %9.1f Mp/s %15.1f%%\n", r.test, isa_name(r.isa), r.threads, r.rate, 100.0 * r.fraction);
+                std::printf("%-18s %-7s %-7d %9.1f Mp/s %9.1f%% %11.1f Mp/s %9.1f%%\n", r.test, isa_name(r.isa), r.threads, r.rate,
+                            100.0 * r.fraction, r.per_core, 100.0 * r.core_fraction);
             else
-                std::printf("%-18s %-7s %-7d %9.2f Mt/s %16s\n", r.test, isa_name(r.isa), r.threads, r.rate, "-");
+                std::printf("%-18s %-7s %-7d %9.2f Mt/s %10s %11.2f Mt/s %10s\n", r.test, isa_name(r.isa), r.threads, r.rate, "-",
+                            r.per_core, "-");
         }
     }
     return 0;
