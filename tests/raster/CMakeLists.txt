@@ -6,3 +6,8 @@ pixlit_add_test_suite(raster SOURCES
   ${CMAKE_CURRENT_SOURCE_DIR}/clip_test.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/consistency_test.cpp
 )
+# Under an emulator (qemu-user, QEMU boards) the heaviest randomised loops run scaled down;
+# natively they run at full size (100,000 reference triangles).
+if(CMAKE_CROSSCOMPILING OR PIXLIT_TEST_EMULATOR)
+  target_compile_definitions(pixlit-tests-raster PRIVATE PIXLIT_RASTER_TEST_EMULATED=1)
+endif()

@@ -139,7 +139,11 @@ GenTri generate(Rng& rng, TriClass c, const Rect& vp) {
 }  // namespace
 
 TEST_CASE("raster: coverage and depth match the brute-force reference on seeded triangles") {
+#if defined(PIXLIT_RASTER_TEST_EMULATED)
+    const std::int64_t total = scaled_count(20000, 2000);   // qemu-user: 20k; QEMU board: 2k
+#else
     const std::int64_t total = scaled_count(100000, 2000);
+#endif
     const Rect vp{0, 0, 256, 256};
     // An odd-sized view smaller than the viewport: the view clips, not the viewport.
     const std::int32_t VW = 203, VH = 157;
