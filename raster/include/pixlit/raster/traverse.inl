@@ -372,9 +372,10 @@ void rasterize_tile(const Shader& shader, const pr::TileJob& job, pr::RasterStat
                 const std::int32_t vy = py - job.color.origin_y;
                 const int lo = rx0 > bx ? rx0 - bx : 0;             // lanes [lo, hi) in the view
                 const int hi = rx1 - bx < kN ? rx1 - bx : kN;
-                // Whole-vector loads and stores are allowed when every lane is inside the
-                // rectangle this tile job owns.
-                const bool full = lo == 0 && hi == kN;
+                // Whole-vector loads and stores (blending unchanged lanes back) are allowed
+                // when every lane is inside the rectangle this tile job owns: inside the view
+                // and viewport, and written by no other thread.
+                const bool full = bx >= job.x0 && bx + kN <= job.x1;
                 if (job.has_depth) {
                     std::uint8_t* drow = job.depth.row(vy);
                     const std::uint32_t before = mask;
