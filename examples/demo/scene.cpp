@@ -242,7 +242,10 @@ void build_demo_scene(OwnedScene& s, std::int32_t width, std::int32_t height) {
 
 void build_quad_scene(OwnedScene& s, QuadScene which, std::int32_t width, std::int32_t height) {
     s.meshes.resize(1);
-    make_mesh(s.meshes[0], pixlit::plane_spec(2.0f, 2.0f, 8, 8), 3.0f, 2.0f);
+    const float aspect = static_cast<float>(width) / static_cast<float>(height);
+    // The quad's aspect is in the mesh, not in the model matrix: a non-uniform model scale
+    // would put the surface-local path's known error into every benchmark figure.
+    make_mesh(s.meshes[0], pixlit::plane_spec(2.0f * aspect, 2.0f, 8, 8), 3.0f, 2.0f);
     s.textures.clear();
     s.textures.push_back(brick_normal_map(256));
     pl::SceneMaterial m;
@@ -253,9 +256,8 @@ void build_quad_scene(OwnedScene& s, QuadScene which, std::int32_t width, std::i
     s.objects.clear();
     pl::SceneObject o;
     o.mesh = &s.meshes[0].mesh;
-    // The quad spans [-1, 1]^2 at z = 0; an identity camera with an orthographic-like
-    // perspective fills the view: x, y scaled so that the quad covers it with margin.
-    o.model = glm::scale(glm::mat4(1.0f), glm::vec3(1.05f * static_cast<float>(width) / static_cast<float>(height), 1.05f, 1.0f));
+    // The quad spans [-aspect, aspect] x [-1, 1] at z = 0, scaled by 1.05 to cover the view.
+    o.model = glm::scale(glm::mat4(1.0f), glm::vec3(1.05f));
     o.material = m;
     o.normal_map = s.textures[0].view();
     s.objects.push_back(o);
