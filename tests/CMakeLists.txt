@@ -68,3 +68,8 @@ add_subdirectory(platform)
 add_subdirectory(core)
 add_subdirectory(raster)
 add_subdirectory(lighting)
+
+# Conformance against Mesa (host only, needs libosmesa6-dev); owned by the GL lighting area.
+if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/conformance/CMakeLists.txt)
+  add_subdirectory(conformance)
+endif()

@@ -223,7 +223,7 @@ TEST_CASE("gl equation: hand-picked cases from the specification") {
         s.model.local_viewer = false;
         CHECK(eval<double>(s, v, up).primary.r == doctest::Approx(1.0));
     }
-    SUBCASE("spot: cone, exponent, cutoff 90 and directional lights (spec, not Mesa)") {
+    SUBCASE("spot: cone, exponent, and directional lights") {
         LightingState s = one_light(glm::vec4(0, 0, 4, 1));
         s.light[0].spot_cutoff = 30.0f;
         s.light[0].spot_exponent = 2.0f;

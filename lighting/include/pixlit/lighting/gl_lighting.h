@@ -25,8 +25,8 @@
 //   att_i = 1 / (k0 + k1 d + k2 d^2) for positional lights (d = eye-space distance), 1 for
 //           directional lights (GL applies attenuation only to positional lights).
 //   spot_i = 1 if cutoff = 180; else (-VP_i (.) s_dli)^s_rli when -VP_i . s_dli >= cos(cutoff),
-//           else 0. As the spec says, this applies to directional lights too (Mesa skips the
-//           spot test for directional lights; docs/lighting.md records the difference).
+//           else 0. As the spec says, this applies to directional lights too (P_pli V = -VP_i,
+//           the same for every vertex).
 // Alpha: c_pri.a = d_cm.a, c_sec.a = 0. GL_SINGLE_COLOR adds c_sec into c_pri before the
 // clamp and returns c_sec = 0; GL_SEPARATE_SPECULAR_COLOR clamps each to [0, 1] and the
 // caller adds c_sec after texturing (colour sum, clamped again).

@@ -1,0 +1,21 @@
+# Conformance against Mesa's own fixed-function lighting (OSMesa, offscreen, legacy GL 1.x).
+# Host only; built when Mesa's offscreen library is installed (Debian: libosmesa6-dev).
+if(CMAKE_CROSSCOMPILING OR PIXLIT_BARE_METAL OR NOT PIXLIT_HOST_IO)
+  return()
+endif()
+find_path(PIXLIT_OSMESA_INCLUDE_DIR GL/osmesa.h)
+find_library(PIXLIT_OSMESA_LIBRARY OSMesa)
+if(NOT PIXLIT_OSMESA_INCLUDE_DIR OR NOT PIXLIT_OSMESA_LIBRARY)
+  message(STATUS "pixlit: OSMesa not found, conformance tests skipped (apt-get install libosmesa6-dev)")
+  return()
+endif()
+message(STATUS "pixlit: conformance tests against ${PIXLIT_OSMESA_LIBRARY}")
+add_executable(pixlit-tests-conformance
+  ${CMAKE_CURRENT_SOURCE_DIR}/gl_conformance_test.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/osmesa_scene.cpp)
+target_include_directories(pixlit-tests-conformance PRIVATE
+  ${PIXLIT_OSMESA_INCLUDE_DIR} ${CMAKE_CURRENT_SOURCE_DIR}/../lighting)
+target_link_libraries(pixlit-tests-conformance PRIVATE pixlit_test_support pixlit::pixlit ${PIXLIT_OSMESA_LIBRARY})
+pixlit_use_build_flags(pixlit-tests-conformance)
+add_test(NAME conformance COMMAND pixlit-tests-conformance)
+set_tests_properties(conformance PROPERTIES LABELS "conformance")
