@@ -45,6 +45,17 @@ std::uint32_t isqrt64(u64 x) noexcept {
 
 i64 iabs(i64 v) noexcept { return v < 0 ? -v : v; }
 
+// Index of the highest set bit of v > 0 (0..62).
+int high_bit(u64 v) noexcept {
+#if defined(__GNUC__) || defined(__clang__)
+    return 63 - __builtin_clzll(v);
+#else
+    int b = 0;
+    while (v >>= 1) ++b;
+    return b;
+#endif
+}
+
 // Unit vector of d (any scale, |d_i| < 2^62) in Q2_30, and |d| in d's own units as
 // length_raw * 2^-shift (shift may be negative). The vector is first scaled by a power of two
 // so that its largest component is in [2^29, 2^30): then |d|^2 < 3 * 2^60 fits u64, the square
@@ -61,20 +72,15 @@ Normalized normalize3(i64 d0, i64 d1, i64 d2) noexcept {
     if (iabs(d1) > m) m = iabs(d1);
     if (iabs(d2) > m) m = iabs(d2);
     if (m == 0) return r;
-    int k = 0;
-    while (m >= (i64(1) << 30)) {
-        m >>= 1;
-        --k;
-    }
-    while (m < (i64(1) << 29)) {
-        m <<= 1;
-        ++k;
-    }
+    const int k = 29 - high_bit(static_cast<u64>(m));  // m * 2^k in [2^29, 2^30)
     i64 e[3] = {d0, d1, d2};
     for (i64& x : e) x = k >= 0 ? x * (i64(1) << k) : shr_round(x, -k);
     const u64 sq = static_cast<u64>(e[0] * e[0]) + static_cast<u64>(e[1] * e[1]) + static_cast<u64>(e[2] * e[2]);
-    const i64 len = static_cast<i64>(isqrt64(sq));
-    for (int i = 0; i < 3; ++i) r.u[i] = static_cast<std::int32_t>(div_round(e[i] * kOne30, len));
+    const i64 len = static_cast<i64>(isqrt64(sq));  // [2^29, 2^31)
+    // One division: rcp = 2^61 / len in (2^30, 2^32], relative error <= 2^-31; then
+    // u_i = e_i * rcp / 2^31 with |e_i * rcp| < 2^62.
+    const i64 rcp = div_round(i64(1) << 61, len);
+    for (int i = 0; i < 3; ++i) r.u[i] = static_cast<std::int32_t>(shr_round(e[i] * rcp, 31));
     r.length = len;
     r.shift = k;
     return r;
@@ -138,8 +144,7 @@ FxUnit fixed_power(FxUnit x_in, UQ8_24 e_in) noexcept {
     if (x <= 0) return FxUnit::from_raw(0);
     if (x >= kOne30) return FxUnit::from_raw(static_cast<std::int32_t>(kOne30));
     // x = 2^(p - 30) * m, m in [1, 2): m as 30 fraction bits.
-    int p = 29;
-    while ((x >> p) == 0) --p;
+    const int p = high_bit(static_cast<u64>(x));  // x < 2^30 here
     const u64 m = static_cast<u64>(x) << (30 - p);  // [2^30, 2^31)
     const u64 t = m - (u64(1) << 30);
     const std::uint32_t idx = static_cast<std::uint32_t>(t >> (30 - kPowTableBits));
