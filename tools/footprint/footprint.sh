@@ -1,5 +1,6 @@
 #!/usr/bin/env bash
-# Footprint report for the Cortex-M4F build of pixlit (arm-none-eabi, release at -Os and -O2):
+# Footprint report for the Cortex-M4F build of pixlit (arm-none-eabi, release at -Os and -O2,
+# and -Os with only the diffuse_dir per-pixel variant set):
 #  1. every module compiled: .text / .rodata / .data+.bss summed over each static library;
 #  2. linked configurations: the apps in tools/footprint/apps/, linked with --gc-sections,
 #     minus the empty baseline app, split per module from the linker map;
@@ -56,13 +57,15 @@ map_by_module() {
 have_qemu=0
 command -v qemu-system-arm >/dev/null 2>&1 && have_qemu=1
 
-for opt in Os O2; do
-  b=$work/m4f-$opt
-  echo "== Cortex-M4F (-mcpu=cortex-m4 -mfpu=fpv4-sp-d16 -mfloat-abi=hard), -$opt: building in $b"
+# Configurations: optimisation level and PIXLIT_VARIANTS (the per-pixel kernel sets compiled).
+for config in "Os all" "O2 all" "Os diffuse_dir"; do
+  read -r opt variants <<<"$config"
+  b=$work/m4f-$opt-$variants
+  echo "== Cortex-M4F (-mcpu=cortex-m4 -mfpu=fpv4-sp-d16 -mfloat-abi=hard), -$opt, PIXLIT_VARIANTS=$variants: building in $b"
   cmake -S "$root/tools/footprint" -B "$b" -G Ninja \
     -DCMAKE_TOOLCHAIN_FILE="$root/cmake/toolchains/arm-none-eabi.cmake" -DPIXLIT_MCU=cortex-m4f \
     -DCMAKE_BUILD_TYPE=Release "-DCMAKE_CXX_FLAGS_RELEASE=-$opt -DNDEBUG" \
-    "-DCMAKE_C_FLAGS_RELEASE=-$opt -DNDEBUG" -DPIXLIT_WERROR=ON >"$b.log" 2>&1 ||
+    "-DCMAKE_C_FLAGS_RELEASE=-$opt -DNDEBUG" -DPIXLIT_WERROR=ON "-DPIXLIT_VARIANTS=$variants" >"$b.log" 2>&1 ||
     { cat "$b.log"; exit 1; }
   # Each module on its own, so that one that does not build is reported and the rest measured.
   broken=""
@@ -84,7 +87,7 @@ for opt in Os O2; do
   fi
 
   echo
-  echo "### -$opt, every module compiled (sum over each static library, bytes)"
+  echo "### -$opt, PIXLIT_VARIANTS=$variants: every module compiled (sum over each static library, bytes)"
   echo
   echo "| module | .text | .rodata | unwind (.ARM.exidx/extab) | .data + .bss |"
   echo "|---|---:|---:|---:|---:|"
@@ -101,7 +104,7 @@ for opt in Os O2; do
 
   read -r bt br bu bd bb < <(elf_sizes "$b/fp-baseline.elf")
   echo
-  echo "### -$opt, linked configurations (app minus the empty baseline app, --gc-sections, bytes)"
+  echo "### -$opt, PIXLIT_VARIANTS=$variants: linked configurations (app minus the empty baseline app, --gc-sections, bytes)"
   echo
   echo "| app | flash (.text+.rodata+unwind) | .text | .rodata | RAM (.data+.bss) | stack high-water | runs on mps2-an386 |"
   echo "|---|---:|---:|---:|---:|---:|---|"
@@ -118,7 +121,7 @@ for opt in Os O2; do
       fi
     fi
     stack=$(sed -n 's/^stack_bytes=//p' "$b/$app.run.log" 2>/dev/null | head -n 1)
-    extra=$(grep -E '^(arena_bytes_needed|rasterizer_bytes)=' "$b/$app.run.log" 2>/dev/null | tr '\n' ' ' || true)
+    extra=$(grep -E '^(arena_bytes_needed|workspace_bytes_needed|rasterizer_bytes|render_status)=' "$b/$app.run.log" 2>/dev/null | tr '\n' ' ' || true)
     echo "| $app | $(( (t - bt) + (r - br) + (u - bu) )) | $((t - bt)) | $((r - br)) | $(( (d - bd) + (bs - bb) )) | ${stack:-n/a} | $ran ${extra:+($extra)} |"
   done
   echo
