@@ -32,7 +32,7 @@ Status run_vertex_stage(const Mesh& mesh, const Transforms& t, const LightingSta
                         const VertexStageOptions& o, VertexStageOutput* out) noexcept {
     if (out == nullptr || out->clip == nullptr || out->varyings == nullptr) return Status::null_pointer;
     const bool tangent = o.space == LightingSpace::surface_local;
-    Status st = validate(mesh, kMeshNormals | (tangent ? kMeshTangents : 0u));
+    Status st = validate(mesh, static_cast<std::uint32_t>(kMeshNormals) | (tangent ? static_cast<std::uint32_t>(kMeshTangents) : 0u));
     if (st != Status::ok) return st;
     st = validate(t);
     if (st != Status::ok) return st;
