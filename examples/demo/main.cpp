@@ -179,7 +179,7 @@ int main(int argc, char** argv) {
         std::fprintf(stderr, "pixlit-demo: RGB565 render failed: %s\n", pixlit::status_name(st));
         return 1;
     }
-    std::printf("pixlit-demo: the same in RGB565 (dithered by the raster's packer): %s\n", out565.c_str());
+    std::printf("pixlit-demo: the same into an RGB565 buffer (rounded to 5/6/5 bits, no dither): %s\n", out565.c_str());
 
     // ---- the contact sheet ---------------------------------------------------------------
     const std::int32_t cw = width / 2, ch = height / 2;
