@@ -72,7 +72,7 @@ struct Image {
 };
 
 Status render(const Scene& sc, const VertexStageOptions& o, Image* img, std::vector<float>* clip_out = nullptr,
-              std::vector<float>* var_out = nullptr) {
+              std::vector<float>* var_out = nullptr, Isa isa = best_isa()) {
     img->color.assign(static_cast<std::size_t>(kW * kH * 4), 0x5A);
     img->depth.assign(static_cast<std::size_t>(kW * kH), 0xFFFF);
     std::vector<float> clip(4u * sc.mesh.vertex_count), var(14u * sc.mesh.vertex_count);
@@ -87,7 +87,7 @@ Status render(const Scene& sc, const VertexStageOptions& o, Image* img, std::vec
     st.depth_func = raster::DepthFunc::less;
     const ColorView cv = make_color_view(img->color.data(), kW, kH, kW * 4, PixelFormat::rgba8888);
     const DepthView dv = make_depth_view(img->depth.data(), kW, kH, kW * 2, DepthFormat::d16);
-    const Status s = render_gouraud(r, sc.mesh, sc.t, sc.s, o, &out, st, cv, &dv);
+    const Status s = render_gouraud(r, sc.mesh, sc.t, sc.s, o, &out, st, cv, &dv, isa);
     if (clip_out) *clip_out = clip;
     if (var_out) *var_out = var;
     return s;
@@ -227,4 +227,29 @@ TEST_CASE("vertex stage: errors") {
     CHECK(run_vertex_stage(sc.mesh, t, sc.s, o, &out) == Status::non_finite);
     CHECK(run_vertex_stage(sc.mesh, sc.t, sc.s, o, &out) == Status::ok);
     CHECK(out.varying_count == kGouraudVaryings);
+}
+
+TEST_CASE("gouraud: the same bytes on every ISA kernel of the build") {
+    Scene sc;
+    make_scene(&sc);
+    sc.s.model.color_control = ColorControl::separate_specular_color;
+    sc.s.model.two_side = true;
+    VertexStageOptions o;
+    Image ref;
+    REQUIRE(render(sc, o, &ref, nullptr, nullptr, Isa::scalar) == Status::ok);
+    const Isa isas[] = {Isa::sse2, Isa::avx2, Isa::neon};
+    int compared = 0;
+    for (Isa isa : isas) {
+        Image img;
+        const Status st = render(sc, o, &img, nullptr, nullptr, isa);
+        if (!isa_supported(isa)) {
+            CHECK(st == Status::not_available);
+            continue;
+        }
+        REQUIRE(st == Status::ok);
+        CHECK(img.color == ref.color);
+        CHECK(img.depth == ref.depth);
+        ++compared;
+    }
+    MESSAGE(compared << " SIMD kernels compared with scalar");
 }
