@@ -24,7 +24,7 @@ int main(int argc, char** argv) {
             return 2;
         }
     }
-    const char* head[] = {"mesh", "verts", "tris", "min|T|", "min|B|", "min|N|", "orth.err",
+    const char* head[] = {"mesh", "verts", "tris", "min len T", "min len B", "min len N", "orth.err",
                           "twist deg", "frame deg", "flips", "degen pos/uv", "fallback",
                           "seam pairs", "seam disc.", "seam deg"};
     const int n_head = static_cast<int>(sizeof head / sizeof head[0]);
@@ -34,7 +34,7 @@ int main(int argc, char** argv) {
         for (int i = 0; i < n_head; ++i) std::printf("| --- ");
         std::printf("|\n");
     } else {
-        std::printf("%-26s %6s %6s %7s %7s %7s %8s %9s %9s %5s %12s %8s %10s %10s %8s\n", head[0],
+        std::printf("%-26s %6s %6s %9s %9s %9s %8s %9s %9s %5s %12s %8s %10s %10s %8s\n", head[0],
                     head[1], head[2], head[3], head[4], head[5], head[6], head[7], head[8],
                     head[9], head[10], head[11], head[12], head[13], head[14]);
     }
@@ -77,7 +77,7 @@ int main(int argc, char** argv) {
             char degen[32];
             std::snprintf(degen, sizeof degen, "%u/%u", r.degenerate_position_triangles,
                           r.degenerate_uv_triangles);
-            std::printf("%-26s %6u %6u %7.4f %7.4f %7.4f %8.4f %9.2f %9.2f %5u %12s %8u %10u %10u "
+            std::printf("%-26s %6u %6u %9.4f %9.4f %9.4f %8.4f %9.2f %9.2f %5u %12s %8u %10u %10u "
                         "%8.1f\n",
                         ns.name, r.vertex_count, r.triangle_count,
                         static_cast<double>(r.min_lerp_tangent),
