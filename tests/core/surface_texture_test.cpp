@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "pixlit/core/texture.h"
+#include "test_scale.h"
 
 using namespace pixlit;
 
@@ -111,8 +112,9 @@ TEST_CASE("unorm8 normal encoding: -1, 1 exact, 0 -> 128, error <= 1/255") {
         CHECK(expand_unorm8(static_cast<std::uint8_t>(b)) == 2 * b - 255);
     }
     double worst = 0.0;
-    for (int i = 0; i <= 200000; ++i) {
-        const float n = -1.0f + 2.0f * static_cast<float>(i) / 200000.0f;
+    const int steps = static_cast<int>(test::scaled_count(200000, 20000));
+    for (int i = 0; i <= steps; ++i) {
+        const float n = -1.0f + 2.0f * static_cast<float>(i) / static_cast<float>(steps);
         const double back = decode_unorm8(encode_unorm8(n));
         worst = std::max(worst, std::fabs(back - static_cast<double>(n)));
     }

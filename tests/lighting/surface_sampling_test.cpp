@@ -308,10 +308,14 @@ double ref_box(const TextureView& src, std::int32_t dw, std::int32_t dh, std::in
                std::int32_t y, int k) {
     const double rx = double(src.width) / dw, ry = double(src.height) / dh;
     double sum = 0.0, wsum = 0.0;
-    for (std::int32_t j = 0; j < src.height; ++j) {
+    const auto j0 = static_cast<std::int32_t>(std::floor(y * ry));
+    const auto j1 = std::min(src.height, static_cast<std::int32_t>(std::ceil((y + 1) * ry)));
+    const auto i0 = static_cast<std::int32_t>(std::floor(x * rx));
+    const auto i1 = std::min(src.width, static_cast<std::int32_t>(std::ceil((x + 1) * rx)));
+    for (std::int32_t j = j0; j < j1; ++j) {
         const double oy = std::min(j + 1.0, (y + 1) * ry) - std::max(double(j), y * ry);
         if (oy <= 0) continue;
-        for (std::int32_t i = 0; i < src.width; ++i) {
+        for (std::int32_t i = i0; i < i1; ++i) {
             const double ox = std::min(i + 1.0, (x + 1) * rx) - std::max(double(i), x * rx);
             if (ox <= 0) continue;
             double c[4];
@@ -345,8 +349,8 @@ TEST_CASE("mip chains: sizes, box filter against double, normal maps renormalise
             double worst = 0.0;
             for (std::int32_t l = 1; l < chain.level_count; ++l) {
                 const TextureView& lv = chain.levels[l];
-                CHECK(lv.width == std::max(1, sz[0] >> l));
-                CHECK(lv.height == std::max(1, sz[1] >> l));
+                CHECK(lv.width == std::max<std::int32_t>(1, sz[0] >> l));
+                CHECK(lv.height == std::max<std::int32_t>(1, sz[1] >> l));
                 for (std::int32_t y = 0; y < lv.height; ++y) {
                     for (std::int32_t x = 0; x < lv.width; ++x) {
                         double c[4];
