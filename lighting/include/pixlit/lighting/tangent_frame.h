@@ -18,7 +18,8 @@
 //     larger total weight and only those triangles' tangents; it is reported as a handedness
 //     conflict (split such vertices in the asset; the generators never produce them).
 //  5. T = normalise(acc - N (N . acc)) (Gram-Schmidt). If nothing was accumulated or the result
-//     is shorter than 1e-6 (all triangles degenerate, or tangents cancelled), the fallback is
+//     is shorter than 1e-4 of the total weight accumulated (all triangles degenerate, or unit
+//     tangents cancelled), the fallback is
 //     the projection of the coordinate axis least parallel to N: deterministic, continuous in
 //     N away from ties, never NaN. A zero or non-finite normal is replaced by +z first.
 //  The stored tangent is (T, w) with w = +1 or -1 and the binormal is B = w * cross(N, T).
