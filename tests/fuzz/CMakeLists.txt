@@ -21,6 +21,11 @@ elseif(PIXLIT_FUZZ_SANITIZE AND CMAKE_CXX_COMPILER_ID MATCHES "GNU")
   set(PIXLIT_SANITIZE "address,undefined" CACHE STRING "Sanitizers for every pixlit target")
 endif()
 set(PIXLIT_HOST_IO ON CACHE BOOL "Build host image I/O")
+# Sanitized, coverage-instrumented per-pixel kernels are slow to compile: the fuzz build keeps
+# the scalar and SSE2 kernels and the demo variant set (other keys give variant_not_compiled,
+# itself a path worth fuzzing). Override on the command line for a wider build.
+set(PIXLIT_SIMD "sse2" CACHE STRING "SIMD kernels to compile")
+set(PIXLIT_VARIANTS "demo" CACHE STRING "Per-pixel kernel variant sets to compile")
 
 add_subdirectory(${CMAKE_CURRENT_SOURCE_DIR}/../.. pixlit-build EXCLUDE_FROM_ALL)
 
@@ -63,7 +68,10 @@ foreach(h IN LISTS PIXLIT_FUZZ_HARNESSES)
   add_dependencies(pixlit-replays pixlit-replay-${h})
   add_test(NAME fuzz-replay-${h}
            COMMAND pixlit-replay-${h} ${_fuzz_dir}/corpus/${h} ${_fuzz_dir}/crashers/${h})
-  set_tests_properties(fuzz-replay-${h} PROPERTIES LABELS fuzz TIMEOUT 300)
+  # A single allocation above 1100 MB is a finding: image_io.h bounds what a hostile file can
+  # make the decoder allocate at 1 GiB (tools/fuzz.sh passes -malloc_limit_mb=1100 likewise).
+  set_tests_properties(fuzz-replay-${h} PROPERTIES LABELS fuzz TIMEOUT 300
+    ENVIRONMENT "ASAN_OPTIONS=max_allocation_size_mb=1100:allocator_may_return_null=0:detect_leaks=1;UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1")
   # libFuzzer executable: clang only.
   if(CMAKE_CXX_COMPILER_ID MATCHES "Clang")
     add_executable(pixlit-fuzz-${h} ${_src})
