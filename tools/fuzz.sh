@@ -65,7 +65,7 @@ for h in "${harnesses[@]}"; do
     -rss_limit_mb=2560 -malloc_limit_mb=1100 -max_len=4096 -print_final_stats=1 -artifact_prefix="$artifacts/" \
     "$corpus" "$root/tests/fuzz/corpus/$h" >"$log" 2>&1
   rc=$?
-  line=$(grep -E "^#[0-9]+ *(DONE|pulse|NEW|REDUCE)" "$log" | tail -1 || true)
+  line=$(grep -E "^#[0-9]+[[:space:]]+(DONE|pulse|NEW|REDUCE|INITED)" "$log" | tail -1 || true)
   execs=$(grep -E "stat::number_of_executed_units" "$log" | awk '{print $2}')
   for f in "$artifacts"/crash-* "$artifacts"/leak-* "$artifacts"/timeout-* "$artifacts"/oom-*; do
     [ -e "$f" ] || continue
