@@ -10,6 +10,8 @@
 //   - a workspace below render_workspace_bytes() never returns ok
 #include <cmath>
 #include <cstdint>
+#include <cstdio>
+#include <cstdlib>
 #include <cstring>
 #include <memory>
 #include <vector>
@@ -175,6 +177,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     const Status s = render(scene, opt, color, use_depth ? &depth : nullptr, workspace.get(), give,
                             &missing);
 
+    if (std::getenv("PIXLIT_FUZZ_TRACE")) std::fprintf(stderr, "render: %s\n", status_name(s));
     if (!cbuf.check_guards().ok()) fail("render wrote outside the colour view", status_name(s));
     if (!dbuf.check_guards().ok()) fail("render wrote outside the depth view", status_name(s));
     if (s != Status::ok) {
