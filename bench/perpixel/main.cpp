@@ -90,6 +90,7 @@ Err compare(const std::vector<std::uint8_t>& a, const std::vector<std::uint8_t>&
 struct Config {
     pl::Path path;
     pl::Rung rung;
+    bool per_pixel_attenuation = true;
 };
 
 }  // namespace
@@ -123,6 +124,7 @@ int main(int argc, char** argv) {
         {pl::Path::surface_local, pl::Rung::register_combiners},
         {pl::Path::surface_local, pl::Rung::none},
         {pl::Path::texel_matrix, pl::Rung::float_exact},
+        {pl::Path::texel_matrix, pl::Rung::float_exact, false},
         {pl::Path::texel_matrix, pl::Rung::float_fast},
         {pl::Path::texel_matrix, pl::Rung::cube_map},
         {pl::Path::texel_matrix, pl::Rung::none},
@@ -166,7 +168,11 @@ int main(int argc, char** argv) {
             pl::RenderOptions o = ref_opt;
             o.path = c.path;
             o.rung = c.rung;
+            o.per_pixel_attenuation = c.per_pixel_attenuation;
             o.isa = pixlit::Isa::scalar;
+            // The per-vertex attenuation row only differs where there are local lights.
+            if (!c.per_pixel_attenuation && scenes[si].kind != demo::QuadScene::spot) continue;
+            const char* rung_label = c.per_pixel_attenuation ? pl::rung_name(c.rung) : "float_exact/vtx-att";
             double tt = 0;
             pixlit::Status st = run(t, s.scene, o, 1, &tt);
             if (st != pixlit::Status::ok) {
@@ -190,18 +196,19 @@ int main(int argc, char** argv) {
                 if (st != pixlit::Status::ok) continue;
                 const double mp1 = pixels / sec[0] / 1e6;
                 const double mp2 = max_threads > 1 ? pixels / sec[1] / 1e6 : 0.0;
-                if (c.path == pl::Path::texel_matrix && c.rung == pl::Rung::float_exact && mp1 > best_mpix[si][0])
+                if (c.path == pl::Path::texel_matrix && c.rung == pl::Rung::float_exact && c.per_pixel_attenuation &&
+                    mp1 > best_mpix[si][0])
                     best_mpix[si][0] = mp1;
                 if (!json)
                     std::printf("%-17s %-14s %-19s %-6s %4d %6.3f %6.2f %6.2f %8.2f %9.1f %9.1f\n", scenes[si].name,
-                                pl::path_name(c.path), pl::rung_name(c.rung), isa_label(isa), e.max_diff, e.rmse, e.psnr,
+                                pl::path_name(c.path), rung_label, isa_label(isa), e.max_diff, e.rmse, e.psnr,
                                 e.over1, sec[0] * 1e9 / pixels, mp1, mp2);
                 char buf[512];
                 std::snprintf(buf, sizeof buf,
                               "%s{\"scene\":\"%s\",\"path\":\"%s\",\"rung\":\"%s\",\"isa\":\"%s\",\"max_diff\":%d,"
                               "\"rmse\":%.4f,\"psnr\":%.2f,\"share_over_1lsb\":%.3f,\"ns_per_pixel\":%.3f,"
                               "\"mpix_per_s_1t\":%.2f,\"mpix_per_s_2t\":%.2f}",
-                              first_json ? "" : ",", scenes[si].name, pl::path_name(c.path), pl::rung_name(c.rung),
+                              first_json ? "" : ",", scenes[si].name, pl::path_name(c.path), rung_label,
                               isa_label(isa), e.max_diff, e.rmse, e.psnr, e.over1, sec[0] * 1e9 / pixels, mp1, mp2);
                 js += buf;
                 first_json = false;

@@ -262,6 +262,27 @@ TEST_CASE("perpixel: non-uniform scale breaks surface-local, not the texel matri
     CHECK(err[1][0].rmse > 10.0 * (err[1][1].rmse + 0.01));
 }
 
+TEST_CASE("perpixel: attenuation and spot per pixel versus per vertex (quad-spot)") {
+    demo::OwnedScene s;
+    demo::build_quad_scene(s, demo::QuadScene::spot, kW, kH);
+    pl::RenderOptions o;
+    o.path = pl::Path::reference;
+    Image ref;
+    if (!render_checked(s.scene, o, &ref)) return;
+    o.path = pl::Path::texel_matrix;
+    Image per_pixel, per_vertex;
+    o.per_pixel_attenuation = true;
+    if (!render_checked(s.scene, o, &per_pixel)) return;
+    o.per_pixel_attenuation = false;
+    if (!render_checked(s.scene, o, &per_vertex)) return;
+    const Err ep = compare(per_pixel, ref), ev = compare(per_vertex, ref);
+    MESSAGE("texel matrix, attenuation+spot per pixel: max " << ep.max_diff << " rmse " << ep.rmse
+            << "; per vertex: max " << ev.max_diff << " rmse " << ev.rmse);
+    CHECK(ep.max_diff <= 1);
+    CHECK(ev.rmse > ep.rmse);   // interpolating att * spot across the quad costs accuracy
+    CHECK(ev.max_diff > 1);
+}
+
 TEST_CASE("perpixel: bad input returns a status and leaves the colour buffer untouched") {
     demo::OwnedScene s;
     demo::build_quad_scene(s, demo::QuadScene::dir, kW, kH);

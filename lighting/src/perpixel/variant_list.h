@@ -77,6 +77,14 @@ constexpr SetBuilder build_compiled_set() {
 #endif
 #if PIXLIT_PERPIXEL_SET_QUAD_SPOT
     b.add_all_paths(2, 0x3, kQuadSpotFeatures);
+    {   // attenuation and spot per vertex on the texel-matrix path, to measure the difference
+        VariantKey k;
+        k.path = Path::texel_matrix;
+        k.light_count = 2;
+        k.positional_mask = 0x3;
+        k.features = static_cast<std::uint16_t>(kQuadSpotFeatures & ~kFeatPerPixelAttenuation);
+        b.add(k);
+    }
 #endif
 #if PIXLIT_PERPIXEL_SET_TESTS
     // One positional light with per-vertex attenuation and a base texture; and no normal map.
