@@ -19,7 +19,8 @@ struct FlatShader {
 
     void shade(const ::pixlit::raster::FragmentBlock<simd::kLanes>& /*in*/,
                ::pixlit::raster::ColorBlock<simd::kLanes>& out) const {
-        for (int i = 0; i < simd::kLanes; ++i) out.rgba8[i] = packed;
+        simd::store(reinterpret_cast<std::int32_t*>(out.rgba8),
+                    simd::set1_i32(static_cast<std::int32_t>(packed)));
     }
 };
 

@@ -120,9 +120,15 @@ inline void write_color(const ::pixlit::ColorView& view, std::int32_t vx0, std::
     std::uint8_t* row = view.row(vy);
     if (full && (view.format == ::pixlit::PixelFormat::rgba8888 || view.format == ::pixlit::PixelFormat::bgra8888)) {
         // Every lane is inside the view: blend with the old pixels and store whole vectors.
-        alignas(32) std::uint32_t px[kN];
-        pack_rgba8<Shader>(c, px);
-        simd::I32 v = simd::load_i32(reinterpret_cast<const std::int32_t*>(px));
+        simd::I32 v;
+        if constexpr (Shader::kOutput == pr::ColorOutput::rgba8) {
+            // Packed already: no copy through a staging array.
+            v = simd::load_i32(reinterpret_cast<const std::int32_t*>(c.rgba8));
+        } else {
+            alignas(32) std::uint32_t px[kN];
+            pack_rgba8<Shader>(c, px);
+            v = simd::load_i32(reinterpret_cast<const std::int32_t*>(px));
+        }
         if (view.format == ::pixlit::PixelFormat::bgra8888)
             v = (v & simd::set1_i32(static_cast<std::int32_t>(0xFF00FF00u))) |
                 simd::sll<16>(v & simd::set1_i32(0xFF)) | (simd::srl<16>(v) & simd::set1_i32(0xFF));
@@ -355,8 +361,11 @@ void rasterize_tile(const Shader& shader, const pr::TileJob& job, pr::RasterStat
                                                   static_cast<std::int64_t>(eb[k]) * py)) +
                           simd::mullo(simd::set1_i32(ea[k]), lane_i);
             for (std::int32_t bx = bx_begin; bx < rx1; bx += kN) {
-                simd::M32 cover = (simd::iota_i32(bx) >= simd::set1_i32(rx0)) &
-                                  (simd::iota_i32(bx) < simd::set1_i32(rx1));
+                // Blocks wholly inside [rx0, rx1) need no range compare.
+                simd::M32 cover = (bx >= rx0 && bx + kN <= rx1)
+                                      ? simd::mask_true()
+                                      : (simd::iota_i32(bx) >= simd::set1_i32(rx0)) &
+                                            (simd::iota_i32(bx) < simd::set1_i32(rx1));
                 for (int k = 0; k < live; ++k) {
                     cover = cover & (erow[k] >= simd::set1_i32(0));
                     erow[k] = erow[k] + simd::set1_i32(static_cast<std::int32_t>(
