@@ -18,7 +18,8 @@ option(PIXLIT_FUZZ_SANITIZE "Build pixlit and the harnesses with address,undefin
 if(PIXLIT_FUZZ_SANITIZE AND CMAKE_CXX_COMPILER_ID MATCHES "Clang")
   set(PIXLIT_SANITIZE "address,undefined,fuzzer-no-link" CACHE STRING "Sanitizers for every pixlit target")
 elseif(PIXLIT_FUZZ_SANITIZE AND CMAKE_CXX_COMPILER_ID MATCHES "GNU")
-  set(PIXLIT_SANITIZE "address,undefined" CACHE STRING "Sanitizers for every pixlit target")
+  # gcc's "undefined" leaves out float -> int overflow (clang's includes it).
+  set(PIXLIT_SANITIZE "address,undefined,float-cast-overflow" CACHE STRING "Sanitizers for every pixlit target")
 endif()
 set(PIXLIT_HOST_IO ON CACHE BOOL "Build host image I/O")
 # Sanitized, coverage-instrumented per-pixel kernels are slow to compile: the fuzz build keeps
@@ -46,9 +47,9 @@ target_link_libraries(pixlit_fuzz_support PUBLIC pixlit::core)
 
 set(_san_flags)
 if(PIXLIT_FUZZ_SANITIZE AND CMAKE_CXX_COMPILER_ID MATCHES "GNU|Clang")
-  set(_san_flags -fsanitize=address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer)
+  set(_san_flags -fsanitize=${PIXLIT_SANITIZE} -fno-sanitize-recover=all -fno-omit-frame-pointer)
   target_compile_options(pixlit_fuzz_support PUBLIC ${_san_flags})
-  target_link_options(pixlit_fuzz_support PUBLIC -fsanitize=address,undefined)
+  target_link_options(pixlit_fuzz_support PUBLIC -fsanitize=${PIXLIT_SANITIZE})
 endif()
 
 enable_testing()
