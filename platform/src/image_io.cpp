@@ -115,9 +115,36 @@ Status write_png(const char* path, const std::uint8_t* rgba, int width, int heig
     return Status::ok;
 }
 
+namespace {
+
+// stb_image trusts a PNG chunk's length field and grows its IDAT buffer to it before reading,
+// so a 172-byte file can make it allocate 1.4 GB. Every chunk must fit in the bytes that are
+// actually there (length + type + data + CRC); a file that ends early is left to stb, which
+// reports it as truncated.
+bool png_chunks_fit(const std::uint8_t* bytes, std::size_t size) noexcept {
+    static const std::uint8_t kSignature[8] = {0x89, 'P', 'N', 'G', '\r', '\n', 0x1A, '\n'};
+    if (size < 8 || std::memcmp(bytes, kSignature, 8) != 0) return true;  // not PNG: stb refuses it
+    std::size_t pos = 8;
+    while (size - pos >= 8) {
+        const std::uint32_t length = (std::uint32_t{bytes[pos]} << 24) |
+                                     (std::uint32_t{bytes[pos + 1]} << 16) |
+                                     (std::uint32_t{bytes[pos + 2]} << 8) | bytes[pos + 3];
+        const std::size_t remaining = size - pos - 8;
+        if (length > 0x7FFFFFFFu || length > remaining) return false;
+        const bool iend = std::memcmp(bytes + pos + 4, "IEND", 4) == 0;
+        pos += 8u + length;
+        if (iend || size - pos < 4) break;
+        pos += 4;  // CRC
+    }
+    return true;
+}
+
+}  // namespace
+
 Status decode_image_memory(const std::uint8_t* bytes, std::size_t size, ImageRgba8& out) {
     if (bytes == nullptr) return Status::null_pointer;
     if (size == 0 || size > static_cast<std::size_t>(INT_MAX)) return Status::decode_error;
+    if (!png_chunks_fit(bytes, size)) return Status::decode_error;
     const int len = static_cast<int>(size);
     int w = 0, h = 0, channels = 0;
     // The header first, so that an absurd size is refused before anything is allocated.

@@ -26,19 +26,6 @@ const std::string& temp_path() {
     return path;
 }
 
-// Known bug 2 (docs/fuzzing.md): a PNG chunk whose length field exceeds the bytes that follow
-// makes stb_image reserve that length (up to 4 GiB) before finding the data missing. True if
-// any chunk claims more than the rest of the input.
-bool has_oversized_chunk(const std::uint8_t* p, std::size_t n) {
-    std::size_t i = 8;
-    while (i + 8 <= n) {
-        const std::uint32_t len = (std::uint32_t{p[i]} << 24) | (std::uint32_t{p[i + 1]} << 16) |
-                                  (std::uint32_t{p[i + 2]} << 8) | std::uint32_t{p[i + 3]};
-        if (len > n - i - 8) return true;
-        i += 12u + len;
-    }
-    return false;
-}
 
 }  // namespace
 
@@ -51,7 +38,6 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     const std::uint8_t* png = in.rest();
     const std::size_t png_size = in.remaining();
 
-    if (pixlit::fuzz::skip_known() && has_oversized_chunk(png, png_size)) return 0;
     pixlit::ImageRgba8 img;
     img.width = -7;
     const Status s = pixlit::decode_image_memory(png_size ? png : nullptr, png_size, img);

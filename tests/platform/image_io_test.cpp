@@ -9,6 +9,7 @@
 
 #include <cstdint>
 #include <cstdio>
+#include <cstring>
 #include <string>
 #include <vector>
 
@@ -274,3 +275,19 @@ TEST_CASE("image_io: grey, grey+alpha, RGB, palette and 16-bit PNGs decode to RG
 }
 
 #endif  // PIXLIT_HAVE_HOST_IO
+
+TEST_CASE("image_io: a chunk length beyond the file is refused before decoding") {
+    // Found by the image fuzzer: stb grows its IDAT buffer to the declared length first, so a
+    // 1.4 GB length in a tiny file used to cost a 1.4 GB allocation.
+    const std::vector<std::uint8_t> raw = {0, 10, 20, 30, 255};
+    std::vector<std::uint8_t> png = tiny_png(1, 1, 8, 6, raw);
+    ImageRgba8 img;
+    REQUIRE(decode_image_memory(png.data(), png.size(), img) == Status::ok);
+    // The IDAT chunk follows the 8-byte signature and the 25-byte IHDR chunk.
+    REQUIRE(std::memcmp(png.data() + 33 + 4, "IDAT", 4) == 0);
+    for (const std::uint32_t length : {0x52444849u, 0x7FFFFFFFu, 0xFFFFFFFFu}) {
+        std::vector<std::uint8_t> bad = png;
+        for (int i = 0; i < 4; ++i) bad[33u + std::size_t(i)] = std::uint8_t(length >> (24 - 8 * i));
+        CHECK(decode_image_memory(bad.data(), bad.size(), img) == Status::decode_error);
+    }
+}
