@@ -81,10 +81,14 @@ inline simd::M32 depth_compare(pr::DepthFunc f, T frag, T stored) {
 
 // Bit count of a lane mask without a libgcc call on ISAs without popcnt.
 inline std::uint64_t count_bits(std::uint32_t m) {
+#if defined(__POPCNT__)
+    return static_cast<std::uint64_t>(__builtin_popcount(m));   // one instruction (avx2 TUs)
+#else
     m = m - ((m >> 1) & 0x55555555u);
     m = (m & 0x33333333u) + ((m >> 2) & 0x33333333u);
     m = (m + (m >> 4)) & 0x0F0F0F0Fu;
     return static_cast<std::uint64_t>((m * 0x01010101u) >> 24);
+#endif
 }
 
 inline float clamp_unit(float x) { return x < 0.0f ? 0.0f : (x > 1.0f ? 1.0f : x); }
@@ -456,7 +460,7 @@ void rasterize_tile(const Shader& shader, const pr::TileJob& job, pr::RasterStat
                             break;
                         }
                     }
-                    depth_failed += count_bits(before & ~mask);
+                    if (before != mask) depth_failed += count_bits(before & ~mask);
                     if (mask == 0) continue;
                 }
 
