@@ -6,6 +6,11 @@ namespace pixlit::raster {
 
 Status draw_flat(Rasterizer& r, const DrawCall& call, const FlatUniforms& u, Isa isa) noexcept {
     if (!isa_supported(isa)) return Status::not_available;
+    // The colour is packed to bytes once per draw; a NaN or Inf would reach a float -> int
+    // conversion (undefined behaviour), so it is refused before anything is drawn.
+    for (const float c : u.rgba) {
+        if (!(c - c == 0.0f)) return Status::non_finite;
+    }
     switch (isa) {
         case Isa::scalar: return isa_scalar::draw_flat(r, call, u);
 #if PIXLIT_ENABLE_SSE2

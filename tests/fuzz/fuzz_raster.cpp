@@ -230,12 +230,9 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
             s = draw_varying_color(r, call, u, best_isa());
     } else {
         FlatUniforms u;
-        for (float& c : u.rgba) {
-            c = in.nasty_float(1.5f);
-            // Known bug 1 (docs/fuzzing.md): a NaN flat colour is cast to int (UB).
-            if (fuzz::skip_known() && std::isnan(c)) c = 0.5f;
-        }
+        for (float& c : u.rgba) c = in.nasty_float(1.5f);
         s = draw_flat(r, call, u, Isa::scalar);
+        if (s == Status::ok && !fuzz::finite4(u.rgba)) fail("draw_flat accepted a non-finite colour");
         if (s == Status::ok && (sh & 4u) && isa_supported(best_isa()))
             s = draw_flat(r, call, u, best_isa());
     }

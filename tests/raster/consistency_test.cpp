@@ -300,6 +300,13 @@ TEST_CASE("raster: bad input returns a status before anything is drawn") {
     CHECK(pr::draw_varying_color(tiny_r, good, u, Isa::scalar) == Status::buffer_too_small);
     CHECK(tr.r.set_threads(0) == Status::invalid_value);
     CHECK(tr.r.set_threads(65) == Status::invalid_value);
+    // Found by the raster fuzzer: a non-finite flat colour used to reach a float -> int cast.
+    for (const float bad : {std::nanf(""), std::numeric_limits<float>::infinity(),
+                            -std::numeric_limits<float>::infinity()}) {
+        pr::FlatUniforms fu;
+        fu.rgba[2] = bad;
+        CHECK(pr::draw_flat(tr.r, good, fu, Isa::scalar) == Status::non_finite);
+    }
     CHECK(untouched());
     // And the good call draws.
     CHECK(draw(good) == Status::ok);

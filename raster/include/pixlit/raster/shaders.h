@@ -9,7 +9,8 @@
 
 namespace pixlit::raster {
 
-// Every covered pixel gets one colour (linear, [0, 1] per channel after clamping).
+// Every covered pixel gets one colour (linear, [0, 1] per channel after clamping). A NaN or
+// infinite channel makes draw_flat return Status::non_finite without drawing.
 struct FlatUniforms {
     float rgba[4] = {1.0f, 1.0f, 1.0f, 1.0f};
 };
