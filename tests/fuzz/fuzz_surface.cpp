@@ -158,9 +158,7 @@ void fuzz_texture(fuzz::Input& in) {
     if (chain.level_count < 1 || chain.level_count > kMaxMipLevels)
         fail("build_mip_chain level_count out of range");
     for (int i = 0; i < 4; ++i) {
-        float l = in.nasty_float(20.0f);
-        // Known bug 3 (docs/fuzzing.md): an Inf or huge lod is cast to int32 (UB).
-        if (fuzz::skip_known() && !(std::fabs(l) <= 64.0f)) l = 64.0f;
+        const float l = in.nasty_float(20.0f);
         const std::int32_t lv = nearest_mip_level(chain, l);
         if (lv < 0 || lv >= chain.level_count) fail("nearest_mip_level outside the chain");
         Sampler sm;

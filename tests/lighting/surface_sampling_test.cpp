@@ -430,6 +430,12 @@ TEST_CASE("level of detail from UV derivatives and mip sampling") {
     CHECK(nearest_mip_level(chain, 1.49f) == 1);
     CHECK(nearest_mip_level(chain, 1.5f) == 2);
     CHECK(nearest_mip_level(chain, 99.0f) == 3);
+    // Found by the surface fuzzer: lods beyond int32 (and +Inf) used to reach a float->int cast.
+    CHECK(nearest_mip_level(chain, 3.0e9f) == 3);
+    CHECK(nearest_mip_level(chain, std::numeric_limits<float>::infinity()) == 3);
+    CHECK(nearest_mip_level(chain, std::numeric_limits<float>::quiet_NaN()) == 0);
+    CHECK(sample_mip(chain, s, 0.3f, 0.7f, std::numeric_limits<float>::infinity()).x * 255.0f ==
+          doctest::Approx(30.0f));
     CHECK(sample_mip(chain, s, 0.3f, 0.7f, 1.6f).x * 255.0f == doctest::Approx(20.0f));
     s.mip = MipFilter::linear;
     CHECK(sample_mip(chain, s, 0.3f, 0.7f, 1.25f).x * 255.0f == doctest::Approx(12.5f));

@@ -285,9 +285,13 @@ float mip_lod(std::int32_t width, std::int32_t height, float dudx, float dvdx, f
 }
 
 std::int32_t nearest_mip_level(const MipChain& chain, float lod) noexcept {
+    const std::int32_t last = chain.level_count > 1 ? chain.level_count - 1 : 0;
     if (!(lod > 0.0f)) return 0;
+    // Compared in float before the conversion: a lod of +Inf or beyond 2^31 (any caller's
+    // value reaches here through sample_mip) must never be converted to int32.
+    if (!(lod < static_cast<float>(last))) return last;
     const auto l = static_cast<std::int32_t>(std::floor(lod + 0.5f));
-    return l < chain.level_count - 1 ? l : chain.level_count - 1;
+    return l < last ? l : last;
 }
 
 glm::vec4 sample_mip(const MipChain& chain, const Sampler& s, float u, float v,
