@@ -2,6 +2,8 @@
 # needs are installed. As root it installs the missing ones with apt-get; otherwise it names
 # them and stops. PIXLIT_SKIP_DEPS=1 skips the check (for machines without dpkg).
 pixlit_host_packages="cmake ninja-build g++ doctest-dev libglm-dev libstb-dev"
+# The test suite also compares against Mesa's fixed-function lighting (tests/conformance).
+pixlit_test_packages="$pixlit_host_packages libosmesa6-dev"
 
 pixlit_ensure_packages() {   # pixlit_ensure_packages <package...>
   if [ "${PIXLIT_SKIP_DEPS:-0}" = 1 ]; then return 0; fi

@@ -8,7 +8,7 @@ root=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
 . "$root/tools/deps.sh"
 
 start=$(date +%s)
-pixlit_ensure_packages $pixlit_host_packages
+pixlit_ensure_packages $pixlit_test_packages
 pixlit_configure_release "$root"
 echo "pixlit: building $root/build (release preset)"
 if ! (cd "$root" && cmake --build --preset release); then
