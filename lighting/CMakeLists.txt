@@ -1,8 +1,6 @@
 # lighting: the seed's mathematics. Each area keeps its own source list so that work on one
 # area never edits another's build file.
 pixlit_add_module(lighting
-  SOURCES
-    src/lighting.cpp
   DEPENDS raster
 )
 include(${CMAKE_CURRENT_SOURCE_DIR}/src/gl/sources.cmake)        # GL equation, spaces, vertex stage

@@ -3,6 +3,7 @@
 #include <cstring>
 #include <string>
 
+#include "pixlit/lighting/rungs.h"
 #include "pixlit/lighting/variant.h"
 
 namespace pl = pixlit::lighting;
@@ -73,4 +74,19 @@ TEST_CASE("variant: the compiled list holds only canonical, distinct keys that r
     odd.positional_mask = 0x7;
     odd.features = pl::kFeatSpot;
     CHECK_FALSE(pl::variant_compiled(odd));
+}
+
+TEST_CASE("rungs: every path and rung has a distinct name") {
+    namespace pl = pixlit::lighting;
+    for (int a = 0; a < pl::kPathCount; ++a)
+        for (int b = 0; b < a; ++b)
+            CHECK(std::strcmp(pl::path_name(static_cast<pl::Path>(a)), pl::path_name(static_cast<pl::Path>(b))) != 0);
+    for (int a = 0; a < pl::kRungCount; ++a) {
+        CHECK(std::strcmp(pl::rung_name(static_cast<pl::Rung>(a)), "?") != 0);
+        for (int b = 0; b < a; ++b)
+            CHECK(std::strcmp(pl::rung_name(static_cast<pl::Rung>(a)), pl::rung_name(static_cast<pl::Rung>(b))) != 0);
+    }
+    CHECK(pl::is_integer_rung(pl::Rung::register_combiners));
+    CHECK_FALSE(pl::is_integer_rung(pl::Rung::cube_map));
+    CHECK(pl::uses_cube_map(pl::Rung::register_combiners));
 }

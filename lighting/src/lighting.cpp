@@ -1,1 +1,0 @@
-namespace pixlit { namespace lighting_placeholder {} }
