@@ -151,7 +151,7 @@ FxUnit fixed_power(FxUnit x_in, UQ8_24 e_in) noexcept {
     const u64 fr = t & ((u64(1) << (30 - kPowTableBits)) - 1);
     const i64 l0 = kTab.log2[idx], l1 = kTab.log2[idx + 1];
     const i64 log2m = l0 + shr_round((l1 - l0) * static_cast<i64>(fr), 30 - kPowTableBits);
-    const i64 log2x_24 = shr_round((i64(p - 30) << 30) + log2m, 6);  // Q.24, in [-30, 0]
+    const i64 log2x_24 = shr_round(i64(p - 30) * (i64(1) << 30) + log2m, 6);  // Q.24, in [-30, 0]
     const i64 y = shr_round(log2x_24 * static_cast<i64>(e), 24);    // Q.24, <= 0
     if (y < -30 * kOne24) return FxUnit::from_raw(0);                // below 2^-30
     const i64 ny = -y;
