@@ -134,13 +134,14 @@ TEST_CASE("perpixel: float exact is within 1 LSB of the reference at every pixel
 TEST_CASE("perpixel: each rung's error against the reference on quad-dir stays within its bound") {
     demo::OwnedScene s;
     demo::build_quad_scene(s, demo::QuadScene::dir, kW, kH);
-    // Bounds in 8-bit units (measured on this scene, with margin), bilinear / nearest
+    // Bounds in 8-bit units (measured on this scene at 128x96 and at the bare-metal 48x32,
+    // with margin; texel-matrix cube map: 10 and 13), bilinear / nearest
     // normal-map filtering. The surface-local hardware rungs use the fetched normal as is,
     // as the GeForce2 did: bilinear filtering shortens it at the brick edges, which
     // dominates their error; with nearest filtering the renormalisation error shows.
     const RungCase cases[] = {
         {pl::Path::texel_matrix, pl::Rung::float_fast, 8},
-        {pl::Path::texel_matrix, pl::Rung::cube_map, 12},
+        {pl::Path::texel_matrix, pl::Rung::cube_map, 16},
         {pl::Path::texel_matrix, pl::Rung::none, 100},
         {pl::Path::surface_local, pl::Rung::float_fast, 8},
         {pl::Path::surface_local, pl::Rung::cube_map, 100},
