@@ -18,4 +18,5 @@ target_include_directories(pixlit-tests-conformance PRIVATE
 target_link_libraries(pixlit-tests-conformance PRIVATE pixlit_test_support pixlit::pixlit ${PIXLIT_OSMESA_LIBRARY})
 pixlit_use_build_flags(pixlit-tests-conformance)
 add_test(NAME conformance COMMAND pixlit-tests-conformance)
-set_tests_properties(conformance PROPERTIES LABELS "conformance")
+set_tests_properties(conformance PROPERTIES LABELS "conformance"
+  ENVIRONMENT "LSAN_OPTIONS=suppressions=${CMAKE_CURRENT_SOURCE_DIR}/lsan.supp")
