@@ -122,7 +122,15 @@ template <class Shader>
 inline void write_color(const ::pixlit::ColorView& view, std::int32_t vx0, std::int32_t vy,
                         std::uint32_t mask, bool full, const pr::ColorBlock<kN>& c) {
     std::uint8_t* row = view.row(vy);
-    if (full && (view.format == ::pixlit::PixelFormat::rgba8888 || view.format == ::pixlit::PixelFormat::bgra8888)) {
+    // The whole-vector path stores packed 32-bit lanes as they sit in memory, which is the
+    // RGBA8888 byte order only on little-endian hosts; big-endian hosts take the per-byte path.
+#if defined(__BYTE_ORDER__) && __BYTE_ORDER__ == __ORDER_BIG_ENDIAN__
+    constexpr bool kLanesInByteOrder = false;
+#else
+    constexpr bool kLanesInByteOrder = true;
+#endif
+    if (kLanesInByteOrder && full &&
+        (view.format == ::pixlit::PixelFormat::rgba8888 || view.format == ::pixlit::PixelFormat::bgra8888)) {
         // Every lane is inside the view: blend with the old pixels and store whole vectors.
         simd::I32 v;
         if constexpr (Shader::kOutput == pr::ColorOutput::rgba8) {
