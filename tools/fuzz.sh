@@ -59,6 +59,7 @@ for h in "${harnesses[@]}"; do
   artifacts=$work/artifacts-$h
   mkdir -p "$corpus" "$artifacts"
   log=$work/$h.log
+  if [ "$secs" = 0 ]; then continue; fi   # 0: replay only (libFuzzer reads 0 as "no limit")
   echo "pixlit fuzz.sh: fuzzing $h for ${secs} s"
   # -timeout/-rss_limit_mb: a hang or a memory blow-up is a finding too.
   PIXLIT_FUZZ_SKIP_KNOWN=1 "$build/pixlit-fuzz-$h" -max_total_time="$secs" -timeout=10 \
