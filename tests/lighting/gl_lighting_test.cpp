@@ -299,3 +299,17 @@ TEST_CASE("gl equation: hand-picked cases from the specification") {
         }
     }
 }
+
+TEST_CASE_TEMPLATE("gl equation: extreme but valid state still gives colours in [0, 1]", T, float, double) {
+    // Found by the lighting fuzzer: a denormal constant attenuation makes 1/k0 overflow to Inf,
+    // and Inf times a black ambient product is NaN; the final clamp must still give [0, 1].
+    LightingState s = one_light(glm::vec4(0.0f, 0.0f, 1.0f, 1.0f));
+    REQUIRE(set_attenuation(s, 0, 1.4e-45f, 0.0f, 0.0f) == Status::ok);
+    const LitColor<T> c = eval<T>(s, glm::dvec3(1e-45, 1e-45, 1e-45), glm::dvec3(1e-45, 1e-45, 1e-45));
+    for (int k = 0; k < 4; ++k) {
+        CHECK(c.primary[k] >= T(0));
+        CHECK(c.primary[k] <= T(1));
+        CHECK(c.secondary[k] >= T(0));
+        CHECK(c.secondary[k] <= T(1));
+    }
+}

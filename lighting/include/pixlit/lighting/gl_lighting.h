@@ -203,9 +203,17 @@ inline T spot_or_specular_power(T x, T e) noexcept {
     return std::pow(x, e);
 }
 
+// GL's final clamp to [0, 1]. Written so that NaN maps to 0 (and +-Inf to 1 and 0): finite
+// but extreme state (a denormal attenuation constant makes 1/k0 overflow, and Inf * 0 is NaN)
+// must still give a colour in [0, 1]. Identical to glm::clamp for every finite value.
+template <class T>
+inline T clamp01(T c) noexcept {
+    return c > T(0) ? (c < T(1) ? c : T(1)) : T(0);
+}
+
 template <class T>
 inline Vec3<T> clamp01(const Vec3<T>& v) noexcept {
-    return glm::clamp(v, Vec3<T>(T(0)), Vec3<T>(T(1)));
+    return Vec3<T>(clamp01(v.x), clamp01(v.y), clamp01(v.z));
 }
 
 // normalize() that maps the zero vector to zero instead of NaN.
@@ -302,10 +310,10 @@ inline LitColor<T> light_vertex_impl(const PreparedLighting<T>& p, const Vec3<T>
     }
     LitColor<T> r;
     if (p.separate_specular) {
-        r.primary = Vec4<T>(clamp01(pri), glm::clamp(alpha, T(0), T(1)));
+        r.primary = Vec4<T>(clamp01(pri), clamp01(alpha));
         r.secondary = Vec4<T>(clamp01(sec), T(0));
     } else {
-        r.primary = Vec4<T>(clamp01(pri + sec), glm::clamp(alpha, T(0), T(1)));
+        r.primary = Vec4<T>(clamp01(pri + sec), clamp01(alpha));
         r.secondary = Vec4<T>(T(0));
     }
     return r;
