@@ -1,12 +1,9 @@
 # lighting/perpixel tests: approximations (rsqrt, combiners, cube map), variants, kernels
 # against the double-precision reference, bit-exactness across ISAs and threads.
+# Every perpixel_*_test.cpp here belongs to the suite (new files are picked up on configure).
+file(GLOB _pp_tests CONFIGURE_DEPENDS ${CMAKE_CURRENT_LIST_DIR}/perpixel_*_test.cpp)
+list(SORT _pp_tests)
 list(APPEND PIXLIT_LIGHTING_TEST_SOURCES
-  ${CMAKE_CURRENT_LIST_DIR}/perpixel_rsqrt_test.cpp
-  ${CMAKE_CURRENT_LIST_DIR}/perpixel_combiners_test.cpp
-  ${CMAKE_CURRENT_LIST_DIR}/perpixel_cube_map_test.cpp
-  ${CMAKE_CURRENT_LIST_DIR}/perpixel_variant_test.cpp
-)
-list(APPEND PIXLIT_LIGHTING_TEST_SOURCES
-  ${CMAKE_CURRENT_LIST_DIR}/perpixel_render_test.cpp
+  ${_pp_tests}
   ${CMAKE_CURRENT_LIST_DIR}/../../examples/demo/scene.cpp
 )

@@ -11,6 +11,7 @@
 #include <glm/gtc/matrix_transform.hpp>
 
 #include "../../examples/demo/scene.h"
+#include "perpixel_render_util.h"
 #include "perpixel_test_util.h"
 #include "pixlit/config.h"
 #include "pixlit/core/color.h"
@@ -21,74 +22,10 @@
 #include "pixlit/platform/threads.h"
 #endif
 
-namespace pixlit {
-namespace lighting {
-namespace detail {
-// The kernel's lane pow (scalar build), exported for its error bound (kernel_isa.h).
-void kernel_pow_scalar(const float* x, float e, float* out, int n) noexcept;
-}  // namespace detail
-}  // namespace lighting
-}  // namespace pixlit
-
 namespace pl = pixlit::lighting;
+using namespace pixlit_test::pp;
 
 namespace {
-
-#if PIXLIT_BARE_METAL
-constexpr std::int32_t kW = 48, kH = 32;
-#else
-constexpr std::int32_t kW = 128, kH = 96;
-#endif
-
-struct Image {
-    std::vector<std::uint8_t> px;
-    pixlit::Status status = pixlit::Status::ok;
-};
-
-Image render_image(const pl::Scene& scene, pl::RenderOptions opt, std::int32_t w = kW, std::int32_t h = kH) {
-    Image img;
-    img.px.assign(static_cast<std::size_t>(w * h * 4), 0);
-    std::vector<std::uint32_t> depth(static_cast<std::size_t>(w * h));
-    const pixlit::ColorView cv = pixlit::make_color_view(img.px.data(), w, h, w * 4, pixlit::PixelFormat::rgba8888);
-    const pixlit::DepthView dv = pixlit::make_depth_view(depth.data(), w, h, w * 4, pixlit::DepthFormat::d32);
-    pixlit::clear(cv, pixlit::Rgba8{0, 0, 0, 255});
-    pixlit::clear(dv, 1.0f);
-    std::vector<std::uint8_t> ws(pl::render_workspace_bytes(scene, opt, w, h));
-    img.status = pl::render(scene, opt, cv, &dv, ws.data(), ws.size());
-    return img;
-}
-
-struct Err {
-    int max_diff = 0;
-    double rmse = 0;
-};
-Err compare(const Image& a, const Image& b) {
-    Err e;
-    double s = 0;
-    for (std::size_t i = 0; i < a.px.size(); ++i) {
-        if (i % 4 == 3) continue;
-        const int d = std::abs(static_cast<int>(a.px[i]) - static_cast<int>(b.px[i]));
-        e.max_diff = d > e.max_diff ? d : e.max_diff;
-        s += static_cast<double>(d * d);
-    }
-    e.rmse = std::sqrt(s / static_cast<double>(a.px.size() * 3 / 4));
-    return e;
-}
-
-bool compiled(const pl::Scene& s, const pl::RenderOptions& o) {
-    return pl::variant_compiled(pl::variant_for(s, s.objects[0], o));
-}
-
-// Renders, and requires ok when the variant is in this build, variant_not_compiled else.
-bool render_checked(const pl::Scene& s, const pl::RenderOptions& o, Image* out) {
-    *out = render_image(s, o);
-    if (!compiled(s, o)) {
-        CHECK(out->status == pixlit::Status::variant_not_compiled);
-        return false;
-    }
-    REQUIRE(out->status == pixlit::Status::ok);
-    return true;
-}
 
 struct RungCase {
     pl::Path path;
@@ -170,40 +107,6 @@ TEST_CASE("perpixel: each rung's error against the reference on quad-dir stays w
                     << ": max " << e.max_diff << " rmse " << e.rmse);
             CHECK(e.max_diff <= bound);
         }
-    }
-}
-
-TEST_CASE("perpixel: every kernel gives identical bytes on every ISA and on 1 or 2 threads") {
-    const demo::QuadScene kinds[] = {demo::QuadScene::dir, demo::QuadScene::spot};
-    const pixlit::Isa isas[] = {pixlit::Isa::scalar, pixlit::Isa::sse2, pixlit::Isa::avx2, pixlit::Isa::neon};
-    for (demo::QuadScene kind : kinds) {
-        demo::OwnedScene s;
-        demo::build_quad_scene(s, kind, kW, kH);
-        for (int p = 1; p <= 2; ++p)
-            for (int r = 0; r < pl::kRungCount; ++r) {
-                pl::RenderOptions o;
-                o.path = static_cast<pl::Path>(p);
-                o.rung = static_cast<pl::Rung>(r);
-                o.isa = pixlit::Isa::scalar;
-                Image base;
-                if (!render_checked(s.scene, o, &base)) continue;
-                for (pixlit::Isa isa : isas) {
-                    if (!pixlit::isa_supported(isa)) continue;
-                    o.isa = isa;
-                    const Image img = render_image(s.scene, o);
-                    REQUIRE(img.status == pixlit::Status::ok);
-                    INFO((std::string(pl::path_name(o.path)) + " " + pl::rung_name(o.rung)) << " isa " << static_cast<int>(isa));
-                    CHECK(img.px == base.px);
-                }
-#if PIXLIT_HAVE_THREADS
-                pixlit::ThreadPool pool(2);
-                o.isa = pixlit::best_isa();
-                o.pool = &pool;
-                const Image two = render_image(s.scene, o);
-                REQUIRE(two.status == pixlit::Status::ok);
-                CHECK(two.px == base.px);
-#endif
-            }
     }
 }
 
@@ -365,27 +268,3 @@ TEST_CASE("perpixel: a frame rendered as two strips equals the whole frame") {
     CHECK(strips == whole.px);
 }
 
-TEST_CASE("perpixel: the kernel's lane pow is within its stated relative error") {
-    pixlit_test::Rng rng(8);
-    const int n = static_cast<int>(200000u / pixlit_test::kScaleDiv);
-    std::vector<float> x(static_cast<std::size_t>(n)), y(static_cast<std::size_t>(n));
-    for (float& v : x) v = static_cast<float>(rng.range(1e-6, 1.0));
-    x[0] = 1.0f;
-    x[1] = 0.0f;
-    const float exps[] = {1.0f, 6.0f, 24.0f, 128.0f};
-    for (float e : exps) {
-        pixlit::lighting::detail::kernel_pow_scalar(x.data(), e, y.data(), n);
-        double worst = 0;
-        for (int i = 0; i < n; ++i) {
-            const double want = std::pow(static_cast<double>(x[static_cast<std::size_t>(i)]), static_cast<double>(e));
-            const double got = static_cast<double>(y[static_cast<std::size_t>(i)]);
-            if (want < 1e-30) {
-                CHECK(got < 1e-29);
-                continue;
-            }
-            worst = std::fmax(worst, std::fabs(got - want) / want);
-        }
-        MESSAGE("pow exponent " << e << ": max relative error " << worst);
-        CHECK(worst <= 2e-6 * (1.0 + static_cast<double>(e)));
-    }
-}

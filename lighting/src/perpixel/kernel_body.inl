@@ -62,90 +62,7 @@ inline V3 normalize_float(const V3& v) {
     else return scale(v, splat(1.0f) / simd::sqrt(len2));
 }
 
-// Cube-map lookup per lane: the same face selection, addressing and rounding as
-// cube_map.h (a private copy: inline functions must not be shared with other ISA TUs).
-inline void cube_lookup_lane(const pl::KernelUniforms& u, float rx, float ry, float rz,
-                             std::int32_t out[3]) {
-    const float ax = rx < 0 ? -rx : rx, ay = ry < 0 ? -ry : ry, az = rz < 0 ? -rz : rz;
-    std::int32_t face;
-    float sc, tc, ma;
-    if (ax >= ay && ax >= az) {
-        face = rx >= 0 ? 0 : 1;
-        sc = rx >= 0 ? -rz : rz;
-        tc = -ry;
-        ma = ax;
-    } else if (ay >= az) {
-        face = ry >= 0 ? 2 : 3;
-        sc = rx;
-        tc = ry >= 0 ? rz : -rz;
-        ma = ay;
-    } else {
-        face = rz >= 0 ? 4 : 5;
-        sc = rz >= 0 ? rx : -rx;
-        tc = -ry;
-        ma = az;
-    }
-    float s = 0.5f, t = 0.5f;
-    if (ma > 0.0f && ma <= 3.4e38f) {
-        const float inv = 0.5f / ma;
-        s = sc * inv + 0.5f;
-        t = tc * inv + 0.5f;
-    } else {
-        face = 0;
-    }
-    const std::int32_t n = u.cube_size;
-    const float fn = static_cast<float>(n);
-    const std::uint8_t* base = u.cube_texels + static_cast<std::size_t>(face) *
-                                                   static_cast<std::size_t>(n) *
-                                                   static_cast<std::size_t>(n) * 3u;
-    const auto at = [&](std::int32_t i, std::int32_t j) {
-        return base + (static_cast<std::size_t>(j) * static_cast<std::size_t>(n) +
-                       static_cast<std::size_t>(i)) * 3u;
-    };
-    if (u.cube_filter == pl::cube::Filter::nearest) {
-        std::int32_t i = static_cast<std::int32_t>(s * fn), j = static_cast<std::int32_t>(t * fn);
-        i = i < 0 ? 0 : (i > n - 1 ? n - 1 : i);
-        j = j < 0 ? 0 : (j > n - 1 ? n - 1 : j);
-        const std::uint8_t* p = at(i, j);
-        for (int c = 0; c < 3; ++c) out[c] = p[c];
-        return;
-    }
-    const std::int32_t uu = static_cast<std::int32_t>(s * fn * 256.0f) - 128;
-    const std::int32_t vv = static_cast<std::int32_t>(t * fn * 256.0f) - 128;
-    const std::int32_t i0r = uu >> 8, j0r = vv >> 8, wu = uu & 255, wv = vv & 255;
-    const auto cl = [n](std::int32_t k) { return k < 0 ? 0 : (k > n - 1 ? n - 1 : k); };
-    const std::uint8_t* p00 = at(cl(i0r), cl(j0r));
-    const std::uint8_t* p10 = at(cl(i0r + 1), cl(j0r));
-    const std::uint8_t* p01 = at(cl(i0r), cl(j0r + 1));
-    const std::uint8_t* p11 = at(cl(i0r + 1), cl(j0r + 1));
-    const std::int32_t w00 = (256 - wu) * (256 - wv), w10 = wu * (256 - wv);
-    const std::int32_t w01 = (256 - wu) * wv, w11 = wu * wv;
-    for (int c = 0; c < 3; ++c)
-        out[c] = (p00[c] * w00 + p10[c] * w10 + p01[c] * w01 + p11[c] * w11 + 32768) >> 16;
-}
-
-// Cube-map renormalisation: bytes per lane (0..255), as I32 lanes.
-inline void cube_bytes(const pl::KernelUniforms& u, const V3& v, I out[3]) {
-    alignas(32) float x[kN], y[kN], z[kN];
-    alignas(32) std::int32_t b[3][kN];
-    simd::store(x, v.x);
-    simd::store(y, v.y);
-    simd::store(z, v.z);
-    for (int i = 0; i < kN; ++i) {
-        std::int32_t rgb[3];
-        cube_lookup_lane(u, x[i], y[i], z[i], rgb);
-        for (int c = 0; c < 3; ++c) b[c][i] = rgb[c];
-    }
-    for (int c = 0; c < 3; ++c) out[c] = simd::load_i32(b[c]);
-}
-
-inline V3 normalize_cube(const pl::KernelUniforms& u, const V3& v) {
-    I b[3];
-    cube_bytes(u, v, b);
-    const F k = splat(1.0f / 255.0f);
-    const auto dec = [&](I x) { return simd::to_f32(x + x - splat_i(255)) * k; };
-    return {dec(b[0]), dec(b[1]), dec(b[2])};
-}
+#include "kernel_cube.inl"
 
 template <pl::Rung R>
 inline V3 renorm(const pl::KernelUniforms& u, const V3& v) {
@@ -279,47 +196,7 @@ inline void fetch_bytes(const pl::KernelTexture& t, pl::TexFilter filter, F u, F
     }
 }
 
-// ---- register-combiner arithmetic in lanes (the twin of combiners.h) ----------------------
-
-inline I rc_clamp_s(I v) { return simd::min(simd::max(v, splat_i(-255)), splat_i(255)); }
-inline I rc_clamp_u(I v) { return simd::min(simd::max(v, splat_i(0)), splat_i(255)); }
-inline I rc_div255(I p) {
-    const I t = p + splat_i(128);
-    return simd::sra<8>(t + simd::sra<8>(t));
-}
-inline I rc_mul(I a, I b) {
-    const I m = rc_div255(simd::mullo(simd::abs(a), simd::abs(b)));
-    return simd::select((a ^ b) < splat_i(0), -m, m);
-}
-inline I rc_mul_u(I a, I b) { return rc_div255(simd::mullo(a, b)); }   // both >= 0
-inline I rc_dot3(const I a[3], const I b[3]) {
-    return rc_clamp_s((rc_mul(a[0], b[0]) + rc_mul(a[1], b[1])) + rc_mul(a[2], b[2]));
-}
-inline I rc_half(I v) {   // OutScale::half: round half away from zero
-    const I m = simd::sra<1>(simd::abs(v) + splat_i(1));
-    return simd::select(v < splat_i(0), -m, m);
-}
-inline void rc_newton(const I v[3], I out[3]) {
-    const I d = rc_clamp_u(rc_dot3(v, v));
-    const I one_minus_d = splat_i(255) - d;
-    for (int c = 0; c < 3; ++c) out[c] = rc_clamp_s(v[c] + rc_clamp_s(rc_half(rc_mul(v[c], one_minus_d))));
-}
-inline I to_rc(F x) { return rc_clamp_s(simd::round_i32(x * splat(255.0f))); }
-inline I to_rc_u(F x) { return rc_clamp_u(simd::round_i32(x * splat(255.0f))); }
-
-inline I rc_pow(I x, std::int32_t e) {   // e: reachable exponent, uniform; spec_pow's twin
-    I result = splat_i(255), base = x;
-    bool have = false;
-    while (e > 0) {
-        if (e & 1) {
-            result = have ? rc_mul_u(result, base) : base;
-            have = true;
-        }
-        e >>= 1;
-        if (e > 0) base = rc_mul_u(base, base);
-    }
-    return result;
-}
+#include "kernel_combiners.inl"
 
 // ---- the shader ----------------------------------------------------------------------------
 
@@ -337,7 +214,7 @@ struct PerPixelShader {
     void shade(const Block& in, Out& out) const {
         if constexpr (K.path == pl::Path::per_vertex) shade_per_vertex(in, out);
         else if constexpr (K.path == pl::Path::reference) shade_reference(in, out);
-        else if constexpr (kInt) shade_combiners(in, out);
+        else if constexpr (kInt) shade_combiners<Code>(*u, in, out);
         else shade_float(in, out);
     }
 
@@ -479,91 +356,6 @@ struct PerPixelShader {
             }
         }
         finish_float(in, pri, sec, out);
-    }
-
-    // The GeForce2 register-combiner program (surface-local only): N from the map
-    // (expand_normal), L and H renormalised by the combiner Newton step or the cube map,
-    // dot3, self-shadowing by x8 scale and clamp, specular by repeated squaring, final
-    // combiner for the decal and the colour sum. Integers only after the varyings.
-    void shade_combiners(const Block& in, Out& out) const {
-        const pl::KernelUniforms& uu = *u;
-        I n[3];
-        if constexpr (has(pl::kFeatNormalMap)) {
-            I b[4];
-            fetch_bytes(uu.normal_map, uu.filter, load_v(in, uu.layout.uv), load_v(in, uu.layout.uv + 1), b);
-            for (int c = 0; c < 3; ++c) n[c] = b[c] + b[c] - splat_i(255);
-        } else {
-            n[0] = splat_i(0);
-            n[1] = splat_i(0);
-            n[2] = splat_i(255);
-        }
-        const V3 view_f = load_v3(in, uu.layout.view);
-        I view[3];
-        if constexpr (K.rung == pl::Rung::register_combiners) {
-            I b[3];
-            cube_bytes(uu, view_f, b);
-            for (int c = 0; c < 3; ++c) view[c] = b[c] + b[c] - splat_i(255);
-        } else {
-            const I v0[3] = {to_rc(view_f.x), to_rc(view_f.y), to_rc(view_f.z)};
-            rc_newton(v0, view);
-        }
-        I pri[3] = {splat_i(uu.rc_base[0]), splat_i(uu.rc_base[1]), splat_i(uu.rc_base[2])};
-        I sec[3] = {splat_i(0), splat_i(0), splat_i(0)};
-        const std::int32_t e = pl::rc::reachable_exponent(uu.rc_exponent, uu.budget);
-        for (int i = 0; i < K.light_count; ++i) {
-            const pl::KernelLight& lt = uu.light[i];
-            const V3 l_f = load_v3(in, uu.layout.light[i]);
-            I l[3], h[3];
-            if constexpr (K.rung == pl::Rung::register_combiners) {
-                I b[3];
-                cube_bytes(uu, l_f, b);
-                for (int c = 0; c < 3; ++c) l[c] = b[c] + b[c] - splat_i(255);
-                cube_bytes(uu, add(l_f, view_f), b);
-                for (int c = 0; c < 3; ++c) h[c] = b[c] + b[c] - splat_i(255);
-            } else {
-                const I l0[3] = {to_rc(l_f.x), to_rc(l_f.y), to_rc(l_f.z)};
-                rc_newton(l0, l);
-                // (L + V) / 2 is cos(angle / 2) long: two Newton steps bring it back.
-                I h0[3], h1[3];
-                for (int c = 0; c < 3; ++c) h0[c] = rc_clamp_s(rc_half(l[c] + view[c]));
-                rc_newton(h0, h1);
-                rc_newton(h1, h);
-            }
-            const I ndl = rc_dot3(n, l);
-            I diff = rc_clamp_u(ndl);
-            I ss = splat_i(255);
-            if constexpr (has(pl::kFeatSelfShadow)) ss = rc_clamp_u(simd::sll<3>(l[2]));   // x4 then x2
-            diff = rc_mul_u(diff, ss);
-            I att = splat_i(255);
-            if (positional(i) && uu.layout.atten[i] >= 0) att = to_rc_u(load_v(in, uu.layout.atten[i]));
-            I spec = splat_i(0);
-            if constexpr (has(pl::kFeatSpecular)) {
-                spec = rc_pow(rc_clamp_u(rc_dot3(n, h)), e);
-                spec = simd::select(ndl > splat_i(0), rc_mul_u(rc_mul_u(spec, ss), att), splat_i(0));
-            }
-            for (int c = 0; c < 3; ++c) {
-                const I lit = rc_clamp_u(splat_i(lt.rc_ambient[c]) + rc_mul_u(diff, splat_i(lt.rc_diffuse[c])));
-                pri[c] = rc_clamp_u(pri[c] + rc_mul_u(att, lit));
-                if constexpr (has(pl::kFeatSpecular))
-                    sec[c] = rc_clamp_u(sec[c] + rc_mul_u(spec, splat_i(lt.rc_specular[c])));
-            }
-        }
-        I alpha = splat_i(uu.rc_alpha);
-        I rgb[3];
-        if constexpr (has(pl::kFeatBaseTexture)) {
-            I tex[4];
-            fetch_bytes(uu.base_texture, uu.filter, load_v(in, uu.layout.uv), load_v(in, uu.layout.uv + 1), tex);
-            for (int c = 0; c < 3; ++c) {
-                // Final combiner A*B + (1-A)*C + D with A = colour, B = texel, C = 0, D = spec.
-                if constexpr (has(pl::kFeatSeparateSpecular)) rgb[c] = rc_clamp_u(rc_mul_u(pri[c], tex[c]) + sec[c]);
-                else rgb[c] = rc_mul_u(rc_clamp_u(pri[c] + sec[c]), tex[c]);
-            }
-            alpha = rc_mul_u(alpha, tex[3]);
-        } else {
-            for (int c = 0; c < 3; ++c) rgb[c] = rc_clamp_u(pri[c] + sec[c]);
-        }
-        const I packed = rgb[0] | simd::sll<8>(rgb[1]) | simd::sll<16>(rgb[2]) | simd::sll<24>(alpha);
-        simd::store(reinterpret_cast<std::int32_t*>(out.rgba8), packed);
     }
 
     // ---- reference: double, per lane --------------------------------------------------------

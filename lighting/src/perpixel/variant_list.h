@@ -6,6 +6,7 @@
 
 #include <cstddef>
 
+#include "integer_rungs.h"
 #include "pixlit_perpixel_variants.h"
 #include "pixlit/lighting/variant.h"
 
@@ -14,7 +15,8 @@ namespace lighting {
 namespace detail {
 
 // Every path at every rung it supports, for one light/feature configuration: per_vertex,
-// surface_local x 6 rungs, texel_matrix x 4 float rungs, reference = 12 keys.
+// surface_local x 6 rungs, texel_matrix x 4 float rungs (+2 integer, integer_rungs.h),
+// reference = 12 or 14 keys.
 struct SetBuilder {
     VariantCode codes[12 * 8] = {};
     std::size_t count = 0;
@@ -45,6 +47,12 @@ struct SetBuilder {
             k.rung = r;
             add(k);
         }
+#if PIXLIT_PERPIXEL_TEXEL_MATRIX_INTEGER
+        k.rung = Rung::combiner_newton;
+        add(k);
+        k.rung = Rung::register_combiners;
+        add(k);
+#endif
     }
 };
 
