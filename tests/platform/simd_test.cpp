@@ -241,6 +241,15 @@ void reference_one(Op op, int n_lanes, const std::uint32_t* a, const std::uint32
                 std::memcpy(ob + 4 * kS * k, r, sizeof r);
                 break;
             }
+            case Op::swap_halves: {
+                // I16 lane i of the result is lane (i + n) mod 2n of the input.
+                for (int i = 0; i < 2 * kS; ++i) {
+                    const int dst = 2 * kS * k + i;
+                    const std::int16_t h = i16_at(a, (dst + n_lanes) % (2 * n_lanes));
+                    std::memcpy(ob + 2 * dst, &h, sizeof h);
+                }
+                break;
+            }
             default: FAIL("no reference for special op ", op_info(op).name); return;
         }
     }

@@ -116,6 +116,8 @@ enum Flags : std::uint8_t { kNone = 0, kFloatIn = 1, kFloatOut = 2 };
     X(mullo_i16, chunk, kNone)                                               \
     X(mulhi_i16, chunk, kNone)                                               \
     X(mulhrs_i16, chunk, kNone)                                              \
+    X(abs_i16, chunk, kNone)                                                 \
+    X(swap_halves, special, kNone)                                           \
     X(and_i16, chunk, kNone)                                                 \
     X(or_i16, chunk, kNone)                                                  \
     X(xor_i16, chunk, kNone)                                                 \
@@ -142,7 +144,8 @@ enum Flags : std::uint8_t { kNone = 0, kFloatIn = 1, kFloatOut = 2 };
     X(gather_i32, chunk, kNone)                                              \
     X(gather_f32, chunk, kNone)                                              \
     X(gather_i32_masked, chunk, kNone)                                       \
-    X(gather_f32_masked, chunk, kNone)
+    X(gather_f32_masked, chunk, kNone)                                       \
+    X(gather_u8x4, chunk, kNone)
 
 enum class Op : int {
 #define PIXLIT_X(name, shape, flags) name,
@@ -152,7 +155,8 @@ enum class Op : int {
 };
 inline constexpr int kOpCount = static_cast<int>(Op::count);
 
-// Gathers index a table of kGatherTableSize words with (c & (kGatherTableSize - 1)).
+// Gathers index a table of kGatherTableSize words with (c & (kGatherTableSize - 1));
+// gather_u8x4 reads its bytes at byte offset min(c & 255, 252).
 inline constexpr int kGatherTableSize = 64;
 // Words of out that a store-type op does not write keep this value.
 inline constexpr std::uint32_t kSentinel = 0xA5A5A5A5u;

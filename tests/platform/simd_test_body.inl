@@ -201,6 +201,8 @@ inline void run_one(Op op, const std::uint32_t* a, const std::uint32_t* b, const
         case Op::mullo_i16: sh(out, simd::mullo(lh(a), lh(b))); break;
         case Op::mulhi_i16: sh(out, simd::mulhi(lh(a), lh(b))); break;
         case Op::mulhrs_i16: sh(out, simd::mulhrs(lh(a), lh(b))); break;
+        case Op::abs_i16: sh(out, simd::abs(lh(a))); break;
+        case Op::swap_halves: sh(out, simd::swap_halves(lh(a))); break;
         case Op::and_i16: sh(out, lh(a) & lh(b)); break;
         case Op::or_i16: sh(out, lh(a) | lh(b)); break;
         case Op::xor_i16: sh(out, lh(a) ^ lh(b)); break;
@@ -228,6 +230,10 @@ inline void run_one(Op op, const std::uint32_t* a, const std::uint32_t* b, const
         case Op::gather_f32: sf(out, simd::gather_f32(table_f, index)); break;
         case Op::gather_i32_masked: si(out, simd::gather_i32(table, index, neg_mask(b))); break;
         case Op::gather_f32_masked: sf(out, simd::gather_f32(table_f, index, neg_mask(b))); break;
+        case Op::gather_u8x4:
+            si(out, simd::gather_u8x4(reinterpret_cast<const std::uint8_t*>(table),
+                                      simd::min(li(c) & simd::set1_i32(255), simd::set1_i32(252))));
+            break;
         case Op::count: break;
     }
 }

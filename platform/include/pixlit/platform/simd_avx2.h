@@ -227,6 +227,9 @@ PIXLIT_SIMD_INLINE I16 mulhrs(I16 a, I16 b) {
     return {_mm256_xor_si256(r, _mm256_cmpeq_epi16(r, _mm256_set1_epi16(INT16_MIN)))};
 }
 
+PIXLIT_SIMD_INLINE I16 abs(I16 a) { return {_mm256_abs_epi16(a.v)}; }
+PIXLIT_SIMD_INLINE I16 swap_halves(I16 a) { return {_mm256_permute4x64_epi64(a.v, _MM_SHUFFLE(1, 0, 3, 2))}; }
+
 // ---- packing ----
 PIXLIT_SIMD_INLINE I16 pack_i16(I32 a, I32 b) {
     return {_mm256_permute4x64_epi64(_mm256_packs_epi32(a.v, b.v), detail::kPackFix)};
@@ -249,6 +252,10 @@ PIXLIT_SIMD_INLINE I32 gather_i32(const std::int32_t* base, I32 index, M32 m) {
 }
 PIXLIT_SIMD_INLINE F32 gather_f32(const float* base, I32 index, M32 m) {
     return {_mm256_mask_i32gather_ps(_mm256_setzero_ps(), base, index.v, _mm256_castsi256_ps(m.v), 4)};
+}
+
+PIXLIT_SIMD_INLINE I32 gather_u8x4(const std::uint8_t* base, I32 offset) {
+    return {_mm256_i32gather_epi32(reinterpret_cast<const int*>(base), offset.v, 1)};
 }
 
 }  // inline namespace PIXLIT_SIMD_TU_NS

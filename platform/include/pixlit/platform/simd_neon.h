@@ -356,6 +356,9 @@ PIXLIT_SIMD_INLINE I16 mulhi(I16 a, I16 b) {
 }
 PIXLIT_SIMD_INLINE I16 mulhrs(I16 a, I16 b) { return {vqrdmulhq_s16(a.v, b.v)}; }
 
+PIXLIT_SIMD_INLINE I16 abs(I16 a) { return {vabsq_s16(a.v)}; }
+PIXLIT_SIMD_INLINE I16 swap_halves(I16 a) { return {vextq_s16(a.v, a.v, 4)}; }
+
 // ---- packing ----
 PIXLIT_SIMD_INLINE I16 pack_i16(I32 a, I32 b) { return {vcombine_s16(vqmovn_s32(a.v), vqmovn_s32(b.v))}; }
 PIXLIT_SIMD_INLINE I32 widen_lo(I16 a) { return {vmovl_s16(vget_low_s16(a.v))}; }
@@ -401,6 +404,13 @@ PIXLIT_SIMD_INLINE F32 gather_f32(const float* base, I32 index, M32 m) {
     for (int i = 0; i < kLanes; ++i)
         if ((bits >> i) & 1u) r[i] = base[ix[i]];
     return {vld1q_f32(r)};
+}
+
+PIXLIT_SIMD_INLINE I32 gather_u8x4(const std::uint8_t* base, I32 offset) {
+    std::int32_t ix[kLanes], r[kLanes];
+    vst1q_s32(ix, offset.v);
+    for (int i = 0; i < kLanes; ++i) std::memcpy(&r[i], base + ix[i], sizeof r[i]);   // little-endian targets
+    return {vld1q_s32(r)};
 }
 
 }  // inline namespace PIXLIT_SIMD_TU_NS

@@ -59,6 +59,9 @@
 //     ((a*b) >> 16, arithmetic); mulhrs (Q15 multiply, round half up) =
 //     (a*b + 0x4000) >> 15 saturated: the only input that overflows, -32768 * -32768, gives
 //     32767 (NEON vqrdmulh; SSSE3 pmulhrsw would give -32768, this API does not).
+//     abs(I16): |a|, abs(-32768) = -32768 (wraps, like pabsw). swap_halves(I16): lanes
+//     [0, kLanes) and [kLanes, 2 kLanes) exchanged (two pixel groups packed by pack_i16 trade
+//     places; the order inside each group is kept).
 //   Packing. pack_i16(a, b): I32 -> I16 saturating, lanes a[0..kLanes) then b[0..kLanes).
 //     widen_lo(I16)/widen_hi(I16): I16 lanes [0, kLanes) / [kLanes, 2 kLanes) sign-extended.
 //     pack_u8(a, b): I16 -> uint8 saturating to [0, 255]; the 4*kLanes bytes a[..] then b[..]
@@ -67,6 +70,9 @@
 //     the vector zero-extended to I16 (the inverse of pack_u8 for in-range values).
 //   Gather. gather_i32(base, index), gather_f32(base, index): lane i = base[index[i]]; every
 //     index must be valid. With a mask, inactive lanes are 0 and their index is never used.
+//     gather_u8x4(base, offset): lane i = base[o] | base[o+1] << 8 | base[o+2] << 16 |
+//     base[o+3] << 24 with o = offset[i], a byte offset (no alignment; bytes o..o+3 must be
+//     valid): packed 3-byte texels, the same value on little- and big-endian targets.
 //
 // ODR note: the functions live in an inline namespace named after the compile flags of the
 // translation unit (see PIXLIT_SIMD_TU_NS), so a scalar helper instantiated in an -mavx2
@@ -540,6 +546,20 @@ PIXLIT_SIMD_INLINE I16 mulhrs(I16 a, I16 b) {
     for (int i = 0; i < 2 * kLanes; ++i) r.v[i] = detail::sat16((a.v[i] * b.v[i] + 0x4000) >> 15);
     return r;
 }
+PIXLIT_SIMD_INLINE I16 abs(I16 a) {
+    I16 r;
+    for (int i = 0; i < 2 * kLanes; ++i)
+        r.v[i] = static_cast<std::int16_t>(a.v[i] < 0 ? static_cast<std::uint16_t>(0u - static_cast<std::uint16_t>(a.v[i])) : a.v[i]);
+    return r;
+}
+PIXLIT_SIMD_INLINE I16 swap_halves(I16 a) {
+    I16 r;
+    for (int i = 0; i < kLanes; ++i) {
+        r.v[i] = a.v[kLanes + i];
+        r.v[kLanes + i] = a.v[i];
+    }
+    return r;
+}
 
 // ---- packing ----
 PIXLIT_SIMD_INLINE I16 pack_i16(I32 a, I32 b) {
@@ -603,6 +623,16 @@ PIXLIT_SIMD_INLINE I32 gather_i32(const std::int32_t* base, I32 index, M32 m) {
 PIXLIT_SIMD_INLINE F32 gather_f32(const float* base, I32 index, M32 m) {
     F32 r;
     for (int i = 0; i < kLanes; ++i) r.v[i] = m.v[i] ? base[index.v[i]] : 0.0f;
+    return r;
+}
+
+PIXLIT_SIMD_INLINE I32 gather_u8x4(const std::uint8_t* base, I32 offset) {
+    I32 r;
+    for (int i = 0; i < kLanes; ++i) {
+        const std::uint8_t* p = base + offset.v[i];
+        r.v[i] = static_cast<std::int32_t>(static_cast<std::uint32_t>(p[0]) | (static_cast<std::uint32_t>(p[1]) << 8) |
+                                           (static_cast<std::uint32_t>(p[2]) << 16) | (static_cast<std::uint32_t>(p[3]) << 24));
+    }
     return r;
 }
 

@@ -279,6 +279,9 @@ PIXLIT_SIMD_INLINE I16 mulhrs(I16 a, I16 b) {
     return {_mm_packs_epi32(p0, p1)};
 }
 
+PIXLIT_SIMD_INLINE I16 abs(I16 a) { return {_mm_max_epi16(a.v, _mm_sub_epi16(_mm_setzero_si128(), a.v))}; }
+PIXLIT_SIMD_INLINE I16 swap_halves(I16 a) { return {_mm_shuffle_epi32(a.v, _MM_SHUFFLE(1, 0, 3, 2))}; }
+
 // ---- packing ----
 PIXLIT_SIMD_INLINE I16 pack_i16(I32 a, I32 b) { return {_mm_packs_epi32(a.v, b.v)}; }
 PIXLIT_SIMD_INLINE I32 widen_lo(I16 a) { return {_mm_srai_epi32(_mm_unpacklo_epi16(a.v, a.v), 16)}; }
@@ -315,6 +318,13 @@ PIXLIT_SIMD_INLINE F32 gather_f32(const float* base, I32 index, M32 m) {
     for (int i = 0; i < kLanes; ++i)
         if ((bits >> i) & 1u) r[i] = base[ix[i]];
     return {_mm_loadu_ps(r)};
+}
+
+PIXLIT_SIMD_INLINE I32 gather_u8x4(const std::uint8_t* base, I32 offset) {
+    std::int32_t ix[kLanes], r[kLanes];
+    store(ix, offset);
+    for (int i = 0; i < kLanes; ++i) std::memcpy(&r[i], base + ix[i], sizeof r[i]);   // x86: little-endian
+    return load_i32(r);
 }
 
 }  // inline namespace PIXLIT_SIMD_TU_NS
