@@ -7,25 +7,13 @@ namespace pixlit {
 namespace lighting {
 
 const char* path_name(Path p) noexcept {
-    switch (p) {
-        case Path::per_vertex: return "per_vertex";
-        case Path::surface_local: return "surface_local";
-        case Path::texel_matrix: return "texel_matrix";
-        case Path::reference: return "reference";
-    }
-    return "?";
+    const unsigned i = static_cast<unsigned>(p);
+    return i < static_cast<unsigned>(kPathCount) ? kPathKeyNames[i] : "?";
 }
 
 const char* rung_name(Rung r) noexcept {
-    switch (r) {
-        case Rung::float_exact: return "float_exact";
-        case Rung::float_fast: return "float_fast";
-        case Rung::cube_map: return "cube_map";
-        case Rung::combiner_newton: return "combiner_newton";
-        case Rung::register_combiners: return "register_combiners";
-        case Rung::none: return "none";
-    }
-    return "?";
+    const unsigned i = static_cast<unsigned>(r);
+    return i < static_cast<unsigned>(kRungCount) ? kRungKeyNames[i] : "?";
 }
 
 namespace {
@@ -59,12 +47,11 @@ std::size_t format_variant_key(const VariantKey& k, char* buf, std::size_t size)
         w.put(((k.positional_mask >> i) & 1) ? "p" : "d");
     }
     w.put("]/");
-    static const char* const names[] = {"spot", "att", "spec", "sep", "lv", "nm", "tex", "ss", "ppatt"};
     bool first = true;
-    for (int b = 0; b < 9; ++b)
+    for (int b = 0; b < kFeatureCount; ++b)
         if (k.features & (1u << b)) {
             if (!first) w.put("+");
-            w.put(names[b]);
+            w.put(kFeatureKeyNames[b]);
             first = false;
         }
     if (first) w.put("-");

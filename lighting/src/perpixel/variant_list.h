@@ -1,6 +1,8 @@
-// Private: the list of compiled variant keys. Which sets are in it is build-time
-// configuration: PIXLIT_VARIANTS (CMake cache, "all" or a list of set names) becomes the
-// PIXLIT_PERPIXEL_SET_* macros of the generated pixlit_perpixel_variants.h.
+// Private: the list of compiled variant keys. Which keys are in it is build-time
+// configuration: PIXLIT_VARIANTS (CMake cache, "all" or a list of set names and single keys)
+// becomes the PIXLIT_PERPIXEL_SET_* macros and the PIXLIT_PERPIXEL_KEYS list of the generated
+// pixlit_perpixel_variants.h (lighting/src/perpixel/sources.cmake). The facts at the end
+// (kCompiledPathMask, ...) let setup code drop what no compiled key can reach.
 #ifndef PIXLIT_LIGHTING_SRC_PERPIXEL_VARIANT_LIST_H
 #define PIXLIT_LIGHTING_SRC_PERPIXEL_VARIANT_LIST_H
 
@@ -72,6 +74,39 @@ inline constexpr std::uint16_t kQuadSpotFeatures = kFeatSpot | kFeatAttenuation 
                                                    kFeatNormalMap | kFeatSelfShadow |
                                                    kFeatPerPixelAttenuation;
 
+// The single keys of PIXLIT_VARIANTS: the code sources.cmake computed and the text it came
+// from (a null entry ends the list).
+struct ConfiguredKey {
+    VariantCode code;
+    const char* text;
+};
+#define PIXLIT_PP_CONFIGURED_KEY(code, text) ConfiguredKey{code, text},
+inline constexpr ConfiguredKey kConfiguredKeys[] = {PIXLIT_PERPIXEL_KEYS(PIXLIT_PP_CONFIGURED_KEY) ConfiguredKey{0, nullptr}};
+#undef PIXLIT_PP_CONFIGURED_KEY
+
+constexpr std::size_t text_length(const char* s) {
+    std::size_t n = 0;
+    while (s[n] != '\0') ++n;
+    return n;
+}
+
+// sources.cmake's parser and canonical form against variant.h's: each key's text parses to
+// its code, is canonical, and names a kernel the build can compile.
+constexpr bool configured_keys_valid() {
+    for (const ConfiguredKey& c : kConfiguredKeys) {
+        if (c.text == nullptr) break;
+        const ParsedVariantKey p = parse_variant_key(c.text, text_length(c.text));
+        if (!p.ok || encode(p.key) != c.code || !(canonical(p.key) == p.key)) return false;
+#if !PIXLIT_PERPIXEL_TEXEL_MATRIX_INTEGER
+        if (p.key.path == Path::texel_matrix && is_integer_rung(p.key.rung)) return false;
+#endif
+    }
+    return true;
+}
+static_assert(configured_keys_valid(),
+              "PIXLIT_VARIANTS: sources.cmake and parse_variant_key() disagree on a key (see the generated "
+              "pixlit_perpixel_variants.h)");
+
 constexpr SetBuilder build_compiled_set() {
     SetBuilder b;
 #if PIXLIT_PERPIXEL_SET_DEMO
@@ -99,12 +134,61 @@ constexpr SetBuilder build_compiled_set() {
     b.add_all_paths(1, 0x1, kFeatAttenuation | kFeatSpecular | kFeatLocalViewer | kFeatNormalMap | kFeatBaseTexture);
     b.add_all_paths(1, 0x0, kFeatSpecular);
 #endif
+    for (const ConfiguredKey& c : kConfiguredKeys)
+        if (c.text != nullptr) b.add(decode(c.code));
     return b;
 }
 
 inline constexpr SetBuilder kCompiledSet = build_compiled_set();
 inline constexpr std::size_t kCompiledVariantCount = kCompiledSet.count;
 inline constexpr const VariantCode* kCompiledVariants = kCompiledSet.codes;
+
+// ---- compile-time facts about the compiled keys ------------------------------------------
+// For setup code (render.cpp) to drop, with `if constexpr`, the paths, rungs and features no
+// compiled key uses: a draw that would need them returns variant_not_compiled before reaching
+// that code anyway.
+
+struct CompiledFacts {
+    unsigned path_mask = 0;       // bit static_cast<int>(Path)
+    unsigned rung_mask = 0;       // bit static_cast<int>(Rung), surface_local/texel_matrix keys
+    unsigned feature_mask = 0;    // union of the keys' features
+    unsigned positional_any = 0;  // union of the positional masks
+    int max_lights = 0;
+};
+
+constexpr CompiledFacts compiled_facts() {
+    CompiledFacts f;
+    for (std::size_t i = 0; i < kCompiledSet.count; ++i) {
+        const VariantKey k = decode(kCompiledSet.codes[i]);
+        f.path_mask |= 1u << static_cast<unsigned>(k.path);
+        if (k.path == Path::surface_local || k.path == Path::texel_matrix)
+            f.rung_mask |= 1u << static_cast<unsigned>(k.rung);
+        f.feature_mask |= k.features;
+        f.positional_any |= k.positional_mask;
+        if (k.light_count > f.max_lights) f.max_lights = k.light_count;
+    }
+    return f;
+}
+inline constexpr CompiledFacts kCompiledFacts = compiled_facts();
+
+inline constexpr unsigned kCompiledPathMask = kCompiledFacts.path_mask;
+inline constexpr unsigned kCompiledRungMask = kCompiledFacts.rung_mask;
+inline constexpr unsigned kCompiledFeatureMask = kCompiledFacts.feature_mask;
+inline constexpr int kMaxCompiledLights = kCompiledFacts.max_lights;
+
+constexpr bool path_compiled(Path p) { return (kCompiledPathMask >> static_cast<unsigned>(p)) & 1u; }
+constexpr bool rung_compiled(Rung r) { return (kCompiledRungMask >> static_cast<unsigned>(r)) & 1u; }
+constexpr bool feature_compiled(std::uint16_t f) { return (kCompiledFeatureMask & f) != 0; }
+
+// Some compiled key renormalises through the cube map (the workspace holds a generated one
+// unless the caller passes its own): cube_map or register_combiners on a per-pixel path.
+inline constexpr bool kAnyCubeMapRung = rung_compiled(Rung::cube_map) || rung_compiled(Rung::register_combiners);
+// Some compiled key has a positional light (attenuation and spot set-up, att_spot()).
+inline constexpr bool kAnyPositionalLight = kCompiledFacts.positional_any != 0;
+// Some compiled key needs tangents (a normal map on a per-pixel path).
+inline constexpr bool kAnyTangentFrame =
+    feature_compiled(kFeatNormalMap) &&
+    (path_compiled(Path::surface_local) || path_compiled(Path::texel_matrix) || path_compiled(Path::reference));
 
 }  // namespace detail
 }  // namespace lighting

@@ -3,8 +3,9 @@
 //
 // Which keys are compiled is build-time configuration: the CMake cache variable
 // PIXLIT_VARIANTS (all, or a list of the sets demo, quad_dir, diffuse_dir, quad_spot,
-// tests) selects the sets in lighting/src/perpixel/variant_sets.inl; a draw whose key is
-// not in the build returns Status::variant_not_compiled, and format_variant_key() names it.
+// tests, and of single keys in the text form of format_variant_key()) selects the keys in
+// lighting/src/perpixel/variant_list.h; a draw whose key is not in the build returns
+// Status::variant_not_compiled, and format_variant_key() names it.
 #ifndef PIXLIT_LIGHTING_VARIANT_H
 #define PIXLIT_LIGHTING_VARIANT_H
 
@@ -88,6 +89,102 @@ constexpr VariantKey canonical(VariantKey k) noexcept {
 // "texel_matrix/float_exact/L2[p,d]/spec+sep+lv+nm+tex+ss" into buf (always NUL-terminated
 // when size > 0). Returns the length the full text needs (like snprintf).
 std::size_t format_variant_key(const VariantKey& k, char* buf, std::size_t size) noexcept;
+
+// The names format_variant_key() writes, by enumerator value / feature bit.
+inline constexpr const char* kPathKeyNames[kPathCount] = {"per_vertex", "surface_local", "texel_matrix",
+                                                          "reference"};
+inline constexpr const char* kRungKeyNames[kRungCount] = {"float_exact",     "float_fast",
+                                                          "cube_map",        "combiner_newton",
+                                                          "register_combiners", "none"};
+inline constexpr int kFeatureCount = 9;
+static_assert(kFeatAll == (1u << kFeatureCount) - 1u, "one name per feature bit");
+inline constexpr const char* kFeatureKeyNames[kFeatureCount] = {"spot", "att", "spec", "sep", "lv",
+                                                                "nm",   "tex", "ss",   "ppatt"};
+
+struct ParsedVariantKey {
+    bool ok = false;
+    VariantKey key;
+};
+
+namespace detail {
+constexpr bool key_text_equal(const char* a, std::size_t n, const char* b) noexcept {
+    std::size_t i = 0;
+    for (; i < n; ++i)
+        if (b[i] == '\0' || a[i] != b[i]) return false;
+    return b[i] == '\0';
+}
+}  // namespace detail
+
+// The inverse of format_variant_key(): "path/rung/L<n>[p|d,...]/feat+feat..." ("-" for no
+// feature; features in any order, each at most once; exactly n light kinds, n <= 3). The text
+// is taken as it is, not canonicalised: canonical(key) may differ. ok = false for any other
+// text. constexpr, so that the build checks the keys of PIXLIT_VARIANTS (variant_list.h).
+constexpr ParsedVariantKey parse_variant_key(const char* text, std::size_t len) noexcept {
+    ParsedVariantKey r;
+    if (text == nullptr) return r;
+    std::size_t pos = 0;
+    // One '/'-terminated field: [start, end).
+    const auto field = [&](std::size_t& start, std::size_t& end, bool last) {
+        start = pos;
+        while (pos < len && text[pos] != '/') ++pos;
+        end = pos;
+        if (last) return pos == len && end > start;
+        if (pos == len) return false;
+        ++pos;
+        return end > start;
+    };
+    std::size_t s = 0, e = 0;
+    if (!field(s, e, false)) return r;
+    int path = -1;
+    for (int i = 0; i < kPathCount; ++i)
+        if (detail::key_text_equal(text + s, e - s, kPathKeyNames[i])) path = i;
+    if (path < 0 || !field(s, e, false)) return r;
+    int rung = -1;
+    for (int i = 0; i < kRungCount; ++i)
+        if (detail::key_text_equal(text + s, e - s, kRungKeyNames[i])) rung = i;
+    if (rung < 0 || !field(s, e, false)) return r;
+    // L<n>[k,k,...]
+    if (e - s < 4 || text[s] != 'L' || text[s + 1] < '0' || text[s + 1] > '0' + kMaxPerPixelLights ||
+        text[s + 2] != '[' || text[e - 1] != ']')
+        return r;
+    const int n = text[s + 1] - '0';
+    std::size_t q = s + 3;
+    unsigned mask = 0;
+    for (int i = 0; i < n; ++i) {
+        if (i > 0) {
+            if (q >= e - 1 || text[q] != ',') return r;
+            ++q;
+        }
+        if (q >= e - 1 || (text[q] != 'p' && text[q] != 'd')) return r;
+        if (text[q] == 'p') mask |= 1u << i;
+        ++q;
+    }
+    if (q != e - 1) return r;
+    if (!field(s, e, true)) return r;
+    unsigned features = 0;
+    if (!(e - s == 1 && text[s] == '-')) {
+        std::size_t a = s;
+        while (a <= e) {
+            std::size_t b = a;
+            while (b < e && text[b] != '+') ++b;
+            int bit = -1;
+            for (int i = 0; i < kFeatureCount; ++i)
+                if (detail::key_text_equal(text + a, b - a, kFeatureKeyNames[i])) bit = i;
+            if (bit < 0 || (features & (1u << bit)) != 0) return r;
+            features |= 1u << bit;
+            if (b == e) break;
+            a = b + 1;
+            if (a == e) return r;   // trailing '+'
+        }
+    }
+    r.key.path = static_cast<Path>(path);
+    r.key.rung = static_cast<Rung>(rung);
+    r.key.light_count = static_cast<std::uint8_t>(n);
+    r.key.positional_mask = static_cast<std::uint8_t>(mask);
+    r.key.features = static_cast<std::uint16_t>(features);
+    r.ok = true;
+    return r;
+}
 
 // Whether this build contains a kernel for k (after canonical()).
 bool variant_compiled(const VariantKey& k) noexcept;
