@@ -1,8 +1,19 @@
 // The register-combiner rungs in lanes: the twin of combiners.h's arithmetic and the
 // GeForce2 combiner program. Included by kernel_body.inl inside pp_kernel, after the
 // texture fetches and kernel_cube.inl. No #include here.
+//
+// 16-bit lanes. Every combiner value is Rc9 (combiners.h: -255..255, 1.0 = 255), so the
+// program runs in I16 lanes, and each I16 vector carries TWO groups of kN pixel values: the
+// "pair" layout of pack_i16(lo, hi), lanes [0, kN) = quantity A of the block's pixels and
+// [kN, 2 kN) = quantity B. The program pairs quantities that go through the same operations:
+// (L | V) through the Newton step, (L | H) through dot3 with N, (N.L | N.H) through the
+// clamps, (diffuse | specular) through the colour products, (primary | secondary) through the
+// accumulation. So one 16-bit op does the work of two 32-bit ops on 2 kN values, and no
+// 32-bit multiply is left. The operations are the exact integer functions of combiners.h
+// (same rounding, same saturation, same order), so the bytes are those of the I32 program
+// and of the scalar model (perpixel_integer_lanes_test checks both on every ISA).
 
-// ---- register-combiner arithmetic in lanes (the twin of combiners.h) ----------------------
+// ---- register-combiner arithmetic in 32-bit lanes (alpha, and the test hook's reference) --
 
 inline I rc_clamp_s(I v) { return simd::min(simd::max(v, splat_i(-255)), splat_i(255)); }
 inline I rc_clamp_u(I v) { return simd::min(simd::max(v, splat_i(0)), splat_i(255)); }
@@ -10,38 +21,145 @@ inline I rc_div255(I p) {
     const I t = p + splat_i(128);
     return simd::sra<8>(t + simd::sra<8>(t));
 }
-inline I rc_mul(I a, I b) {
-    const I m = rc_div255(simd::mullo(simd::abs(a), simd::abs(b)));
-    return simd::select((a ^ b) < splat_i(0), -m, m);
-}
 inline I rc_mul_u(I a, I b) { return rc_div255(simd::mullo(a, b)); }   // both >= 0
-inline I rc_dot3(const I a[3], const I b[3]) {
-    return rc_clamp_s((rc_mul(a[0], b[0]) + rc_mul(a[1], b[1])) + rc_mul(a[2], b[2]));
-}
-inline I rc_half(I v) {   // OutScale::half: round half away from zero
-    const I m = simd::sra<1>(simd::abs(v) + splat_i(1));
-    return simd::select(v < splat_i(0), -m, m);
-}
-inline void rc_newton(const I v[3], I out[3]) {
-    const I d = rc_clamp_u(rc_dot3(v, v));
-    const I one_minus_d = splat_i(255) - d;
-    for (int c = 0; c < 3; ++c) out[c] = rc_clamp_s(v[c] + rc_clamp_s(rc_half(rc_mul(v[c], one_minus_d))));
-}
-inline I to_rc(F x) { return rc_clamp_s(simd::round_i32(x * splat(255.0f))); }
+inline I to_rc(F x) { return simd::round_i32(x * splat(255.0f)); }   // saturated by pack_i16 + clamp
 inline I to_rc_u(F x) { return rc_clamp_u(simd::round_i32(x * splat(255.0f))); }
 
-inline I rc_pow(I x, std::int32_t e) {   // e: reachable exponent, uniform; spec_pow's twin
-    I result = splat_i(255), base = x;
+// ---- Rc9 pairs in 16-bit lanes ---------------------------------------------------------
+
+using P = simd::I16;
+// Limits of the 16-bit program, derived from the format (combiners.h has the product bound):
+// - a product of two Rc9 magnitudes is <= 65025, held as the unsigned bits of an I16 lane;
+//   its /255 rounding (t = p + 128, t + (t >> 8)) stays <= 65407 < 2^16, with logical shifts;
+// - a dot3 sum is <= 3 * 255, a Newton or H sum <= 2 * 255, self-shadow x8 <= 8 * 255: all
+//   inside a signed 16-bit lane before their clamp.
+static_assert(pl::rc::kOne * pl::rc::kOne + 128 + ((pl::rc::kOne * pl::rc::kOne + 128) >> 8) <= 65535,
+              "the rounded Rc9 product fits an unsigned 16-bit lane");
+static_assert(8 * pl::rc::kOne <= 32767 && 3 * pl::rc::kOne <= 32767, "sums fit a signed 16-bit lane");
+
+inline P ps(std::int32_t v) { return simd::set1_i16(static_cast<std::int16_t>(v)); }
+inline P pair(I lo, I hi) { return simd::pack_i16(lo, hi); }
+inline P pair(std::int32_t lo, std::int32_t hi) { return simd::pack_i16(splat_i(lo), splat_i(hi)); }
+inline P lo_mask() { return simd::pack_i16(splat_i(-1), splat_i(0)); }
+// Lanes [0, kN) from `lo_from`, [kN, 2 kN) from `hi_from`.
+inline P blend_lo(P lo_from, P hi_from) {
+    const P m = lo_mask();
+    return (lo_from & m) | simd::andnot(m, hi_from);
+}
+inline P dup_lo(P x) { return blend_lo(x, simd::swap_halves(x)); }
+inline P p_clamp_s(P v) { return simd::min(simd::max(v, ps(-255)), ps(255)); }
+inline P p_clamp_u(P v) { return simd::min(simd::max(v, ps(0)), ps(255)); }
+// (m ^ s) - s with s = 0 or -1: m or -m.
+inline P p_apply_sign(P m, P s) { return (m ^ s) - s; }
+inline P p_div255(P p) {   // combiners.h div255_round on the unsigned bits of p (<= 65025)
+    const P t = p + ps(128);
+    return simd::srl<8>(t + simd::srl<8>(t));
+}
+inline P p_mul_u(P a, P b) { return p_div255(simd::mullo(a, b)); }   // both in [0, 255]
+inline P p_mul(P a, P b) {   // combiners.h mul: magnitudes rounded, sign applied after
+    const P m = p_div255(simd::mullo(simd::abs(a), simd::abs(b)));
+    return p_apply_sign(m, simd::sra<15>(a ^ b));
+}
+inline P p_dot3(const P a[3], const P b[3]) {
+    return p_clamp_s((p_mul(a[0], b[0]) + p_mul(a[1], b[1])) + p_mul(a[2], b[2]));
+}
+inline P p_half(P v) {   // OutScale::half: round half away from zero
+    const P s = simd::sra<15>(v);
+    return p_apply_sign(simd::srl<1>(simd::abs(v) + ps(1)), s);
+}
+inline void p_newton(const P v[3], P out[3]) {   // combiners.h newton_step
+    const P d = p_clamp_u(p_dot3(v, v));
+    const P one_minus_d = ps(255) - d;
+    for (int c = 0; c < 3; ++c) out[c] = p_clamp_s(v[c] + p_clamp_s(p_half(p_mul(v[c], one_minus_d))));
+}
+inline P p_pow(P x, std::int32_t e) {   // e: reachable exponent, uniform; spec_pow's twin
+    P result = ps(255), base = x;
     bool have = false;
     while (e > 0) {
         if (e & 1) {
-            result = have ? rc_mul_u(result, base) : base;
+            result = have ? p_mul_u(result, base) : base;
             have = true;
         }
         e >>= 1;
-        if (e > 0) base = rc_mul_u(base, base);
+        if (e > 0) base = p_mul_u(base, base);
     }
     return result;
+}
+
+// ---- the combiner program on Rc9 inputs (shared by the paths and by the test hook) ------
+
+// The uniforms of one light as the program reads them, pre-paired once per block.
+struct RcLightConst {
+    P amb_zero[3];    // (ambient_c | 0)
+    P dif_spec[3];    // (diffuse_c | specular_c)
+};
+inline RcLightConst rc_light_const(const std::int32_t amb[3], const std::int32_t dif[3], const std::int32_t spc[3]) {
+    RcLightConst k;
+    for (int c = 0; c < 3; ++c) {
+        k.amb_zero[c] = pair(amb[c], 0);
+        k.dif_spec[c] = pair(dif[c], spc[c]);
+    }
+    return k;
+}
+
+// One light into (primary | secondary) `acc`: lh = (L | H) renormalised, n = (N | N),
+// ss = self-shadow factor (both halves), att = attenuation (I32 lanes, 0..255) or null.
+template <bool kSpecular, bool kSelfShadow>
+inline void rc_light(const P n[3], const P lh[3], P ss, const I* att, const RcLightConst& k,
+                     std::int32_t exponent, P acc[3]) {
+    const P d = p_dot3(n, lh);   // (N.L | N.H)
+    const P du = p_clamp_u(d);
+    P x;                         // (diffuse | specular), both unsigned
+    if constexpr (kSpecular) {
+        x = blend_lo(du, p_pow(du, exponent));
+        if constexpr (kSelfShadow) x = p_mul_u(x, ss);
+        if (att) x = p_mul_u(x, pair(splat_i(255), *att));   // x 255 is exact: spec * att only
+        // Specular only where N.L > 0 (the diffuse half is 0 there already).
+        const P ndl_pos = simd::sra<15>(ps(0) - d);
+        x = x & (lo_mask() | simd::swap_halves(ndl_pos));
+    } else {
+        x = du;
+        if constexpr (kSelfShadow) x = p_mul_u(x, ss);
+        x = x & lo_mask();
+    }
+    for (int c = 0; c < 3; ++c) {
+        // (lit_c | spec * s_c): lit = clamp(a + diff * d); the specular half needs no clamp.
+        const P y = p_clamp_u(k.amb_zero[c] + p_mul_u(x, k.dif_spec[c]));
+        acc[c] = p_clamp_u(acc[c] + (att ? p_mul_u(pair(*att, splat_i(255)), y) : y));
+    }
+}
+
+// Final combiner and the RGBA8 store: A*B + (1-A)*C + D with A = colour, B = texel, C = 0,
+// D = specular (separate specular) or the clamped sum times the texel.
+template <bool kBaseTexture, bool kSeparateSpecular>
+inline I rc_finish(const P acc[3], std::int32_t rc_alpha, const I tex[4]) {
+    I rgb[3];
+    I alpha = splat_i(rc_alpha);
+    for (int c = 0; c < 3; ++c) {
+        P v;
+        if constexpr (kBaseTexture && kSeparateSpecular) {
+            const P m = p_mul_u(acc[c], pair(tex[c], splat_i(255)));
+            v = p_clamp_u(m + simd::swap_halves(m));
+        } else {
+            v = p_clamp_u(acc[c] + simd::swap_halves(acc[c]));
+            if constexpr (kBaseTexture) v = p_mul_u(v, pair(tex[c], tex[c]));
+        }
+        rgb[c] = simd::widen_lo(v);
+    }
+    if constexpr (kBaseTexture) alpha = rc_mul_u(alpha, tex[3]);
+    return rgb[0] | simd::sll<8>(rgb[1]) | simd::sll<16>(rgb[2]) | simd::sll<24>(alpha);
+}
+
+// (L | V) from the interpolated vectors (Rc9 after conversion) -> Newton -> (L | H).
+inline void rc_newton_lh(const I l0[3], const I v0[3], P lh[3]) {
+    P lv0[3], lv[3], h0[3], h1[3], h[3];
+    for (int c = 0; c < 3; ++c) lv0[c] = p_clamp_s(pair(l0[c], v0[c]));
+    p_newton(lv0, lv);
+    // (L + V) / 2 is cos(angle / 2) long: two Newton steps bring it back.
+    for (int c = 0; c < 3; ++c) h0[c] = p_clamp_s(p_half(lv[c] + simd::swap_halves(lv[c])));
+    p_newton(h0, h1);
+    p_newton(h1, h);
+    for (int c = 0; c < 3; ++c) lh[c] = blend_lo(lv[c], h[c]);
 }
 
 // The GeForce2 register-combiner program (surface-local only): N from the map
@@ -53,81 +171,148 @@ inline void shade_combiners(const pl::KernelUniforms& uu, const Block& in, Out& 
 constexpr pl::VariantKey K = pl::decode(Code);
 constexpr auto has = [](std::uint16_t f) { return (K.features & f) != 0; };
 constexpr auto positional = [](int i) { return ((K.positional_mask >> i) & 1) != 0; };
-    I n[3];
+    P n[3];
     if constexpr (has(pl::kFeatNormalMap)) {
         I b[4];
         fetch_bytes(uu.normal_map, uu.filter, load_v(in, uu.layout.uv), load_v(in, uu.layout.uv + 1), b);
-        for (int c = 0; c < 3; ++c) n[c] = b[c] + b[c] - splat_i(255);
+        for (int c = 0; c < 3; ++c) {
+            const I e = b[c] + b[c] - splat_i(255);
+            n[c] = pair(e, e);
+        }
     } else {
-        n[0] = splat_i(0);
-        n[1] = splat_i(0);
-        n[2] = splat_i(255);
+        n[0] = ps(0);
+        n[1] = ps(0);
+        n[2] = ps(255);
     }
     const V3 view_f = load_v3(in, uu.layout.view);
-    I view[3];
-    if constexpr (K.rung == pl::Rung::register_combiners) {
-        I b[3];
-        cube_bytes(uu, view_f, b);
-        for (int c = 0; c < 3; ++c) view[c] = b[c] + b[c] - splat_i(255);
-    } else {
-        const I v0[3] = {to_rc(view_f.x), to_rc(view_f.y), to_rc(view_f.z)};
-        rc_newton(v0, view);
+    I v0[3] = {splat_i(0), splat_i(0), splat_i(0)};
+    if constexpr (K.rung != pl::Rung::register_combiners) {
+        v0[0] = to_rc(view_f.x);
+        v0[1] = to_rc(view_f.y);
+        v0[2] = to_rc(view_f.z);
     }
-    I pri[3] = {splat_i(uu.rc_base[0]), splat_i(uu.rc_base[1]), splat_i(uu.rc_base[2])};
-    I sec[3] = {splat_i(0), splat_i(0), splat_i(0)};
+    P acc[3] = {pair(uu.rc_base[0], 0), pair(uu.rc_base[1], 0), pair(uu.rc_base[2], 0)};
     const std::int32_t e = pl::rc::reachable_exponent(uu.rc_exponent, uu.budget);
     for (int i = 0; i < K.light_count; ++i) {
         const pl::KernelLight& lt = uu.light[i];
         const V3 l_f = load_v3(in, uu.layout.light[i]);
-        I l[3], h[3];
+        P lh[3];
         if constexpr (K.rung == pl::Rung::register_combiners) {
-            I b[3];
-            cube_bytes(uu, l_f, b);
-            for (int c = 0; c < 3; ++c) l[c] = b[c] + b[c] - splat_i(255);
-            cube_bytes(uu, add(l_f, view_f), b);
-            for (int c = 0; c < 3; ++c) h[c] = b[c] + b[c] - splat_i(255);
+            I lb[3], hb[3];
+            cube_bytes(uu, l_f, lb);
+            cube_bytes(uu, add(l_f, view_f), hb);
+            for (int c = 0; c < 3; ++c) lh[c] = pair(lb[c] + lb[c] - splat_i(255), hb[c] + hb[c] - splat_i(255));
         } else {
             const I l0[3] = {to_rc(l_f.x), to_rc(l_f.y), to_rc(l_f.z)};
-            rc_newton(l0, l);
-            // (L + V) / 2 is cos(angle / 2) long: two Newton steps bring it back.
-            I h0[3], h1[3];
-            for (int c = 0; c < 3; ++c) h0[c] = rc_clamp_s(rc_half(l[c] + view[c]));
-            rc_newton(h0, h1);
-            rc_newton(h1, h);
+            rc_newton_lh(l0, v0, lh);
         }
-        const I ndl = rc_dot3(n, l);
-        I diff = rc_clamp_u(ndl);
-        I ss = splat_i(255);
-        if constexpr (has(pl::kFeatSelfShadow)) ss = rc_clamp_u(simd::sll<3>(l[2]));   // x4 then x2
-        diff = rc_mul_u(diff, ss);
+        P ss = ps(255);
+        if constexpr (has(pl::kFeatSelfShadow)) ss = dup_lo(p_clamp_u(simd::sll<3>(lh[2])));   // x4 then x2
         I att = splat_i(255);
-        if (positional(i) && uu.layout.atten[i] >= 0) att = to_rc_u(load_v(in, uu.layout.atten[i]));
-        I spec = splat_i(0);
-        if constexpr (has(pl::kFeatSpecular)) {
-            spec = rc_pow(rc_clamp_u(rc_dot3(n, h)), e);
-            spec = simd::select(ndl > splat_i(0), rc_mul_u(rc_mul_u(spec, ss), att), splat_i(0));
-        }
-        for (int c = 0; c < 3; ++c) {
-            const I lit = rc_clamp_u(splat_i(lt.rc_ambient[c]) + rc_mul_u(diff, splat_i(lt.rc_diffuse[c])));
-            pri[c] = rc_clamp_u(pri[c] + rc_mul_u(att, lit));
-            if constexpr (has(pl::kFeatSpecular))
-                sec[c] = rc_clamp_u(sec[c] + rc_mul_u(spec, splat_i(lt.rc_specular[c])));
-        }
+        const bool has_att = positional(i) && uu.layout.atten[i] >= 0;
+        if (has_att) att = to_rc_u(load_v(in, uu.layout.atten[i]));
+        const RcLightConst k = rc_light_const(lt.rc_ambient, lt.rc_diffuse, lt.rc_specular);
+        rc_light<has(pl::kFeatSpecular), has(pl::kFeatSelfShadow)>(n, lh, ss, has_att ? &att : nullptr, k, e, acc);
     }
-    I alpha = splat_i(uu.rc_alpha);
-    I rgb[3];
-    if constexpr (has(pl::kFeatBaseTexture)) {
-        I tex[4];
+    I tex[4] = {splat_i(0), splat_i(0), splat_i(0), splat_i(0)};
+    if constexpr (has(pl::kFeatBaseTexture))
         fetch_bytes(uu.base_texture, uu.filter, load_v(in, uu.layout.uv), load_v(in, uu.layout.uv + 1), tex);
-        for (int c = 0; c < 3; ++c) {
-            // Final combiner A*B + (1-A)*C + D with A = colour, B = texel, C = 0, D = spec.
-            if constexpr (has(pl::kFeatSeparateSpecular)) rgb[c] = rc_clamp_u(rc_mul_u(pri[c], tex[c]) + sec[c]);
-            else rgb[c] = rc_mul_u(rc_clamp_u(pri[c] + sec[c]), tex[c]);
-        }
-        alpha = rc_mul_u(alpha, tex[3]);
-    } else {
-        for (int c = 0; c < 3; ++c) rgb[c] = rc_clamp_u(pri[c] + sec[c]);
-    }
-    const I packed = rgb[0] | simd::sll<8>(rgb[1]) | simd::sll<16>(rgb[2]) | simd::sll<24>(alpha);
+    const I packed = rc_finish<has(pl::kFeatBaseTexture), has(pl::kFeatSeparateSpecular)>(acc, uu.rc_alpha, tex);
     simd::store(reinterpret_cast<std::int32_t*>(out.rgba8), packed);
+}
+
+// ---- test hooks (integer_rungs.h): this ISA's lane code on plain arrays -------------------
+
+template <bool kSpecular, bool kSelfShadow, bool kBaseTexture, bool kSeparateSpecular>
+inline void rc_hook_block(const pl::detail::RcHookCase& c, std::int32_t first, std::uint32_t* rgba) {
+    // Lane i reads pixel min(first + i, count - 1): the tail repeats the last pixel.
+    const auto load3 = [&](const std::int32_t* base, std::int32_t pixel_stride, I v[3]) {
+        alignas(32) std::int32_t t[3][kN];
+        for (int i = 0; i < kN; ++i) {
+            std::int32_t p = first + i;
+            if (p > c.count - 1) p = c.count - 1;
+            for (int k = 0; k < 3; ++k) t[k][i] = base[static_cast<std::size_t>(p) * static_cast<std::size_t>(pixel_stride) + static_cast<std::size_t>(k)];
+        }
+        for (int k = 0; k < 3; ++k) v[k] = simd::load_i32(t[k]);
+    };
+    const auto load1 = [&](const std::int32_t* base, std::int32_t stride, std::int32_t k) {
+        alignas(32) std::int32_t t[kN];
+        for (int i = 0; i < kN; ++i) {
+            std::int32_t p = first + i;
+            if (p > c.count - 1) p = c.count - 1;
+            t[i] = base[static_cast<std::size_t>(p) * static_cast<std::size_t>(stride) + static_cast<std::size_t>(k)];
+        }
+        return simd::load_i32(t);
+    };
+    const std::size_t per_light = static_cast<std::size_t>(c.count);
+    I n32[3];
+    load3(c.n, 3, n32);
+    P n[3];
+    for (int k = 0; k < 3; ++k) n[k] = pair(n32[k], n32[k]);
+    I v0[3] = {splat_i(0), splat_i(0), splat_i(0)};
+    if (c.newton) load3(c.vh, 3, v0);
+    P acc[3] = {pair(c.base[0], 0), pair(c.base[1], 0), pair(c.base[2], 0)};
+    for (int li = 0; li < c.light_count; ++li) {
+        const std::size_t lo = static_cast<std::size_t>(li) * per_light;
+        I l32[3];
+        load3(c.l + lo * 3u, 3, l32);
+        P lh[3];
+        if (c.newton) {
+            rc_newton_lh(l32, v0, lh);
+        } else {
+            I h32[3];
+            load3(c.vh + lo * 3u, 3, h32);
+            for (int k = 0; k < 3; ++k) lh[k] = pair(l32[k], h32[k]);
+        }
+        P ss = ps(255);
+        if constexpr (kSelfShadow) ss = dup_lo(p_clamp_u(simd::sll<3>(lh[2])));
+        I att = splat_i(255);
+        if (c.attenuated[li]) att = load1(c.att + lo, 1, 0);
+        const RcLightConst k = rc_light_const(c.amb[li], c.dif[li], c.spc[li]);
+        rc_light<kSpecular, kSelfShadow>(n, lh, ss, c.attenuated[li] ? &att : nullptr, k, c.exponent, acc);
+    }
+    I tex[4] = {splat_i(0), splat_i(0), splat_i(0), splat_i(0)};
+    if constexpr (kBaseTexture)
+        for (int k = 0; k < 4; ++k) tex[k] = load1(c.tex, 4, k);
+    alignas(32) std::int32_t o[kN];
+    simd::store(o, rc_finish<kBaseTexture, kSeparateSpecular>(acc, c.alpha, tex));
+    for (int i = 0; i < kN && first + i < c.count; ++i) rgba[first + i] = static_cast<std::uint32_t>(o[i]);
+}
+
+template <bool kSpecular, bool kSelfShadow>
+inline void rc_hook_finish_switch(const pl::detail::RcHookCase& c, std::int32_t first, std::uint32_t* rgba) {
+    if (!c.base_texture) rc_hook_block<kSpecular, kSelfShadow, false, false>(c, first, rgba);
+    else if (c.separate_specular) rc_hook_block<kSpecular, kSelfShadow, true, true>(c, first, rgba);
+    else rc_hook_block<kSpecular, kSelfShadow, true, false>(c, first, rgba);
+}
+
+void rc_program_hook(const pl::detail::RcHookCase& c, std::uint32_t* rgba) noexcept {
+    for (std::int32_t first = 0; first < c.count; first += kN) {
+        if (c.specular && c.self_shadow) rc_hook_finish_switch<true, true>(c, first, rgba);
+        else if (c.specular) rc_hook_finish_switch<true, false>(c, first, rgba);
+        else if (c.self_shadow) rc_hook_finish_switch<false, true>(c, first, rgba);
+        else rc_hook_finish_switch<false, false>(c, first, rgba);
+    }
+}
+
+void cube_lookup_hook(const std::uint8_t* texels, std::int32_t face_size, bool bilinear, const float* xyz,
+                      std::int32_t count, std::uint8_t* rgb) noexcept {
+    pl::KernelUniforms u;
+    u.cube_texels = texels;
+    u.cube_size = face_size;
+    u.cube_filter = bilinear ? pl::cube::Filter::bilinear : pl::cube::Filter::nearest;
+    for (std::int32_t first = 0; first < count; first += kN) {
+        alignas(32) float t[3][kN];
+        for (int i = 0; i < kN; ++i) {
+            const std::int32_t p = first + i < count ? first + i : count - 1;
+            for (int k = 0; k < 3; ++k) t[k][i] = xyz[static_cast<std::size_t>(p) * 3u + static_cast<std::size_t>(k)];
+        }
+        I b[3];
+        cube_bytes(u, V3{simd::load_f32(t[0]), simd::load_f32(t[1]), simd::load_f32(t[2])}, b);
+        alignas(32) std::int32_t o[3][kN];
+        for (int k = 0; k < 3; ++k) simd::store(o[k], b[k]);
+        for (int i = 0; i < kN && first + i < count; ++i)
+            for (int k = 0; k < 3; ++k)
+                rgb[static_cast<std::size_t>(first + i) * 3u + static_cast<std::size_t>(k)] = static_cast<std::uint8_t>(o[k][i]);
+    }
 }

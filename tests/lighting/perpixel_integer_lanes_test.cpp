@@ -1,0 +1,267 @@
+// The integer rungs' lane code against the scalar models, on every compiled ISA: the 16-bit
+// combiner program against a per-pixel evaluation through combiners.h, and the lane cube-map
+// lookup against cube_map.h. Both must agree bit for bit (the golden CRCs of these rungs and
+// perpixel_isa_test rely on it).
+#include <doctest/doctest.h>
+
+#include <cmath>
+#include <cstdint>
+#include <vector>
+
+#include "../../lighting/src/perpixel/integer_rungs.h"
+#include "perpixel_test_util.h"
+#include "pixlit/lighting/combiners.h"
+#include "pixlit/lighting/cube_map.h"
+#include "pixlit/platform/cpu.h"
+
+namespace pl = pixlit::lighting;
+namespace rc = pixlit::lighting::rc;
+namespace cube = pixlit::lighting::cube;
+
+namespace {
+
+struct Backend {
+    const char* name;
+    pixlit::Isa isa;
+    void (*program)(const pl::detail::RcHookCase&, std::uint32_t*) noexcept;
+    void (*cube)(const std::uint8_t*, std::int32_t, bool, const float*, std::int32_t, std::uint8_t*) noexcept;
+};
+
+std::vector<Backend> backends() {
+    std::vector<Backend> b;
+    b.push_back({"scalar", pixlit::Isa::scalar, &pl::k_scalar::pp_kernel::rc_program_hook,
+                 &pl::k_scalar::pp_kernel::cube_lookup_hook});
+#if PIXLIT_ENABLE_SSE2
+    b.push_back({"sse2", pixlit::Isa::sse2, &pl::k_sse2::pp_kernel::rc_program_hook, &pl::k_sse2::pp_kernel::cube_lookup_hook});
+#endif
+#if PIXLIT_ENABLE_AVX2
+    b.push_back({"avx2", pixlit::Isa::avx2, &pl::k_avx2::pp_kernel::rc_program_hook, &pl::k_avx2::pp_kernel::cube_lookup_hook});
+#endif
+#if PIXLIT_ENABLE_NEON
+    b.push_back({"neon", pixlit::Isa::neon, &pl::k_neon::pp_kernel::rc_program_hook, &pl::k_neon::pp_kernel::cube_lookup_hook});
+#endif
+    std::vector<Backend> usable;
+    for (const Backend& x : b)
+        if (pixlit::isa_supported(x.isa)) usable.push_back(x);
+    return usable;
+}
+
+// The surface-local combiner program for one pixel, written with combiners.h only.
+std::uint32_t model_pixel(const pl::detail::RcHookCase& c, std::int32_t p) {
+    const auto at3 = [](const std::int32_t* base, std::size_t idx, std::int32_t out[3]) {
+        for (int k = 0; k < 3; ++k) out[k] = base[idx * 3u + static_cast<std::size_t>(k)];
+    };
+    const std::size_t pp = static_cast<std::size_t>(p);
+    std::int32_t n[3];
+    at3(c.n, pp, n);
+    std::int32_t pri[3] = {c.base[0], c.base[1], c.base[2]}, sec[3] = {0, 0, 0};
+    for (int li = 0; li < c.light_count; ++li) {
+        const std::size_t idx = static_cast<std::size_t>(li) * static_cast<std::size_t>(c.count) + pp;
+        std::int32_t l[3], h[3];
+        if (c.newton) {
+            std::int32_t l0[3], v0[3], v[3], h0[3], h1[3];
+            at3(c.l, idx, l0);
+            at3(c.vh, pp, v0);
+            for (int k = 0; k < 3; ++k) {
+                l0[k] = rc::clamp_signed(l0[k]);
+                v0[k] = rc::clamp_signed(v0[k]);
+            }
+            rc::newton_step(l0, l);
+            rc::newton_step(v0, v);
+            for (int k = 0; k < 3; ++k) h0[k] = rc::output(l[k] + v[k], rc::OutScale::half, rc::OutBias::none);
+            rc::newton_step(h0, h1);
+            rc::newton_step(h1, h);
+        } else {
+            at3(c.l, idx, l);
+            at3(c.vh, idx, h);
+        }
+        const std::int32_t ndl = rc::dot3(n, l);
+        const std::int32_t ss = c.self_shadow
+            ? rc::clamp_unsigned(rc::output(rc::output(l[2], rc::OutScale::four, rc::OutBias::none), rc::OutScale::two,
+                                            rc::OutBias::none))
+            : rc::kOne;
+        const std::int32_t att = c.attenuated[li] ? c.att[idx] : rc::kOne;
+        const std::int32_t diff = rc::mul(rc::clamp_unsigned(ndl), ss);
+        std::int32_t spec = 0;
+        if (c.specular && ndl > 0)
+            spec = rc::mul(rc::mul(rc::spec_pow(rc::dot3(n, h), c.exponent, rc::CombinerBudget::unlimited), ss), att);
+        for (int k = 0; k < 3; ++k) {
+            const std::int32_t lit = rc::clamp_unsigned(c.amb[li][k] + rc::mul(diff, c.dif[li][k]));
+            pri[k] = rc::clamp_unsigned(pri[k] + rc::mul(att, lit));
+            sec[k] = rc::clamp_unsigned(sec[k] + rc::mul(spec, c.spc[li][k]));
+        }
+    }
+    std::int32_t rgb[3], alpha = c.alpha;
+    for (int k = 0; k < 3; ++k) {
+        if (!c.base_texture) rgb[k] = rc::clamp_unsigned(pri[k] + sec[k]);
+        else if (c.separate_specular) rgb[k] = rc::final_combiner(pri[k], c.tex[pp * 4u + static_cast<std::size_t>(k)], 0, sec[k]);
+        else rgb[k] = rc::final_combiner(rc::clamp_unsigned(pri[k] + sec[k]), c.tex[pp * 4u + static_cast<std::size_t>(k)], 0, 0);
+    }
+    if (c.base_texture) alpha = rc::mul(alpha, c.tex[pp * 4u + 3u]);
+    return static_cast<std::uint32_t>(rgb[0]) | (static_cast<std::uint32_t>(rgb[1]) << 8) |
+           (static_cast<std::uint32_t>(rgb[2]) << 16) | (static_cast<std::uint32_t>(alpha) << 24);
+}
+
+// A unit direction times a length in [lo, hi], in Rc9 units, rounded.
+void rc_vector(pixlit_test::Rng& rng, double lo, double hi, std::int32_t out[3]) {
+    double v[3], len2 = 0;
+    do {
+        len2 = 0;
+        for (double& x : v) {
+            x = rng.range(-1, 1);
+            len2 += x * x;
+        }
+    } while (len2 < 1e-4 || len2 > 1);
+    const double s = rng.range(lo, hi) / std::sqrt(len2);
+    for (int k = 0; k < 3; ++k) out[k] = static_cast<std::int32_t>(std::lround(v[k] * s * 255.0));
+}
+
+}  // namespace
+
+TEST_CASE("perpixel integer: the 16-bit lane combiner program equals the combiners.h model on every ISA") {
+    const std::vector<Backend> be = backends();
+    REQUIRE(!be.empty());
+    pixlit_test::Rng rng(0x1C0B);
+    // 37 pixels: several full blocks of 4 and 8 lanes plus a tail.
+    const std::int32_t kPixels = 37;
+    const int cases = static_cast<int>(4000u / pixlit_test::kScaleDiv) + 64;
+    const std::int32_t exponents[] = {1, 2, 3, 4, 5, 7, 8, 16, 24, 64, 127, 128};
+    std::vector<std::int32_t> n(kPixels * 3), l(2 * kPixels * 3), vh(2 * kPixels * 3), att(2 * kPixels), tex(kPixels * 4);
+    std::vector<std::uint32_t> want(kPixels), got(kPixels);
+    long compared = 0;
+    for (int ci = 0; ci < cases; ++ci) {
+        pl::detail::RcHookCase c;
+        const int flags = ci & 63;   // every combination of the six switches, then random ones
+        c.specular = (flags & 1) != 0;
+        c.self_shadow = (flags & 2) != 0;
+        c.base_texture = (flags & 4) != 0;
+        c.separate_specular = (flags & 8) != 0;
+        c.newton = (flags & 16) != 0;
+        c.light_count = (flags & 32) ? 2 : 1;
+        c.attenuated[0] = rng.int_range(0, 1) != 0;
+        c.attenuated[1] = rng.int_range(0, 1) != 0;
+        c.exponent = exponents[rng.int_range(0, 11)];
+        for (int k = 0; k < 3; ++k) c.base[k] = rng.int_range(0, 255);
+        c.alpha = rng.int_range(0, 255);
+        for (int li = 0; li < 2; ++li)
+            for (int k = 0; k < 3; ++k) {
+                c.amb[li][k] = rng.int_range(0, 255);
+                c.dif[li][k] = rng.int_range(0, 255);
+                c.spc[li][k] = rng.int_range(0, 255);
+            }
+        c.count = kPixels;
+        for (std::int32_t p = 0; p < kPixels; ++p) {
+            const std::size_t pp = static_cast<std::size_t>(p);
+            // The map's normals: any expanded byte triple, mostly near-unit ones.
+            std::int32_t nv[3];
+            if (rng.int_range(0, 3) == 0) {
+                for (int k = 0; k < 3; ++k) nv[k] = 2 * rng.int_range(0, 255) - 255;
+            } else {
+                rc_vector(rng, 0.98, 1.0, nv);
+                for (int k = 0; k < 3; ++k) nv[k] = rc::clamp_signed(nv[k]) | 1;   // odd, like 2b - 255
+            }
+            for (int k = 0; k < 3; ++k) n[pp * 3u + static_cast<std::size_t>(k)] = nv[k];
+            for (int k = 0; k < 4; ++k) tex[pp * 4u + static_cast<std::size_t>(k)] = rng.int_range(0, 255);
+            for (int li = 0; li < 2; ++li) {
+                const std::size_t idx = static_cast<std::size_t>(li * kPixels) + pp;
+                att[idx] = rng.int_range(0, 255);
+                std::int32_t a[3], b[3];
+                if (c.newton) {
+                    // Interpolated unit vectors (the step's range) and some out of range,
+                    // including values beyond Rc9 that the conversion saturates.
+                    const int kind = rng.int_range(0, 7);
+                    rc_vector(rng, kind == 0 ? 0.3 : 0.8, kind == 1 ? 1.3 : 1.0, a);
+                    rc_vector(rng, 0.8, 1.0, b);
+                    if (kind == 2) a[rng.int_range(0, 2)] = rng.int_range(-400, 400);
+                } else {
+                    for (int k = 0; k < 3; ++k) {
+                        a[k] = 2 * rng.int_range(0, 255) - 255;
+                        b[k] = 2 * rng.int_range(0, 255) - 255;
+                    }
+                }
+                for (int k = 0; k < 3; ++k) {
+                    l[idx * 3u + static_cast<std::size_t>(k)] = a[k];
+                    // Newton: V is per pixel (light 0's slot); cube: H per light.
+                    vh[idx * 3u + static_cast<std::size_t>(k)] = b[k];
+                }
+            }
+        }
+        c.n = n.data();
+        c.l = l.data();
+        c.vh = vh.data();
+        c.att = att.data();
+        c.tex = tex.data();
+        for (std::int32_t p = 0; p < kPixels; ++p) want[static_cast<std::size_t>(p)] = model_pixel(c, p);
+        for (const Backend& b : be) {
+            for (std::uint32_t& g : got) g = 0xA5A5A5A5u;
+            b.program(c, got.data());
+            for (std::int32_t p = 0; p < kPixels; ++p) {
+                INFO(b.name << " case " << ci << " pixel " << p);
+                REQUIRE(got[static_cast<std::size_t>(p)] == want[static_cast<std::size_t>(p)]);
+            }
+            compared += kPixels;
+        }
+    }
+    MESSAGE("compared " << compared << " pixels on " << be.size() << " ISAs");
+}
+
+TEST_CASE("perpixel integer: the lane cube-map lookup equals cube_map.h (nearest, bilinear, edges, corners)") {
+    const std::vector<Backend> be = backends();
+    const std::int32_t sizes[] = {8, 13, 64, 256};
+    pixlit_test::Rng rng(0xC0BE);
+    for (std::int32_t size : sizes) {
+        if (pixlit_test::kScaleDiv > 1 && size == 256) continue;   // 1.2 MB map: not on Cortex-M RAM
+        std::vector<std::uint8_t> map(cube::cube_map_bytes(size));
+        cube::CubeMapView view;
+        REQUIRE(cube::generate_normalization_cube_map(map.data(), map.size(), size, &view) == pixlit::Status::ok);
+        std::vector<float> xyz;
+        const auto push = [&](double x, double y, double z) {
+            xyz.push_back(static_cast<float>(x));
+            xyz.push_back(static_cast<float>(y));
+            xyz.push_back(static_cast<float>(z));
+        };
+        // Axes, edges and corners with every sign, ties between major axes, +-0, zero, tiny
+        // and huge vectors, then random directions and points just off face boundaries.
+        for (int sx = -1; sx <= 1; ++sx)
+            for (int sy = -1; sy <= 1; ++sy)
+                for (int sz = -1; sz <= 1; ++sz) {
+                    push(sx, sy, sz);
+                    push(sx * 1e-30, sy * 1e-30, sz * 1e-30);
+                    push(sx * 1e30, sy * 1e30, sz);
+                }
+        push(-0.0, 1.0, -0.0);
+        push(-0.0, -0.0, -0.0);
+        const int random = static_cast<int>(20000u / pixlit_test::kScaleDiv);
+        for (int i = 0; i < random; ++i) {
+            const double x = rng.range(-1, 1), y = rng.range(-1, 1), z = rng.range(-1, 1);
+            switch (i % 4) {
+                case 0: push(x, y, z); break;
+                case 1: push(x, x * (1.0 + rng.range(-1e-6, 1e-6)), z * 0.5); break;   // x/y edge
+                case 2: push(x, std::fabs(x) * (rng.int_range(0, 1) ? 1 : -1), x); break;   // corners
+                default: {   // texel boundaries across a face: s = k / size exactly
+                    const double s = static_cast<double>(rng.int_range(0, size)) / size * 2.0 - 1.0;
+                    push(1.0, s, y);
+                }
+            }
+        }
+        const std::int32_t count = static_cast<std::int32_t>(xyz.size() / 3u);
+        std::vector<std::uint8_t> want(xyz.size()), got(xyz.size());
+        for (int bil = 0; bil <= 1; ++bil) {
+            for (std::int32_t i = 0; i < count; ++i) {
+                const std::size_t o = static_cast<std::size_t>(i) * 3u;
+                if (bil) cube::lookup_bilinear(view, xyz[o], xyz[o + 1], xyz[o + 2], &want[o]);
+                else cube::lookup_nearest(view, xyz[o], xyz[o + 1], xyz[o + 2], &want[o]);
+            }
+            for (const Backend& b : be) {
+                b.cube(map.data(), size, bil != 0, xyz.data(), count, got.data());
+                long bad = 0;
+                std::size_t first_bad = 0;
+                for (std::size_t k = 0; k < got.size(); ++k)
+                    if (got[k] != want[k] && bad++ == 0) first_bad = k / 3u;
+                INFO(b.name << " size " << size << (bil ? " bilinear" : " nearest") << " first mismatch at "
+                            << xyz[first_bad * 3u] << " " << xyz[first_bad * 3u + 1] << " " << xyz[first_bad * 3u + 2]);
+                CHECK(bad == 0);
+            }
+        }
+    }
+}
