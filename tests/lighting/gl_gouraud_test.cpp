@@ -72,14 +72,14 @@ struct Image {
 };
 
 Status render(const Scene& sc, const VertexStageOptions& o, Image* img, std::vector<float>* clip_out = nullptr,
-              std::vector<float>* var_out = nullptr, Isa isa = best_isa()) {
+              std::vector<float>* var_out = nullptr, Isa isa = best_isa(), std::uint32_t capacity = 0) {
     img->color.assign(static_cast<std::size_t>(kW * kH * 4), 0x5A);
     img->depth.assign(static_cast<std::size_t>(kW * kH), 0xFFFF);
     std::vector<float> clip(4u * sc.mesh.vertex_count), var(14u * sc.mesh.vertex_count);
     VertexStageOutput out;
     out.clip = clip.data();
     out.varyings = var.data();
-    out.capacity = sc.mesh.vertex_count;
+    out.capacity = capacity > 0 ? capacity : sc.mesh.vertex_count;
     std::vector<std::uint8_t> arena(raster::Rasterizer::arena_bytes_for(kW, kH, 256, 14));
     raster::Rasterizer r(arena.data(), arena.size());
     raster::RasterState st;
@@ -227,6 +227,39 @@ TEST_CASE("vertex stage: errors") {
     CHECK(run_vertex_stage(sc.mesh, t, sc.s, o, &out) == Status::non_finite);
     CHECK(run_vertex_stage(sc.mesh, sc.t, sc.s, o, &out) == Status::ok);
     CHECK(out.varying_count == kGouraudVaryings);
+}
+
+TEST_CASE("gouraud: a scratch smaller than the mesh draws in chunks with the same bytes") {
+    Scene sc;
+    make_scene(&sc);
+    const std::uint32_t nv = sc.mesh.vertex_count;
+    for (int variant = 0; variant < 4; ++variant) {
+        CAPTURE(variant);
+        Scene v = sc;
+        VertexStageOptions o;
+        if (variant == 1) v.s.model.color_control = ColorControl::separate_specular_color;
+        if (variant == 2) {
+            v.s.model.two_side = true;
+            v.s.back.diffuse = glm::vec4(0.1f, 0.8f, 0.2f, 1.0f);
+        }
+        if (variant == 3) o.precision = Precision::fixed;
+        Image whole;
+        REQUIRE(render(v, o, &whole) == Status::ok);
+        std::size_t lit = 0;
+        for (std::size_t i = 0; i < whole.depth.size(); ++i) lit += whole.depth[i] != 0xFFFF;
+        REQUIRE(lit > 500);   // the sphere covers part of the view
+        // 3: one triangle per chunk; 7, 40: chunks end on a full scratch; 96 and more: on the
+        // chunk's triangle limit; nv - 1: the largest scratch that still chunks.
+        for (const std::uint32_t cap : {3u, 7u, 40u, 96u, 150u, nv - 1u}) {
+            CAPTURE(cap);
+            Image part;
+            REQUIRE(render(v, o, &part, nullptr, nullptr, best_isa(), cap) == Status::ok);
+            CHECK(part.color == whole.color);
+            CHECK(part.depth == whole.depth);
+        }
+    }
+    Image img;
+    CHECK(render(sc, VertexStageOptions{}, &img, nullptr, nullptr, best_isa(), 2) == Status::buffer_too_small);
 }
 
 TEST_CASE("gouraud: the same bytes on every ISA kernel of the build") {

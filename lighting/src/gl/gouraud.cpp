@@ -1,6 +1,7 @@
 #include "pixlit/lighting/gouraud.h"
 
 #include "gouraud_isa.h"
+#include "vertex_stage_plan.h"
 
 namespace pixlit::gl {
 
@@ -25,30 +26,99 @@ Status draw_gouraud(raster::Rasterizer& r, const raster::DrawCall& call, const G
     return Status::not_available;
 }
 
+namespace {
+
+// Chunked drawing (scratch smaller than the mesh): at most kChunkTriangles triangles per draw,
+// their distinct vertices lit into the scratch's first slots, indices rewritten to the slots.
+// The raster draws triangles in order and each one's pixels depend only on its own vertices,
+// so the image is the one a single draw gives (tests compare the bytes). Costs 576 bytes of
+// stack; a vertex shared by two chunks is lit twice.
+constexpr std::uint32_t kChunkTriangles = 32;
+constexpr std::uint32_t kChunkSlots = 3 * kChunkTriangles;
+
+Status draw_chunked(raster::Rasterizer& r, const Mesh& mesh, const detail::VertexStagePlan& plan,
+                    VertexStageOutput* scratch, raster::DrawCall call, const GouraudUniforms& u,
+                    Isa isa) noexcept {
+    const std::uint32_t slots_max = scratch->capacity < kChunkSlots ? scratch->capacity : kChunkSlots;
+    std::uint32_t vertex_of_slot[kChunkSlots];
+    std::uint16_t local[3 * kChunkTriangles];
+    call.indices.indices = local;
+    call.indices.type = raster::IndexType::u16;
+    const std::uint32_t triangles = mesh.index_count / 3u;   // >= 1: validate(mesh) passed
+    std::uint32_t t = 0;
+    while (t < triangles) {
+        std::uint32_t slots = 0, n = 0;
+        while (t < triangles && n < kChunkTriangles) {
+            std::uint32_t slot[3];
+            std::uint32_t used = slots;   // slots taken including this triangle's new ones
+            bool fits = true;
+            for (std::uint32_t k = 0; k < 3 && fits; ++k) {
+                const std::uint32_t v = mesh.index(3u * t + k);
+                std::uint32_t s = used;
+                for (std::uint32_t j = used; j-- > 0;)   // newest first: neighbours share vertices
+                    if (vertex_of_slot[j] == v) {
+                        s = j;
+                        break;
+                    }
+                if (s == used) {
+                    if (used == slots_max) fits = false;
+                    else vertex_of_slot[used++] = v;
+                }
+                slot[k] = s;
+            }
+            if (!fits) break;   // the next chunk starts with this triangle
+            for (std::uint32_t k = 0; k < 3; ++k) local[3u * n + k] = static_cast<std::uint16_t>(slot[k]);
+            slots = used;
+            ++n;
+            ++t;
+        }
+        if (n == 0) return Status::buffer_too_small;   // unreachable with slots_max >= 3
+        for (std::uint32_t s = 0; s < slots; ++s)
+            detail::light_vertex_at(plan, mesh, vertex_of_slot[s], scratch->clip + 4u * s,
+                                    scratch->varyings + static_cast<std::size_t>(plan.nv) * s);
+        call.vertices.vertex_count = static_cast<std::int32_t>(slots);
+        call.indices.count = static_cast<std::int32_t>(3u * n);
+        const Status st = draw_gouraud(r, call, u, isa);
+        if (st != Status::ok) return st;
+    }
+    return Status::ok;
+}
+
+}  // namespace
+
 Status render_gouraud(raster::Rasterizer& r, const Mesh& mesh, const Transforms& transforms,
                       const LightingState& lighting, const VertexStageOptions& options,
                       VertexStageOutput* scratch, const raster::RasterState& state,
                       const ColorView& color, const DepthView* depth, Isa isa) noexcept {
-    if (scratch == nullptr) return Status::null_pointer;
+    if (scratch == nullptr || scratch->clip == nullptr || scratch->varyings == nullptr) return Status::null_pointer;
     if (!isa_supported(isa)) return Status::not_available;
-    const Status st = run_vertex_stage(mesh, transforms, lighting, options, scratch);
+    const std::uint32_t min_capacity = mesh.vertex_count < 3u ? mesh.vertex_count : 3u;   // one triangle
+    detail::VertexStagePlan plan;
+    const Status st = detail::plan_vertex_stage(mesh, transforms, lighting, options, scratch->capacity,
+                                                min_capacity, &plan);
     if (st != Status::ok) return st;
+    scratch->varying_count = plan.nv;
+    scratch->space_used = plan.used;
     raster::DrawCall call;
     call.state = state;
     call.vertices.positions = scratch->clip;
     call.vertices.position_stride_bytes = 16;
-    call.vertices.vertex_count = static_cast<std::int32_t>(mesh.vertex_count);
     call.vertices.varyings = scratch->varyings;
-    call.vertices.varying_count = scratch->varying_count;
-    call.vertices.varying_stride_bytes = 4 * scratch->varying_count;
-    call.indices.indices = mesh.indices;
-    call.indices.type = mesh.index_type == IndexType::u16 ? raster::IndexType::u16 : raster::IndexType::u32;
-    call.indices.count = static_cast<std::int32_t>(mesh.index_count);
+    call.vertices.varying_count = plan.nv;
+    call.vertices.varying_stride_bytes = 4 * plan.nv;
     call.color = color;
     call.depth = depth;
     GouraudUniforms u;
     u.two_side = lighting.model.two_side;
     u.separate_specular = lighting.model.color_control == ColorControl::separate_specular_color;
+    if (scratch->capacity < mesh.vertex_count) return draw_chunked(r, mesh, plan, scratch, call, u, isa);
+    for (std::uint32_t i = 0; i < mesh.vertex_count; ++i)
+        detail::light_vertex_at(plan, mesh, i, scratch->clip + 4u * i,
+                                scratch->varyings + static_cast<std::size_t>(plan.nv) * i);
+    call.vertices.vertex_count = static_cast<std::int32_t>(mesh.vertex_count);
+    call.indices.indices = mesh.indices;
+    call.indices.type = mesh.index_type == IndexType::u16 ? raster::IndexType::u16 : raster::IndexType::u32;
+    call.indices.count = static_cast<std::int32_t>(mesh.index_count);
     return draw_gouraud(r, call, u, isa);
 }
 
