@@ -23,15 +23,19 @@ if(PIXLIT_STARTUP_SOURCE)
   add_library(pixlit_board_startup OBJECT ${PIXLIT_STARTUP_SOURCE})
 endif()
 
-# pixlit_add_test_suite(<module> SOURCES <files...> [LIBS <targets...>])
-# One ctest entry <module> per binary. Cross builds run it through
+# pixlit_add_test_suite(<module> SOURCES <files...> [LIBS <targets...>] [LIBRARY <target>])
+# One ctest entry <module> per binary, linking pixlit::<module> (or LIBRARY, for a suite that
+# is not one module's, such as the cross-module goldens). Cross builds run it through
 # CMAKE_CROSSCOMPILING_EMULATOR (qemu-user or the mps2 semihosting runner); native builds
 # through PIXLIT_TEST_EMULATOR when that is set. A hang fails after PIXLIT_TEST_TIMEOUT s.
 function(pixlit_add_test_suite module)
-  cmake_parse_arguments(PARSE_ARGV 1 ARG "" "" "SOURCES;LIBS")
+  cmake_parse_arguments(PARSE_ARGV 1 ARG "" "LIBRARY" "SOURCES;LIBS")
+  if(NOT ARG_LIBRARY)
+    set(ARG_LIBRARY pixlit::${module})
+  endif()
   set(exe pixlit-tests-${module})
   add_executable(${exe} ${ARG_SOURCES})
-  target_link_libraries(${exe} PRIVATE pixlit_test_support pixlit::${module} ${ARG_LIBS})
+  target_link_libraries(${exe} PRIVATE pixlit_test_support ${ARG_LIBRARY} ${ARG_LIBS})
   if(TARGET pixlit_board_startup)
     target_link_libraries(${exe} PRIVATE pixlit_board_startup)
   endif()
@@ -68,6 +72,8 @@ add_subdirectory(platform)
 add_subdirectory(core)
 add_subdirectory(raster)
 add_subdirectory(lighting)
+# Golden scenes across modules (raster, Gouraud, per-pixel): the bytes every target must give.
+add_subdirectory(golden)
 
 # Conformance against Mesa (host only, needs libosmesa6-dev); owned by the GL lighting area.
 if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/conformance/CMakeLists.txt)

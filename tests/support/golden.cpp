@@ -35,6 +35,31 @@ Registry& registry() noexcept {
     return r;
 }
 
+// Names printed in regenerate mode (the table lines already on stdout). Fixed capacity: past
+// it, lines print again, which is harmless.
+enum class Printed { first, again, conflict };
+Printed note_printed(const char* name, std::uint32_t crc) noexcept {
+    struct Seen {
+        const char* name;
+        std::uint32_t crc;
+    };
+    static Seen seen[512];
+    static std::size_t n = 0;
+    for (std::size_t i = 0; i < n; ++i)
+        if (std::strcmp(seen[i].name, name) == 0) return seen[i].crc == crc ? Printed::again : Printed::conflict;
+    if (n < sizeof seen / sizeof seen[0]) {
+        // The name must outlive the run: keep a copy in a fixed pool.
+        static char pool[512 * 64];
+        static std::size_t used = 0;
+        const std::size_t len = std::strlen(name) + 1;
+        if (used + len > sizeof pool) return Printed::first;
+        std::memcpy(pool + used, name, len);
+        seen[n++] = {pool + used, crc};
+        used += len;
+    }
+    return Printed::first;
+}
+
 // CRC of one row, each element of elem bytes fed little-endian.
 std::uint32_t crc_row(const std::uint8_t* p, std::int32_t width, int elem, int elems_per_px,
                       std::uint32_t crc) noexcept {
@@ -60,7 +85,17 @@ bool report(const char* name, std::uint32_t actual, bool* matched) {
     std::uint32_t expected = 0;
     const bool found = find_golden(name, &expected);
     if (regenerate_goldens()) {
-        std::printf("    {\"%s\", 0x%08Xu},\n", name, static_cast<unsigned>(actual));
+        // A scene checked at several ISAs / thread counts prints its line once; a second,
+        // different value for the same name means the configurations disagree on the host.
+        const Printed p = note_printed(name, actual);
+        if (p == Printed::conflict) {
+            std::printf("golden '%s': regenerated with two different values (second 0x%08X): the "
+                        "configurations of this run disagree\n",
+                        name, static_cast<unsigned>(actual));
+            *matched = false;
+            return false;
+        }
+        if (p == Printed::first) std::printf("    {\"%s\", 0x%08Xu},\n", name, static_cast<unsigned>(actual));
         *matched = true;
         return true;
     }

@@ -9,6 +9,8 @@
 // and checks with CHECK(pixlit::test::check_golden("triangle_top_left", view)). With
 // PIXLIT_REGENERATE_GOLDENS=1 in the environment every check passes and prints its line,
 // ready to paste into the table:   {"triangle_top_left", 0x1A2B3C4Du},
+// A name checked several times (one scene at several ISAs or thread counts) prints once; if
+// its checks in that run give different values, the check fails and says so.
 #ifndef PIXLIT_TESTS_GOLDEN_H
 #define PIXLIT_TESTS_GOLDEN_H
 
