@@ -36,9 +36,21 @@ namespace {
 constexpr std::uint32_t kChunkTriangles = 32;
 constexpr std::uint32_t kChunkSlots = 3 * kChunkTriangles;
 
-Status draw_chunked(raster::Rasterizer& r, const Mesh& mesh, const detail::VertexStagePlan& plan,
-                    VertexStageOutput* scratch, raster::DrawCall call, const GouraudUniforms& u,
-                    Isa isa) noexcept {
+// Its own frame (the plan stays alive across the chunk draws); the whole-mesh path keeps the
+// vertex stage's frame apart from the draw's, so its stack high-water mark is the larger of
+// the two, not their sum.
+__attribute__((noinline)) Status render_chunked(raster::Rasterizer& r, const Mesh& mesh,
+                                                const Transforms& transforms, const LightingState& lighting,
+                                                const VertexStageOptions& options, VertexStageOutput* scratch,
+                                                raster::DrawCall call, const GouraudUniforms& u,
+                                                Isa isa) noexcept {
+    detail::VertexStagePlan plan;
+    Status st = detail::plan_vertex_stage(mesh, transforms, lighting, options, scratch->capacity, 3u, &plan);
+    if (st != Status::ok) return st;
+    scratch->varying_count = plan.nv;
+    scratch->space_used = plan.used;
+    call.vertices.varying_count = plan.nv;
+    call.vertices.varying_stride_bytes = 4 * plan.nv;
     const std::uint32_t slots_max = scratch->capacity < kChunkSlots ? scratch->capacity : kChunkSlots;
     std::uint32_t vertex_of_slot[kChunkSlots];
     std::uint16_t local[3 * kChunkTriangles];
@@ -78,7 +90,7 @@ Status draw_chunked(raster::Rasterizer& r, const Mesh& mesh, const detail::Verte
                                     scratch->varyings + static_cast<std::size_t>(plan.nv) * s);
         call.vertices.vertex_count = static_cast<std::int32_t>(slots);
         call.indices.count = static_cast<std::int32_t>(3u * n);
-        const Status st = draw_gouraud(r, call, u, isa);
+        st = draw_gouraud(r, call, u, isa);
         if (st != Status::ok) return st;
     }
     return Status::ok;
@@ -92,30 +104,24 @@ Status render_gouraud(raster::Rasterizer& r, const Mesh& mesh, const Transforms&
                       const ColorView& color, const DepthView* depth, Isa isa) noexcept {
     if (scratch == nullptr || scratch->clip == nullptr || scratch->varyings == nullptr) return Status::null_pointer;
     if (!isa_supported(isa)) return Status::not_available;
-    const std::uint32_t min_capacity = mesh.vertex_count < 3u ? mesh.vertex_count : 3u;   // one triangle
-    detail::VertexStagePlan plan;
-    const Status st = detail::plan_vertex_stage(mesh, transforms, lighting, options, scratch->capacity,
-                                                min_capacity, &plan);
-    if (st != Status::ok) return st;
-    scratch->varying_count = plan.nv;
-    scratch->space_used = plan.used;
     raster::DrawCall call;
     call.state = state;
     call.vertices.positions = scratch->clip;
     call.vertices.position_stride_bytes = 16;
     call.vertices.varyings = scratch->varyings;
-    call.vertices.varying_count = plan.nv;
-    call.vertices.varying_stride_bytes = 4 * plan.nv;
     call.color = color;
     call.depth = depth;
     GouraudUniforms u;
     u.two_side = lighting.model.two_side;
     u.separate_specular = lighting.model.color_control == ColorControl::separate_specular_color;
-    if (scratch->capacity < mesh.vertex_count) return draw_chunked(r, mesh, plan, scratch, call, u, isa);
-    for (std::uint32_t i = 0; i < mesh.vertex_count; ++i)
-        detail::light_vertex_at(plan, mesh, i, scratch->clip + 4u * i,
-                                scratch->varyings + static_cast<std::size_t>(plan.nv) * i);
+    // A mesh of fewer than 3 vertices fits any scratch that passes this test.
+    if (scratch->capacity < mesh.vertex_count && scratch->capacity >= 3u)
+        return render_chunked(r, mesh, transforms, lighting, options, scratch, call, u, isa);
+    const Status st = run_vertex_stage(mesh, transforms, lighting, options, scratch);
+    if (st != Status::ok) return st;
     call.vertices.vertex_count = static_cast<std::int32_t>(mesh.vertex_count);
+    call.vertices.varying_count = scratch->varying_count;
+    call.vertices.varying_stride_bytes = 4 * scratch->varying_count;
     call.indices.indices = mesh.indices;
     call.indices.type = mesh.index_type == IndexType::u16 ? raster::IndexType::u16 : raster::IndexType::u32;
     call.indices.count = static_cast<std::int32_t>(mesh.index_count);
