@@ -1,12 +1,17 @@
 #!/usr/bin/env bash
-# Footprint report for the Cortex-M4F build of pixlit (arm-none-eabi, release at -Os and -O2,
-# and -Os with only the diffuse_dir per-pixel variant set):
+# Footprint report for the Cortex-M4F build of pixlit (arm-none-eabi, release at -Os and -O2),
+# for two build configurations: "everything" (PIXLIT_VARIANTS=all, PIXLIT_GL_VERTEX_STAGE=all)
+# and "minimal" (one per-pixel variant key, $FOOTPRINT_KEY, and the float eye-space Gouraud
+# vertex stage only):
 #  1. every module compiled: .text / .rodata / .data+.bss summed over each static library;
 #  2. linked configurations: the apps in tools/footprint/apps/, linked with --gc-sections,
 #     minus the empty baseline app, split per module from the linker map;
 #  3. RAM of a 320x240 RGB565 frame rendered whole versus as 16-row strips (16-bit depth).
 # Each app is also run under qemu-system-arm (mps2-an386) and must exit 0.
+#  4. for each minimal app, the largest objects it links (tools/footprint/map_objects.sh).
 #   tools/footprint/footprint.sh [work dir]     (default <clone>/build-footprint)
+# FOOTPRINT_KEY: the per-pixel variant of the minimal build (default below; the
+# perpixel_strips app draws with whatever single key is compiled).
 # Needs: gcc-arm-none-eabi libnewlib-arm-none-eabi libstdc++-arm-none-eabi-newlib
 #        qemu-system-arm (optional: without it the apps are not run), cmake, ninja-build.
 set -euo pipefail
@@ -25,6 +30,8 @@ archive_sizes() {
 }
 # elf_sizes <elf>: the same for a linked program
 elf_sizes() { archive_sizes "$1"; }
+# elf_flash <elf>: .text + .rodata + unwind of a linked program
+elf_flash() { read -r t r u _ < <(elf_sizes "$1"); echo $((t + r + u)); }
 
 # map_by_module <map>: "<group> text rodata unwind data bss" from a GNU ld map file
 map_by_module() {
@@ -57,15 +64,20 @@ map_by_module() {
 have_qemu=0
 command -v qemu-system-arm >/dev/null 2>&1 && have_qemu=1
 
-# Configurations: optimisation level and PIXLIT_VARIANTS (the per-pixel kernel sets compiled).
-for config in "Os all" "O2 all" "Os diffuse_dir"; do
-  read -r opt variants <<<"$config"
-  b=$work/m4f-$opt-$variants
-  echo "== Cortex-M4F (-mcpu=cortex-m4 -mfpu=fpv4-sp-d16 -mfloat-abi=hard), -$opt, PIXLIT_VARIANTS=$variants: building in $b"
+key=${FOOTPRINT_KEY:-surface_local/register_combiners/L1[d]/nm+ss}
+
+# Configurations: optimisation level, a label, PIXLIT_VARIANTS (the per-pixel kernels
+# compiled) and PIXLIT_GL_VERTEX_STAGE (what the Gouraud vertex stage compiles).
+for config in "Os minimal $key minimal" "O2 minimal $key minimal" "Os all all all" "O2 all all all"; do
+  read -r opt label variants glstage <<<"$config"
+  b=$work/m4f-$opt-$label
+  variants_text="PIXLIT_VARIANTS=$variants PIXLIT_GL_VERTEX_STAGE=$glstage"
+  echo "== Cortex-M4F (-mcpu=cortex-m4 -mfpu=fpv4-sp-d16 -mfloat-abi=hard), -$opt, $variants_text: building in $b"
   cmake -S "$root/tools/footprint" -B "$b" -G Ninja \
     -DCMAKE_TOOLCHAIN_FILE="$root/cmake/toolchains/arm-none-eabi.cmake" -DPIXLIT_MCU=cortex-m4f \
     -DCMAKE_BUILD_TYPE=Release "-DCMAKE_CXX_FLAGS_RELEASE=-$opt -DNDEBUG" \
-    "-DCMAKE_C_FLAGS_RELEASE=-$opt -DNDEBUG" -DPIXLIT_WERROR=ON "-DPIXLIT_VARIANTS=$variants" >"$b.log" 2>&1 ||
+    "-DCMAKE_C_FLAGS_RELEASE=-$opt -DNDEBUG" -DPIXLIT_WERROR=ON "-DPIXLIT_VARIANTS=$variants" \
+    "-DPIXLIT_GL_VERTEX_STAGE=$glstage" >"$b.log" 2>&1 ||
     { cat "$b.log"; exit 1; }
   # Each module on its own, so that one that does not build is reported and the rest measured.
   broken=""
@@ -87,7 +99,7 @@ for config in "Os all" "O2 all" "Os diffuse_dir"; do
   fi
 
   echo
-  echo "### -$opt, PIXLIT_VARIANTS=$variants: every module compiled (sum over each static library, bytes)"
+  echo "### -$opt, $variants_text: every module compiled (sum over each static library, bytes)"
   echo
   echo "| module | .text | .rodata | unwind (.ARM.exidx/extab) | .data + .bss |"
   echo "|---|---:|---:|---:|---:|"
@@ -104,7 +116,7 @@ for config in "Os all" "O2 all" "Os diffuse_dir"; do
 
   read -r bt br bu bd bb < <(elf_sizes "$b/fp-baseline.elf")
   echo
-  echo "### -$opt, PIXLIT_VARIANTS=$variants: linked configurations (app minus the empty baseline app, --gc-sections, bytes)"
+  echo "### -$opt, $variants_text: linked configurations (app minus the empty baseline app, --gc-sections, bytes)"
   echo
   echo "| app | flash (.text+.rodata+unwind) | .text | .rodata | RAM (.data+.bss) | stack high-water | runs on mps2-an386 |"
   echo "|---|---:|---:|---:|---:|---:|---|"
@@ -136,6 +148,15 @@ for config in "Os all" "O2 all" "Os diffuse_dir"; do
     done < <(map_by_module "$b/fp-$app.map")
     echo "$line"
   done
+  if [ "$label" = minimal ]; then
+    for app in gouraud_strips perpixel_strips; do
+      [ -f "$b/fp-$app.map" ] || continue
+      echo
+      echo "Largest objects linked into $app (.text+.rodata+unwind, bytes; the baseline app alone is $(elf_flash "$b/fp-baseline.elf")):"
+      echo
+      "$root/tools/footprint/map_objects.sh" "$b/fp-$app.map" 15 | sed 's/^/    /'
+    done
+  fi
   skipped=$(tr -d '\n' <"$b/skipped.txt")
   if [ -n "${skipped// /}" ]; then
     echo

@@ -3,7 +3,11 @@
 // The minimal Gouraud-only configuration: a lit sphere (one directional light, GL lighting
 // equation per vertex in float, eye space) rendered as a 320x240 RGB565 frame in 15 strips of
 // 16 rows with a 16-bit depth strip, scalar kernels. Only render_gouraud and what it calls are
-// linked (--gc-sections). Exit status 0 when the sphere covers the frame's centre.
+// linked (--gc-sections); footprint.sh builds it with PIXLIT_GL_VERTEX_STAGE=minimal (float
+// eye-space lighting only). RAM: the vertex stage lights the mesh in chunks into a scratch of
+// kScratchVertices vertices (render_gouraud draws chunk by chunk when the scratch is smaller
+// than the mesh; same pixels), and the raster arena holds kTrianglesPerFlush triangles.
+// Exit status 0 when the sphere covers the frame's centre.
 #include <cstddef>
 #include <cstdint>
 
@@ -30,9 +34,11 @@ alignas(8) std::uint16_t g_depth[kWidth * kStripRows];
 float g_positions[3 * kMaxVertices];
 float g_normals[3 * kMaxVertices];
 std::uint16_t g_indices[kMaxIndices];
-float g_clip[4 * kMaxVertices];
-float g_varyings[pixlit::gl::kGouraudVaryings * kMaxVertices];
-constexpr std::size_t kArenaBytes = 16 * 1024;   // checked against arena_bytes_for() below
+constexpr std::uint32_t kScratchVertices = 64;
+float g_clip[4 * kScratchVertices];
+float g_varyings[pixlit::gl::kGouraudVaryings * kScratchVertices];
+constexpr std::int32_t kTrianglesPerFlush = 16;
+constexpr std::size_t kArenaBytes = 6 * 1024;   // checked against arena_bytes_for() below
 alignas(16) unsigned char g_arena[kArenaBytes];
 std::uint16_t g_centre = 0;
 }  // namespace
@@ -67,9 +73,9 @@ int main() {
     gl::VertexStageOutput out;
     out.clip = g_clip;
     out.varyings = g_varyings;
-    out.capacity = kMaxVertices;
+    out.capacity = kScratchVertices;
 
-    if (pr::Rasterizer::arena_bytes_for(kWidth, kStripRows, 32, gl::kGouraudVaryings, 0) > kArenaBytes) return 4;
+    if (pr::Rasterizer::arena_bytes_for(kWidth, kStripRows, kTrianglesPerFlush, gl::kGouraudVaryings, 0) > kArenaBytes) return 4;
     pr::Rasterizer rasterizer(g_arena, kArenaBytes);
     pr::RasterState state;
     state.viewport = pixlit::Rect{0, 0, kWidth, kHeight};
@@ -92,7 +98,7 @@ int main() {
     }
     footprint::report("stack_bytes", footprint::stack_used());
     footprint::report("arena_bytes_needed",
-                      pr::Rasterizer::arena_bytes_for(kWidth, kStripRows, 32, gl::kGouraudVaryings, 0));
+                      pr::Rasterizer::arena_bytes_for(kWidth, kStripRows, kTrianglesPerFlush, gl::kGouraudVaryings, 0));
     footprint::report("vertices", mesh.vertex_count);
     return g_centre != 0 ? 0 : 1;
 }

@@ -1,10 +1,12 @@
 // footprint-requires: pixlit/lighting/render.h pixlit/core/mesh_gen.h
 // footprint-links: lighting
-// One per-pixel configuration: a normal-mapped sphere lit per pixel by one directional light,
-// diffuse only (the diffuse_dir variant set), GeForce2 surface-local path, register-combiner
-// rung (integer only, bit-exact), into a 320x240 RGB565 frame rendered in 15 strips of 16 rows
-// with a 16-bit depth strip, scalar kernels. footprint.sh builds it with PIXLIT_VARIANTS=
-// diffuse_dir, so only that set's kernels are compiled. Exit 0 when the sphere covers the centre.
+// One per-pixel configuration: a normal-mapped sphere lit per pixel by one directional light
+// into a 320x240 RGB565 frame rendered in 15 strips of 16 rows with a 16-bit depth strip,
+// scalar kernels. By default the GeForce2 surface-local path at the register-combiner rung
+// (integer only, bit-exact), diffuse only. When the build compiles exactly one variant
+// (PIXLIT_VARIANTS=<one key>, as footprint.sh does), the app draws with that key's path,
+// rung and features instead (the key must have one directional light and features among
+// nm, ss, spec). Exit 0 when the sphere covers the centre.
 #include <cstddef>
 #include <cstdint>
 
@@ -70,9 +72,30 @@ int main() {
     object.normal_map.height = kMapSize;
     object.normal_map.stride_bytes = kMapSize * 4;
     object.normal_map.format = pixlit::TextureFormat::rgba8;
+    pl::RenderOptions options;
+    options.path = pl::Path::surface_local;
+    options.rung = pl::Rung::register_combiners;
+    bool specular = false;
+    if (pl::compiled_variant_count() == 1) {
+        const pl::VariantKey k = pl::compiled_variant(0);
+        const std::uint16_t known = pl::kFeatNormalMap | pl::kFeatSelfShadow | pl::kFeatSpecular;
+        if (k.light_count != 1 || k.positional_mask != 0 || (k.features & ~known) != 0 ||
+            (k.features & pl::kFeatNormalMap) == 0) {
+            footprint::report("unsupported_variant_code", pl::encode(k));
+            return 6;
+        }
+        options.path = k.path;
+        options.rung = k.rung;
+        options.self_shadow = (k.features & pl::kFeatSelfShadow) != 0;
+        specular = (k.features & pl::kFeatSpecular) != 0;
+    }
     pl::SceneLight light;
     light.position_world = glm::vec4(0.5f, 0.8f, 1.0f, 0.0f);
-    light.specular = glm::vec3(0.0f);
+    if (!specular) light.specular = glm::vec3(0.0f);
+    if (specular) {
+        object.material.specular = glm::vec3(0.5f);
+        object.material.shininess = 16.0f;
+    }
     pl::Scene scene;
     scene.objects = &object;
     scene.object_count = 1;
@@ -80,9 +103,6 @@ int main() {
     scene.light_count = 1;
     scene.camera.view = glm::translate(glm::mat4(1.0f), glm::vec3(0.0f, 0.0f, -3.0f));
     scene.camera.projection = glm::perspective(0.8f, 320.0f / 240.0f, 1.0f, 10.0f);
-    pl::RenderOptions options;
-    options.path = pl::Path::surface_local;
-    options.rung = pl::Rung::register_combiners;
     options.isa = pixlit::Isa::scalar;
     options.frame_width = kWidth;
     options.frame_height = kHeight;
