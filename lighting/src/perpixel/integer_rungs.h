@@ -15,7 +15,7 @@
 
 #include "pixlit/config.h"
 
-#define PIXLIT_PERPIXEL_TEXEL_MATRIX_INTEGER 0
+#define PIXLIT_PERPIXEL_TEXEL_MATRIX_INTEGER 1
 
 namespace pixlit {
 namespace lighting {

@@ -162,7 +162,157 @@ inline void rc_newton_lh(const I l0[3], const I v0[3], P lh[3]) {
     for (int c = 0; c < 3; ++c) lh[c] = blend_lo(lv[c], h[c]);
 }
 
-// The GeForce2 register-combiner program (surface-local only): N from the map
+// ---- texel-matrix path at the integer rungs (GeForce3 style) ------------------------------
+
+// RowRc9: the interpolated eye-space rows T, B, N (float varyings) in Rc9 units after division
+// by a per-pixel common factor q = max(1, largest |component| of the nine), rounded:
+// row_rc = round(row * 255 / q). q is exactly 1 for any frame whose components lie in [-1, 1]
+// (every unit frame; render.cpp scales the frame so that N is unit), so then the rows are
+// correctly rounded Rc9 (error <= 0.5 LSB per component). Under non-uniform scale T and B may
+// be longer than 1: q keeps every component inside Rc9 and scales n_eye as a whole, so its
+// direction is kept and only its length (restored below) changes.
+inline constexpr float kRowRc9One = static_cast<float>(pl::rc::kOne);
+static_assert(3 * pl::rc::kOne <= 32767, "a texel-matrix row sum (three Rc9 products) fits a signed 16-bit lane");
+
+inline void to_row_rc9(const V3& r, F k, I out[3]) {
+    out[0] = simd::round_i32(r.x * k);
+    out[1] = simd::round_i32(r.y * k);
+    out[2] = simd::round_i32(r.z * k);
+}
+
+// n_eye = T m.x + B m.y + N m.z by the combiner's dot3 per output component (each product
+// correctly rounded, the sum clamped to [-1, 1]: <= 1.5 LSB per component), then renormalised:
+// - combiner_newton: two Newton steps (combiners.h newton_step); valid for |n_eye| in
+//   [0.7, 1.2] (one step needs [0.8, 1]): a unit frame gives |n_eye| within 1.5% of the
+//   fetched normal's length, so the bound is that of the surface-local Newton rung; a frame
+//   with q > 1.3 (rows longer than 1.3 under strong non-uniform scale) leaves n short;
+// - register_combiners: the normalization cube map looked up with n_eye (exact int -> float),
+//   whose length does not matter (cube_map.h states the angular error per face size).
+// The geometric normal (self-shadowing) goes through the same steps in the other half.
+template <pl::VariantCode Code>
+inline void shade_combiners_tm(const pl::KernelUniforms& uu, const Block& in, Out& out) {
+constexpr pl::VariantKey K = pl::decode(Code);
+constexpr auto has = [](std::uint16_t f) { return (K.features & f) != 0; };
+constexpr auto positional = [](int i) { return ((K.positional_mask >> i) & 1) != 0; };
+constexpr bool kCube = K.rung == pl::Rung::register_combiners;
+    const V3 t_row = load_v3(in, uu.layout.frame);
+    const V3 b_row = load_v3(in, uu.layout.frame + 3);
+    const V3 n_row = load_v3(in, uu.layout.frame + 6);
+    const V3 p_eye = load_v3(in, uu.layout.position);
+    I nr[3];
+    P ng[3];   // (n_eye | n_geometric)
+    if constexpr (has(pl::kFeatNormalMap)) {
+        F q = splat(1.0f);
+        const V3* const rows[3] = {&t_row, &b_row, &n_row};
+        for (const V3* r : rows)
+            q = simd::max(q, simd::max(simd::max(simd::abs(r->x), simd::abs(r->y)), simd::abs(r->z)));
+        const F k = splat(kRowRc9One) / q;
+        I tr[3], br[3];
+        to_row_rc9(t_row, k, tr);
+        to_row_rc9(b_row, k, br);
+        to_row_rc9(n_row, k, nr);
+        I m[4];
+        fetch_bytes(uu.normal_map, uu.filter, load_v(in, uu.layout.uv), load_v(in, uu.layout.uv + 1), m);
+        P mm[3];
+        for (int c = 0; c < 3; ++c) {
+            const I e = m[c] + m[c] - splat_i(255);
+            mm[c] = pair(e, e);
+        }
+        const P rows_xy[3] = {p_clamp_s(pair(tr[0], tr[1])), p_clamp_s(pair(br[0], br[1])), p_clamp_s(pair(nr[0], nr[1]))};
+        const P rows_z[3] = {p_clamp_s(pair(tr[2], tr[2])), p_clamp_s(pair(br[2], br[2])), p_clamp_s(pair(nr[2], nr[2]))};
+        const P nxy = p_dot3(rows_xy, mm), nz = p_dot3(rows_z, mm);   // (n.x | n.y), (n.z | n.z)
+        ng[0] = blend_lo(nxy, p_clamp_s(pair(nr[0], nr[0])));
+        ng[1] = blend_lo(simd::swap_halves(nxy), p_clamp_s(pair(nr[1], nr[1])));
+        ng[2] = blend_lo(nz, p_clamp_s(pair(nr[2], nr[2])));
+    } else {
+        to_row_rc9(n_row, splat(kRowRc9One), nr);
+        for (int c = 0; c < 3; ++c) ng[c] = p_clamp_s(pair(nr[c], nr[c]));
+    }
+    P nh[3];   // renormalised (n_eye | n_geometric)
+    if constexpr (kCube) {
+        I b[3];
+        cube_bytes(uu, V3{simd::to_f32(simd::widen_lo(ng[0])), simd::to_f32(simd::widen_lo(ng[1])),
+                          simd::to_f32(simd::widen_lo(ng[2]))}, b);
+        for (int c = 0; c < 3; ++c) nh[c] = blend_lo(pair(b[c] + b[c] - splat_i(255), splat_i(0)), ng[c]);
+    } else {
+        P a[3];
+        p_newton(ng, a);
+        p_newton(a, nh);
+    }
+    P n[3];
+    for (int c = 0; c < 3; ++c) n[c] = dup_lo(nh[c]);
+
+    V3 view{splat(0.0f), splat(0.0f), splat(1.0f)};
+    if constexpr (has(pl::kFeatLocalViewer))
+        view = normalize_float<pl::Rung::float_exact>({-p_eye.x, -p_eye.y, -p_eye.z});
+    [[maybe_unused]] const I v0[3] = {to_rc(view.x), to_rc(view.y), to_rc(view.z)};
+
+    P acc[3] = {pair(uu.rc_base[0], 0), pair(uu.rc_base[1], 0), pair(uu.rc_base[2], 0)};
+    const std::int32_t e = pl::rc::reachable_exponent(uu.rc_exponent, uu.budget);
+    for (int i = 0; i < K.light_count; ++i) {
+        const pl::KernelLight& lt = uu.light[i];
+        // L per pixel in float (unit), converted once; attenuation likewise.
+        V3 l;
+        F att_f = splat(1.0f);
+        bool has_att = false;
+        if (positional(i)) {
+            const V3 d{splat(lt.position_eye[0]) - p_eye.x, splat(lt.position_eye[1]) - p_eye.y,
+                       splat(lt.position_eye[2]) - p_eye.z};
+            const F d2 = simd::max(dot(d, d), splat(kMinLength2));
+            const F inv_len = splat(1.0f) / simd::sqrt(d2);
+            l = scale(d, inv_len);
+            if constexpr (has(pl::kFeatPerPixelAttenuation)) {
+                if constexpr (has(pl::kFeatAttenuation)) {
+                    att_f = splat(1.0f) / (splat(lt.k0) + splat(lt.k1) * (d2 * inv_len) + splat(lt.k2) * d2);
+                    has_att = true;
+                }
+                if constexpr (has(pl::kFeatSpot)) {
+                    if (lt.cos_cutoff > -1.0f) {
+                        const V3 s{splat(lt.spot_direction_eye[0]), splat(lt.spot_direction_eye[1]),
+                                   splat(lt.spot_direction_eye[2])};
+                        const F c = -dot(l, s);
+                        const F sp = pow_lanes(simd::max(c, splat(0.0f)), lt.spot_exponent);
+                        att_f = att_f * simd::select(c >= splat(lt.cos_cutoff), sp, splat(0.0f));
+                        has_att = true;
+                    }
+                }
+            } else if (uu.layout.atten[i] >= 0) {
+                att_f = load_v(in, uu.layout.atten[i]);
+                has_att = true;
+            }
+        } else {
+            l = {splat(lt.position_eye[0]), splat(lt.position_eye[1]), splat(lt.position_eye[2])};
+        }
+        P lh[3];
+        if constexpr (kCube) {
+            I lb[3], hb[3];
+            cube_bytes(uu, l, lb);
+            cube_bytes(uu, add(l, view), hb);
+            for (int c = 0; c < 3; ++c) lh[c] = pair(lb[c] + lb[c] - splat_i(255), hb[c] + hb[c] - splat_i(255));
+        } else {
+            const I l0[3] = {to_rc(l.x), to_rc(l.y), to_rc(l.z)};
+            rc_newton_lh(l0, v0, lh);
+        }
+        P ss = ps(255);
+        if constexpr (has(pl::kFeatSelfShadow)) {
+            // x8 (x4 then x2) of n_geometric . L, from the other half of (n_eye . L | n_geometric . L).
+            P ll[3];
+            for (int c = 0; c < 3; ++c) ll[c] = dup_lo(lh[c]);
+            ss = dup_lo(p_clamp_u(simd::sll<3>(simd::swap_halves(p_dot3(nh, ll)))));
+        }
+        const I att = to_rc_u(att_f);
+        const RcLightConst k = rc_light_const(lt.rc_ambient, lt.rc_diffuse, lt.rc_specular);
+        rc_light<has(pl::kFeatSpecular), has(pl::kFeatSelfShadow)>(n, lh, ss, has_att ? &att : nullptr, k, e, acc);
+    }
+    I tex[4] = {splat_i(0), splat_i(0), splat_i(0), splat_i(0)};
+    if constexpr (has(pl::kFeatBaseTexture))
+        fetch_bytes(uu.base_texture, uu.filter, load_v(in, uu.layout.uv), load_v(in, uu.layout.uv + 1), tex);
+    const I packed = rc_finish<has(pl::kFeatBaseTexture), has(pl::kFeatSeparateSpecular)>(acc, uu.rc_alpha, tex);
+    simd::store(reinterpret_cast<std::int32_t*>(out.rgba8), packed);
+}
+
+// The GeForce2 register-combiner program (surface-local; the texel-matrix path is
+// shade_combiners_tm): N from the map
 // (expand_normal), L and H renormalised by the combiner Newton step or the cube map,
 // dot3, self-shadowing by x8 scale and clamp, specular by repeated squaring, final
 // combiner for the decal and the colour sum. Integers only after the varyings.
@@ -171,6 +321,10 @@ inline void shade_combiners(const pl::KernelUniforms& uu, const Block& in, Out& 
 constexpr pl::VariantKey K = pl::decode(Code);
 constexpr auto has = [](std::uint16_t f) { return (K.features & f) != 0; };
 constexpr auto positional = [](int i) { return ((K.positional_mask >> i) & 1) != 0; };
+    if constexpr (K.path == pl::Path::texel_matrix) {
+        shade_combiners_tm<Code>(uu, in, out);
+        return;
+    }
     P n[3];
     if constexpr (has(pl::kFeatNormalMap)) {
         I b[4];

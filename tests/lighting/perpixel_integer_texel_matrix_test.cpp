@@ -1,0 +1,116 @@
+// The texel-matrix path at the integer rungs (combiner_newton, register_combiners) against
+// the double-precision reference: quad-dir (unit frames, normal map) and a non-uniformly
+// scaled sphere, where the texel matrix stays right and the surface-local integer rungs do
+// not. Bit-identity across ISAs and threads is perpixel_isa_test's (it loops over every rung).
+// The bounds are docs/integer-rungs.md's.
+#include <doctest/doctest.h>
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include <glm/gtc/matrix_transform.hpp>
+
+#include "../../examples/demo/scene.h"
+#include "perpixel_render_util.h"
+#include "pixlit/core/mesh_gen.h"
+#include "pixlit/lighting/render.h"
+
+namespace pl = pixlit::lighting;
+using namespace pixlit_test::pp;
+
+namespace {
+
+// Measured maxima (8-bit units) at 128x96 (and the bare-metal 48x32), with margin; see
+// docs/integer-rungs.md. [rung: newton, register combiners][filter: bilinear, nearest].
+// Bilinear filtering shortens the fetched normal at the brick edges (to ~0.7 of unit): the
+// two Newton steps bring it to within a few percent there (measured 17), the cube map
+// ignores the length (measured 9); nearest: 5 and 4.
+constexpr int kQuadDirBound[2][2] = {{22, 8}, {14, 8}};
+// Non-uniformly scaled sphere (2, 0.5, 1), no normal map, no self-shadowing: measured 8 and
+// 12 (surface-local at the same rungs: 125 and 124).
+constexpr int kScaledBound[2] = {12, 16};
+
+const pl::Rung kRungs[2] = {pl::Rung::combiner_newton, pl::Rung::register_combiners};
+
+}  // namespace
+
+TEST_CASE("perpixel integer: texel matrix at the integer rungs on quad-dir is within its bound") {
+    demo::OwnedScene s;
+    demo::build_quad_scene(s, demo::QuadScene::dir, kW, kH);
+    for (int fi = 0; fi < 2; ++fi) {
+        pl::RenderOptions ref_opt;
+        ref_opt.path = pl::Path::reference;
+        ref_opt.filter = fi ? pl::TexFilter::nearest : pl::TexFilter::bilinear;
+        Image ref;
+        if (!render_checked(s.scene, ref_opt, &ref)) return;
+        for (int ri = 0; ri < 2; ++ri) {
+            pl::RenderOptions o = ref_opt;
+            o.path = pl::Path::texel_matrix;
+            o.rung = kRungs[ri];
+            Image img;
+            if (!render_checked(s.scene, o, &img)) continue;
+            const Err e = compare(img, ref);
+            // The surface-local integer rung on the same scene, for the record.
+            o.path = pl::Path::surface_local;
+            Image sl;
+            REQUIRE(render_checked(s.scene, o, &sl));
+            const Err es = compare(sl, ref);
+            MESSAGE((std::string(fi ? "nearest " : "bilinear ") + pl::rung_name(kRungs[ri])) << ": texel matrix max "
+                    << e.max_diff << " rmse " << e.rmse << "; surface-local max " << es.max_diff << " rmse " << es.rmse);
+            CHECK(e.max_diff <= kQuadDirBound[ri][fi]);
+            CHECK(e.rmse < 3.0);
+        }
+    }
+}
+
+TEST_CASE("perpixel integer: under non-uniform scale the texel matrix integer rungs stay within their bound") {
+    pixlit::MeshSpec spec = pixlit::sphere_spec(1.0f, 32, 16);
+    const std::uint32_t nv = pixlit::required_vertices(spec), ni = pixlit::required_indices(spec);
+    std::vector<float> pos(3 * nv), nrm(3 * nv), uv(2 * nv), tan(4 * nv);
+    std::vector<std::uint32_t> idx(ni);
+    pixlit::MeshBuffers b;
+    b.positions = pos.data();
+    b.normals = nrm.data();
+    b.uvs = uv.data();
+    b.tangents = tan.data();
+    b.indices = idx.data();
+    b.index_type = pixlit::IndexType::u32;
+    b.vertex_capacity = nv;
+    b.index_capacity = ni;
+    pixlit::Mesh mesh;
+    REQUIRE(pixlit::generate_mesh(spec, b, &mesh) == pixlit::Status::ok);
+    pl::SceneObject obj;
+    obj.mesh = &mesh;
+    obj.material.specular = glm::vec3(0.6f);
+    obj.material.shininess = 20.0f;
+    obj.model = glm::rotate(glm::mat4(1.0f), 0.4f, glm::vec3(0, 0, 1)) * glm::scale(glm::mat4(1.0f), glm::vec3(2.0f, 0.5f, 1.0f));
+    pl::SceneLight light;
+    light.position_world = glm::vec4(glm::normalize(glm::vec3(0.6f, 0.7f, 0.5f)), 0.0f);
+    pl::Scene scene;
+    scene.objects = &obj;
+    scene.object_count = 1;
+    scene.lights = &light;
+    scene.light_count = 1;
+    scene.camera.view = glm::lookAt(glm::vec3(0, 0, 5), glm::vec3(0, 0, 0), glm::vec3(0, 1, 0));
+    scene.camera.projection = glm::perspective(0.8f, static_cast<float>(kW) / static_cast<float>(kH), 1.0f, 10.0f);
+    pl::RenderOptions o;
+    o.self_shadow = false;
+    o.path = pl::Path::reference;
+    Image ref;
+    if (!render_checked(scene, o, &ref)) return;
+    for (int ri = 0; ri < 2; ++ri) {
+        o.rung = kRungs[ri];
+        o.path = pl::Path::texel_matrix;
+        Image tm;
+        if (!render_checked(scene, o, &tm)) continue;
+        o.path = pl::Path::surface_local;
+        Image sl;
+        if (!render_checked(scene, o, &sl)) continue;
+        const Err et = compare(tm, ref), es = compare(sl, ref);
+        MESSAGE(std::string(pl::rung_name(kRungs[ri])) << ": texel matrix max " << et.max_diff << " rmse " << et.rmse
+                                          << "; surface-local max " << es.max_diff << " rmse " << es.rmse);
+        CHECK(et.max_diff <= kScaledBound[ri]);
+        CHECK(es.rmse > 2.0 * et.rmse);   // the surface-local path is wrong here, the texel matrix is not
+    }
+}
