@@ -250,7 +250,8 @@ TEST_CASE("gouraud: a scratch smaller than the mesh draws in chunks with the sam
         REQUIRE(lit > 500);   // the sphere covers part of the view
         // 3: one triangle per chunk; 7, 40: chunks end on a full scratch; 96 and more: on the
         // chunk's triangle limit; nv - 1: the largest scratch that still chunks.
-        for (const std::uint32_t cap : {3u, 7u, 40u, 96u, 150u, nv - 1u}) {
+        const std::uint32_t caps[] = {3u, 7u, 40u, 96u, 150u, nv - 1u};
+        for (const std::uint32_t cap : caps) {
             CAPTURE(cap);
             Image part;
             REQUIRE(render(v, o, &part, nullptr, nullptr, best_isa(), cap) == Status::ok);
