@@ -29,64 +29,64 @@ namespace {
 // Regenerate on the host: PIXLIT_REGENERATE_GOLDENS=1 build-x/tests/golden/pixlit-tests-golden
 // and paste the printed lines (docs/ontarget.md).
 const Golden kRasterGoldens[] = {
-    {"raster.flat.rgba8888.d16", 0xE5C57A31u},
-    {"raster.flat.rgba8888.d16.z", 0xAAFAFC5Au},
-    {"raster.flat.rgb565.d16", 0xBB983C0Du},
-    {"raster.flat.rgb565.d16.z", 0xAAFAFC5Au},
-    {"raster.flat.l8.d16", 0x0D390863u},
-    {"raster.flat.l8.d16.z", 0xAAFAFC5Au},
-    {"raster.varying.rgba8888.d16", 0x515AD52Fu},
-    {"raster.varying.rgba8888.d16.z", 0xAAFAFC5Au},
-    {"raster.varying.bgra8888.d16", 0x89A20C4Cu},
-    {"raster.varying.bgra8888.d16.z", 0xAAFAFC5Au},
-    {"raster.varying.rgb565.d16", 0xF8ED28DAu},
-    {"raster.varying.rgb565.d16.z", 0xAAFAFC5Au},
-    {"raster.varying.l8.d16", 0x9B56B83Eu},
-    {"raster.varying.l8.d16.z", 0xAAFAFC5Au},
-    {"raster.varying.rgba_f32.d16", 0xDB7DF685u},
-    {"raster.varying.rgba_f32.d16.z", 0xAAFAFC5Au},
-    {"raster.show_depth.rgba8888.d16", 0xFF1DAD12u},
-    {"raster.show_depth.rgba8888.d16.z", 0xAAFAFC5Au},
-    {"raster.flat.rgba8888.d32", 0xE5C57A31u},
-    {"raster.flat.rgba8888.d32.z", 0x2DB69D4Au},
-    {"raster.flat.rgb565.d32", 0xBB983C0Du},
-    {"raster.flat.rgb565.d32.z", 0x2DB69D4Au},
-    {"raster.flat.l8.d32", 0x0D390863u},
-    {"raster.flat.l8.d32.z", 0x2DB69D4Au},
-    {"raster.varying.rgba8888.d32", 0x515AD52Fu},
-    {"raster.varying.rgba8888.d32.z", 0x2DB69D4Au},
-    {"raster.varying.bgra8888.d32", 0x89A20C4Cu},
-    {"raster.varying.bgra8888.d32.z", 0x2DB69D4Au},
-    {"raster.varying.rgb565.d32", 0xF8ED28DAu},
-    {"raster.varying.rgb565.d32.z", 0x2DB69D4Au},
-    {"raster.varying.l8.d32", 0x9B56B83Eu},
-    {"raster.varying.l8.d32.z", 0x2DB69D4Au},
-    {"raster.varying.rgba_f32.d32", 0xDB7DF685u},
-    {"raster.varying.rgba_f32.d32.z", 0x2DB69D4Au},
-    {"raster.show_depth.rgba8888.d32", 0xFF1DAD12u},
-    {"raster.show_depth.rgba8888.d32.z", 0x2DB69D4Au},
-    {"raster.flat.rgba8888.f32", 0xE5C57A31u},
-    {"raster.flat.rgba8888.f32.z", 0x20A4CF19u},
-    {"raster.flat.rgb565.f32", 0xBB983C0Du},
-    {"raster.flat.rgb565.f32.z", 0x20A4CF19u},
-    {"raster.flat.l8.f32", 0x0D390863u},
-    {"raster.flat.l8.f32.z", 0x20A4CF19u},
-    {"raster.varying.rgba8888.f32", 0x515AD52Fu},
-    {"raster.varying.rgba8888.f32.z", 0x20A4CF19u},
-    {"raster.varying.bgra8888.f32", 0x89A20C4Cu},
-    {"raster.varying.bgra8888.f32.z", 0x20A4CF19u},
-    {"raster.varying.rgb565.f32", 0xF8ED28DAu},
-    {"raster.varying.rgb565.f32.z", 0x20A4CF19u},
-    {"raster.varying.l8.f32", 0x9B56B83Eu},
-    {"raster.varying.l8.f32.z", 0x20A4CF19u},
-    {"raster.varying.rgba_f32.f32", 0xDB7DF685u},
-    {"raster.varying.rgba_f32.f32.z", 0x20A4CF19u},
-    {"raster.show_depth.rgba8888.f32", 0xFF1DAD12u},
-    {"raster.show_depth.rgba8888.f32.z", 0x20A4CF19u},
-    {"raster.varying.rgba8888.d32.greater_cull", 0x2F35718Bu},
-    {"raster.varying.rgba8888.d32.greater_cull.z", 0xE298B0D2u},
-    {"raster.flat.rgb565.d16.greater_cull", 0x4A7CA045u},
-    {"raster.flat.rgb565.d16.greater_cull.z", 0x49378CD9u},
+    {"raster.flat.rgba8888.d16", 0x5242BCA4u},
+    {"raster.flat.rgba8888.d16.z", 0x3C09CA37u},
+    {"raster.flat.rgb565.d16", 0xF8EE34B7u},
+    {"raster.flat.rgb565.d16.z", 0x3C09CA37u},
+    {"raster.flat.l8.d16", 0x2C3A95C6u},
+    {"raster.flat.l8.d16.z", 0x3C09CA37u},
+    {"raster.varying.rgba8888.d16", 0x9E259EF6u},
+    {"raster.varying.rgba8888.d16.z", 0x3C09CA37u},
+    {"raster.varying.bgra8888.d16", 0x03EBC119u},
+    {"raster.varying.bgra8888.d16.z", 0x3C09CA37u},
+    {"raster.varying.rgb565.d16", 0xCB35AAA6u},
+    {"raster.varying.rgb565.d16.z", 0x3C09CA37u},
+    {"raster.varying.l8.d16", 0xA4CC4A4Au},
+    {"raster.varying.l8.d16.z", 0x3C09CA37u},
+    {"raster.varying.rgba_f32.d16", 0x4B43D684u},
+    {"raster.varying.rgba_f32.d16.z", 0x3C09CA37u},
+    {"raster.show_depth.rgba8888.d16", 0x07934B75u},
+    {"raster.show_depth.rgba8888.d16.z", 0x3C09CA37u},
+    {"raster.flat.rgba8888.d32", 0x5242BCA4u},
+    {"raster.flat.rgba8888.d32.z", 0x249BBC20u},
+    {"raster.flat.rgb565.d32", 0xF8EE34B7u},
+    {"raster.flat.rgb565.d32.z", 0x249BBC20u},
+    {"raster.flat.l8.d32", 0x2C3A95C6u},
+    {"raster.flat.l8.d32.z", 0x249BBC20u},
+    {"raster.varying.rgba8888.d32", 0x9E259EF6u},
+    {"raster.varying.rgba8888.d32.z", 0x249BBC20u},
+    {"raster.varying.bgra8888.d32", 0x03EBC119u},
+    {"raster.varying.bgra8888.d32.z", 0x249BBC20u},
+    {"raster.varying.rgb565.d32", 0xCB35AAA6u},
+    {"raster.varying.rgb565.d32.z", 0x249BBC20u},
+    {"raster.varying.l8.d32", 0xA4CC4A4Au},
+    {"raster.varying.l8.d32.z", 0x249BBC20u},
+    {"raster.varying.rgba_f32.d32", 0x4B43D684u},
+    {"raster.varying.rgba_f32.d32.z", 0x249BBC20u},
+    {"raster.show_depth.rgba8888.d32", 0x07934B75u},
+    {"raster.show_depth.rgba8888.d32.z", 0x249BBC20u},
+    {"raster.flat.rgba8888.f32", 0x5242BCA4u},
+    {"raster.flat.rgba8888.f32.z", 0x85AC412Fu},
+    {"raster.flat.rgb565.f32", 0xF8EE34B7u},
+    {"raster.flat.rgb565.f32.z", 0x85AC412Fu},
+    {"raster.flat.l8.f32", 0x2C3A95C6u},
+    {"raster.flat.l8.f32.z", 0x85AC412Fu},
+    {"raster.varying.rgba8888.f32", 0x9E259EF6u},
+    {"raster.varying.rgba8888.f32.z", 0x85AC412Fu},
+    {"raster.varying.bgra8888.f32", 0x03EBC119u},
+    {"raster.varying.bgra8888.f32.z", 0x85AC412Fu},
+    {"raster.varying.rgb565.f32", 0xCB35AAA6u},
+    {"raster.varying.rgb565.f32.z", 0x85AC412Fu},
+    {"raster.varying.l8.f32", 0xA4CC4A4Au},
+    {"raster.varying.l8.f32.z", 0x85AC412Fu},
+    {"raster.varying.rgba_f32.f32", 0x4B43D684u},
+    {"raster.varying.rgba_f32.f32.z", 0x85AC412Fu},
+    {"raster.show_depth.rgba8888.f32", 0x07934B75u},
+    {"raster.show_depth.rgba8888.f32.z", 0x85AC412Fu},
+    {"raster.varying.rgba8888.d32.greater_cull", 0x4B47582Cu},
+    {"raster.varying.rgba8888.d32.greater_cull.z", 0x6CA974C6u},
+    {"raster.flat.rgb565.d16.greater_cull", 0x14803286u},
+    {"raster.flat.rgb565.d16.greater_cull.z", 0x1277DB46u},
 };
 const GoldenTable kRasterTable(kRasterGoldens);
 
@@ -120,7 +120,12 @@ TriangleSet make_triangles() {
         for (int i = 0; i <= kGx; ++i) {
             const float x = -0.9f + 1.8f * static_cast<float>(i) / kGx + rng.uniformf(-0.08f, 0.08f);
             const float y = -0.85f + 1.7f * static_cast<float>(j) / kGy + rng.uniformf(-0.08f, 0.08f);
-            add_vertex(s, x, y, rng.uniformf(-0.2f, 0.6f), rng.uniformf(1.0f, 3.0f), rng);
+            // One random draw per statement: the order in which function arguments are evaluated is
+            // unspecified (GCC for x86-64 and for Arm differ), and a golden scene must not
+            // depend on it.
+            const float z = rng.uniformf(-0.2f, 0.6f);
+            const float w = rng.uniformf(1.0f, 3.0f);
+            add_vertex(s, x, y, z, w, rng);
         }
     for (int j = 0; j < kGy; ++j)
         for (int i = 0; i < kGx; ++i) {
@@ -135,9 +140,13 @@ TriangleSet make_triangles() {
         }
     for (int t = 0; t < 28; ++t) {
         const std::uint32_t base = static_cast<std::uint32_t>(s.vertex_count());
-        for (int k = 0; k < 3; ++k)
-            add_vertex(s, rng.uniformf(-1.4f, 1.4f), rng.uniformf(-1.4f, 1.4f), rng.uniformf(-0.9f, 0.9f),
-                       rng.uniformf(0.6f, 4.0f), rng);
+        for (int k = 0; k < 3; ++k) {
+            const float x = rng.uniformf(-1.4f, 1.4f);
+            const float y = rng.uniformf(-1.4f, 1.4f);
+            const float z = rng.uniformf(-0.9f, 0.9f);
+            const float w = rng.uniformf(0.6f, 4.0f);
+            add_vertex(s, x, y, z, w, rng);
+        }
         s.idx.insert(s.idx.end(), {base, base + 1, base + 2});
     }
     struct Raw {
