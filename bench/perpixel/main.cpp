@@ -1,21 +1,32 @@
 // pixlit-bench-perpixel: the per-pixel trade-off table. For quad-dir, quad-dir diffuse-only
-// and quad-spot (full-screen quads, brick normal map 256x256 tiled 3x2), every path and rung:
-// error against the double-precision reference (max per-channel difference in 8-bit units,
-// RMSE, PSNR, share of pixels more than 1 LSB off), ns/pixel and Mpixel/s on 1 and 2 threads,
-// for each SIMD kernel this CPU runs.
+// and quad-spot (full-screen quads, brick normal map 256x256 tiled 3x2), every (path, rung)
+// pair this build compiled (compiled_variant()), in two texture settings: trilinear with a
+// box-filtered mip chain (the main one) and nearest without mipmaps. Per row: error against
+// the double-precision reference in the same setting (max per-channel difference in 8-bit
+// units, RMSE, PSNR, share of pixels more than 1 LSB off), ns/pixel and Mpixel/s from the
+// render thread's CPU time (1 thread: what the core spent, robust on a shared machine), and
+// wall-clock Mpixel/s on 1 and 2 threads, for each SIMD kernel this CPU runs.
 //
-//   pixlit-bench-perpixel [--quick] [--json] [--nearest] [--width W --height H]
+//   pixlit-bench-perpixel [--quick] [--json] [--filter trilinear|nearest|bilinear|both]
+//                         [--path P] [--rung R] [--scene S] [--isa I] [--reps N]
+//                         [--width W --height H]
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
 #include <string>
 #include <vector>
+#if defined(__unix__) || defined(__APPLE__)
+#include <time.h>
+#define PP_BENCH_THREAD_CPU 1
+#endif
 
 #include "scene.h"
 #include "pixlit/config.h"
 #include "pixlit/core/color.h"
 #include "pixlit/lighting/render.h"
+#include "pixlit/lighting/sampling.h"
+#include "pixlit/lighting/variant.h"
 #include "pixlit/platform/clock.h"
 #include "pixlit/platform/cpu.h"
 #if PIXLIT_HAVE_THREADS
@@ -43,20 +54,37 @@ struct Target {
     std::vector<std::uint8_t> ws;
 };
 
-pixlit::Status run(Target& t, const pl::Scene& s, const pl::RenderOptions& o, int reps, double* best) {
+// CPU time of this thread: on a shared machine a 1-thread render's CPU time is what the
+// core spent on it (wall time also counts the time other processes had the core).
+double thread_cpu_seconds() {
+#ifdef PP_BENCH_THREAD_CPU
+    timespec ts{};
+    clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts);
+    return static_cast<double>(ts.tv_sec) + 1e-9 * static_cast<double>(ts.tv_nsec);
+#else
+    return pixlit::now_seconds();
+#endif
+}
+
+pixlit::Status run(Target& t, const pl::Scene& s, const pl::RenderOptions& o, int reps, double* best,
+                   double* best_cpu = nullptr) {
     const pixlit::ColorView cv = pixlit::make_color_view(t.px.data(), t.w, t.h, t.w * 4, pixlit::PixelFormat::rgba8888);
     const pixlit::DepthView dv = pixlit::make_depth_view(t.depth.data(), t.w, t.h, t.w * 4, pixlit::DepthFormat::d32);
     const std::size_t need = pl::render_workspace_bytes(s, o, t.w, t.h);
     if (t.ws.size() < need) t.ws.resize(need);
     *best = 1e30;
+    if (best_cpu != nullptr) *best_cpu = 1e30;
     for (int r = 0; r < reps; ++r) {
         pixlit::clear(cv, pixlit::Rgba8{0, 0, 0, 255});
         pixlit::clear(dv, 1.0f);
+        const double c0 = thread_cpu_seconds();
         const double t0 = pixlit::now_seconds();
         const pixlit::Status st = pl::render(s, o, cv, &dv, t.ws.data(), t.ws.size());
         const double t1 = pixlit::now_seconds();
+        const double c1 = thread_cpu_seconds();
         if (st != pixlit::Status::ok) return st;
         if (t1 - t0 < *best) *best = t1 - t0;
+        if (best_cpu != nullptr && c1 - c0 < *best_cpu) *best_cpu = c1 - c0;
     }
     return pixlit::Status::ok;
 }
@@ -93,43 +121,80 @@ struct Config {
     bool per_pixel_attenuation = true;
 };
 
+// Every compiled (path, rung) pair, in path then rung order, and the per-vertex attenuation
+// row of texel_matrix/float_exact.
+std::vector<Config> compiled_configs() {
+    bool have[pl::kPathCount][pl::kRungCount] = {};
+    for (std::size_t i = 0; i < pl::compiled_variant_count(); ++i) {
+        const pl::VariantKey k = pl::compiled_variant(i);
+        have[static_cast<int>(k.path)][static_cast<int>(k.rung)] = true;
+    }
+    std::vector<Config> out;
+    for (int p = 0; p < pl::kPathCount; ++p)
+        for (int r = 0; r < pl::kRungCount; ++r) {
+            if (!have[p][r]) continue;
+            out.push_back({static_cast<pl::Path>(p), static_cast<pl::Rung>(r), true});
+            if (static_cast<pl::Path>(p) == pl::Path::texel_matrix && static_cast<pl::Rung>(r) == pl::Rung::float_exact)
+                out.push_back({pl::Path::texel_matrix, pl::Rung::float_exact, false});
+        }
+    return out;
+}
+
+const char* filter_label(pl::TexFilter f) {
+    switch (f) {
+        case pl::TexFilter::nearest: return "nearest";
+        case pl::TexFilter::bilinear: return "bilinear";
+        case pl::TexFilter::trilinear: return "trilinear";
+    }
+    return "?";
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
-    bool quick = false, json = false, nearest = false;
+    bool quick = false, json = false;
     std::int32_t w = 1920, h = 1080;
+    std::string only_path, only_rung, only_scene, only_isa, filter_arg = "both";
+    int reps_arg = 0;
     for (int i = 1; i < argc; ++i) {
         const std::string a = argv[i];
         if (a == "--quick") quick = true;
         else if (a == "--json") json = true;
-        else if (a == "--nearest") nearest = true;
+        else if (a == "--nearest") filter_arg = "nearest";
+        else if (a == "--filter" && i + 1 < argc) filter_arg = argv[++i];
         else if (a == "--width" && i + 1 < argc) w = std::atoi(argv[++i]);
         else if (a == "--height" && i + 1 < argc) h = std::atoi(argv[++i]);
+        else if (a == "--path" && i + 1 < argc) only_path = argv[++i];
+        else if (a == "--rung" && i + 1 < argc) only_rung = argv[++i];
+        else if (a == "--scene" && i + 1 < argc) only_scene = argv[++i];
+        else if (a == "--isa" && i + 1 < argc) only_isa = argv[++i];
+        else if (a == "--reps" && i + 1 < argc) reps_arg = std::atoi(argv[++i]);
         else {
-            std::fprintf(stderr, "usage: pixlit-bench-perpixel [--quick] [--json] [--nearest] [--width W --height H]\n");
+            std::fprintf(stderr,
+                         "usage: pixlit-bench-perpixel [--quick] [--json] [--filter trilinear|nearest|bilinear|both] "
+                         "[--path P] [--rung R] [--scene S] [--isa I] [--reps N] [--width W --height H]\n");
             return 2;
         }
+    }
+    std::vector<pl::TexFilter> filters;
+    if (filter_arg == "both") filters = {pl::TexFilter::trilinear, pl::TexFilter::nearest};
+    else if (filter_arg == "trilinear") filters = {pl::TexFilter::trilinear};
+    else if (filter_arg == "nearest") filters = {pl::TexFilter::nearest};
+    else if (filter_arg == "bilinear") filters = {pl::TexFilter::bilinear};
+    else {
+        std::fprintf(stderr, "pixlit-bench-perpixel: unknown --filter %s\n", filter_arg.c_str());
+        return 2;
     }
     if (quick) {
         w = 320;
         h = 180;
     }
-    const int reps = quick ? 1 : 3;
-    const Config configs[] = {
-        {pl::Path::per_vertex, pl::Rung::float_exact},
-        {pl::Path::surface_local, pl::Rung::float_exact},
-        {pl::Path::surface_local, pl::Rung::float_fast},
-        {pl::Path::surface_local, pl::Rung::cube_map},
-        {pl::Path::surface_local, pl::Rung::combiner_newton},
-        {pl::Path::surface_local, pl::Rung::register_combiners},
-        {pl::Path::surface_local, pl::Rung::none},
-        {pl::Path::texel_matrix, pl::Rung::float_exact},
-        {pl::Path::texel_matrix, pl::Rung::float_exact, false},
-        {pl::Path::texel_matrix, pl::Rung::float_fast},
-        {pl::Path::texel_matrix, pl::Rung::cube_map},
-        {pl::Path::texel_matrix, pl::Rung::none},
-        {pl::Path::reference, pl::Rung::float_exact},
-    };
+    if (w <= 0 || h <= 0 || w > 8192 || h > 8192) {
+        std::fprintf(stderr, "pixlit-bench-perpixel: bad size %dx%d\n", w, h);
+        return 2;
+    }
+    const int reps = reps_arg > 0 ? reps_arg : (quick ? 1 : 3);
+    const std::vector<Config> configs = compiled_configs();
     const struct {
         const char* name;
         demo::QuadScene kind;
@@ -142,88 +207,120 @@ int main(int argc, char** argv) {
 #else
     const int max_threads = 1;
 #endif
-    Target t{w, h, std::vector<std::uint8_t>(static_cast<std::size_t>(w * h * 4)),
-             std::vector<std::uint32_t>(static_cast<std::size_t>(w * h)), {}};
+    Target t{w, h, std::vector<std::uint8_t>(static_cast<std::size_t>(w) * static_cast<std::size_t>(h) * 4u),
+             std::vector<std::uint32_t>(static_cast<std::size_t>(w) * static_cast<std::size_t>(h)), {}};
     const double pixels = static_cast<double>(w) * static_cast<double>(h);
     std::string js = "{\"bench\":\"perpixel\",\"width\":" + std::to_string(w) + ",\"height\":" + std::to_string(h) +
-                     ",\"filter\":\"" + (nearest ? "nearest" : "bilinear") + "\",\"results\":[";
+                     ",\"filters\":[";
+    for (std::size_t f = 0; f < filters.size(); ++f) js += std::string(f ? "," : "") + "\"" + filter_label(filters[f]) + "\"";
+    js += "],\"results\":[";
     bool first_json = true;
-    double best_mpix[3][2] = {};   // [scene][0: diffuse-only check] fastest tm float_exact avx2 1 thread
+    // Fastest texel_matrix float_exact kernel, 1 thread (CPU time), main filter: [scene].
+    double best_mpix[3] = {};
     if (!json)
-        std::printf("%-17s %-14s %-19s %-6s %4s %6s %6s %6s %8s %9s %9s\n", "scene", "path", "rung", "isa", "max",
-                    "rmse", "psnr", ">1LSB%", "ns/px", "Mpx/s 1t", "Mpx/s 2t");
+        std::printf("%-16s %-9s %-13s %-19s %-6s %4s %6s %6s %6s %7s %8s %8s %8s\n", "scene", "filter", "path", "rung",
+                    "isa", "max", "rmse", "psnr", ">1LSB%", "ns/px", "Mpx/s", "wall 1t", "wall 2t");
     for (int si = 0; si < 3; ++si) {
+        if (!only_scene.empty() && only_scene != scenes[si].name) continue;
         demo::OwnedScene s;
         demo::build_quad_scene(s, scenes[si].kind, w, h);
-        pl::RenderOptions ref_opt;
-        ref_opt.path = pl::Path::reference;
-        ref_opt.filter = nearest ? pl::TexFilter::nearest : pl::TexFilter::bilinear;
-        double tref = 0;
-        if (run(t, s.scene, ref_opt, 1, &tref) != pixlit::Status::ok) {
-            std::fprintf(stderr, "pixlit-bench-perpixel: reference variant of %s not compiled\n", scenes[si].name);
+        // The normal map's box-filtered chain (normal-map content: renormalised per level).
+        const pixlit::TextureView nm = s.objects[0].normal_map;
+        std::vector<std::uint32_t> chain_mem((pixlit::mip_chain_bytes(nm.width, nm.height, nm.format) + 3u) / 4u + 1u);
+        pixlit::MipChain chain;
+        if (pixlit::build_mip_chain(nm, chain_mem.data(), chain_mem.size() * 4u, pixlit::MipContent::normal_map, &chain) !=
+            pixlit::Status::ok) {
+            std::fprintf(stderr, "pixlit-bench-perpixel: mip chain failed\n");
             return 1;
         }
-        const std::vector<std::uint8_t> ref = t.px;
-        for (const Config& c : configs) {
-            pl::RenderOptions o = ref_opt;
-            o.path = c.path;
-            o.rung = c.rung;
-            o.per_pixel_attenuation = c.per_pixel_attenuation;
-            o.isa = pixlit::Isa::scalar;
-            // The per-vertex attenuation row only differs where there are local lights.
-            if (!c.per_pixel_attenuation && scenes[si].kind != demo::QuadScene::spot) continue;
-            const char* rung_label = c.per_pixel_attenuation ? pl::rung_name(c.rung) : "float_exact/vtx-att";
-            double tt = 0;
-            pixlit::Status st = run(t, s.scene, o, 1, &tt);
-            if (st != pixlit::Status::ok) {
-                if (!json) std::printf("%-17s %-14s %-19s (%s)\n", scenes[si].name, pl::path_name(c.path), pl::rung_name(c.rung), pixlit::status_name(st));
+        for (std::size_t fi = 0; fi < filters.size(); ++fi) {
+            const pl::TexFilter filter = filters[fi];
+            // Nearest (and bilinear) run without mipmaps, trilinear with the chain.
+            s.objects[0].normal_map_mips = filter == pl::TexFilter::trilinear ? &chain : nullptr;
+            pl::RenderOptions ref_opt;
+            ref_opt.path = pl::Path::reference;
+            ref_opt.filter = filter;
+            double tref = 0;
+            if (run(t, s.scene, ref_opt, 1, &tref) != pixlit::Status::ok) {
+                if (!json)
+                    std::printf("%-16s %-9s reference not compiled for this scene: skipped\n", scenes[si].name,
+                                filter_label(filter));
                 continue;
             }
-            const Err e = compare(t.px, ref);
-            for (pixlit::Isa isa : isas) {
-                if (!pixlit::isa_supported(isa)) continue;
-                if (c.path == pl::Path::reference && isa != pixlit::Isa::scalar) continue;
-                o.isa = isa;
-                double sec[2] = {0, 0};
-                for (int th = 1; th <= max_threads; ++th) {
-#if PIXLIT_HAVE_THREADS
-                    o.pool = th == 2 ? &pool2 : nullptr;
-#endif
-                    st = run(t, s.scene, o, c.path == pl::Path::reference ? 1 : reps, &sec[th - 1]);
-                    if (st != pixlit::Status::ok) break;
+            const std::vector<std::uint8_t> ref = t.px;
+            for (const Config& c : configs) {
+                pl::RenderOptions o = ref_opt;
+                o.path = c.path;
+                o.rung = c.rung;
+                o.per_pixel_attenuation = c.per_pixel_attenuation;
+                o.isa = pixlit::Isa::scalar;
+                // The per-vertex attenuation row only differs where there are local lights.
+                if (!c.per_pixel_attenuation && scenes[si].kind != demo::QuadScene::spot) continue;
+                if (!only_path.empty() && only_path != pl::path_name(c.path)) continue;
+                if (!only_rung.empty() && only_rung != pl::rung_name(c.rung)) continue;
+                const char* rung_label = c.per_pixel_attenuation ? pl::rung_name(c.rung) : "float_exact/vtx-att";
+                double tt = 0;
+                pixlit::Status st = run(t, s.scene, o, 1, &tt);
+                if (st == pixlit::Status::variant_not_compiled) continue;   // compiled for other scenes
+                if (st != pixlit::Status::ok) {
+                    if (!json)
+                        std::printf("%-16s %-9s %-13s %-19s (%s)\n", scenes[si].name, filter_label(filter),
+                                    pl::path_name(c.path), rung_label, pixlit::status_name(st));
+                    continue;
                 }
-                o.pool = nullptr;
-                if (st != pixlit::Status::ok) continue;
-                const double mp1 = pixels / sec[0] / 1e6;
-                const double mp2 = max_threads > 1 ? pixels / sec[1] / 1e6 : 0.0;
-                if (c.path == pl::Path::texel_matrix && c.rung == pl::Rung::float_exact && c.per_pixel_attenuation &&
-                    mp1 > best_mpix[si][0])
-                    best_mpix[si][0] = mp1;
-                if (!json)
-                    std::printf("%-17s %-14s %-19s %-6s %4d %6.3f %6.2f %6.2f %8.2f %9.1f %9.1f\n", scenes[si].name,
-                                pl::path_name(c.path), rung_label, isa_label(isa), e.max_diff, e.rmse, e.psnr,
-                                e.over1, sec[0] * 1e9 / pixels, mp1, mp2);
-                char buf[512];
-                std::snprintf(buf, sizeof buf,
-                              "%s{\"scene\":\"%s\",\"path\":\"%s\",\"rung\":\"%s\",\"isa\":\"%s\",\"max_diff\":%d,"
-                              "\"rmse\":%.4f,\"psnr\":%.2f,\"share_over_1lsb\":%.3f,\"ns_per_pixel\":%.3f,"
-                              "\"mpix_per_s_1t\":%.2f,\"mpix_per_s_2t\":%.2f}",
-                              first_json ? "" : ",", scenes[si].name, pl::path_name(c.path), rung_label,
-                              isa_label(isa), e.max_diff, e.rmse, e.psnr, e.over1, sec[0] * 1e9 / pixels, mp1, mp2);
-                js += buf;
-                first_json = false;
+                const Err e = compare(t.px, ref);
+                for (pixlit::Isa isa : isas) {
+                    if (!pixlit::isa_supported(isa)) continue;
+                    if (c.path == pl::Path::reference && isa != pixlit::Isa::scalar) continue;
+                    if (!only_isa.empty() && only_isa != isa_label(isa)) continue;
+                    o.isa = isa;
+                    double sec[2] = {0, 0}, cpu1 = 0;
+                    for (int th = 1; th <= max_threads; ++th) {
+#if PIXLIT_HAVE_THREADS
+                        o.pool = th == 2 ? &pool2 : nullptr;
+#endif
+                        st = run(t, s.scene, o, c.path == pl::Path::reference ? 1 : reps, &sec[th - 1],
+                                 th == 1 ? &cpu1 : nullptr);
+                        if (st != pixlit::Status::ok) break;
+                    }
+                    o.pool = nullptr;
+                    if (st != pixlit::Status::ok) continue;
+                    const double mpc = pixels / cpu1 / 1e6;
+                    const double mp1 = pixels / sec[0] / 1e6;
+                    const double mp2 = max_threads > 1 ? pixels / sec[1] / 1e6 : 0.0;
+                    if (fi == 0 && c.path == pl::Path::texel_matrix && c.rung == pl::Rung::float_exact &&
+                        c.per_pixel_attenuation && mpc > best_mpix[si])
+                        best_mpix[si] = mpc;
+                    if (!json)
+                        std::printf("%-16s %-9s %-13s %-19s %-6s %4d %6.3f %6.2f %6.2f %7.2f %8.1f %8.1f %8.1f\n",
+                                    scenes[si].name, filter_label(filter), pl::path_name(c.path), rung_label,
+                                    isa_label(isa), e.max_diff, e.rmse, e.psnr, e.over1, cpu1 * 1e9 / pixels, mpc, mp1,
+                                    mp2);
+                    char buf[640];
+                    std::snprintf(buf, sizeof buf,
+                                  "%s{\"scene\":\"%s\",\"filter\":\"%s\",\"path\":\"%s\",\"rung\":\"%s\",\"isa\":\"%s\","
+                                  "\"max_diff\":%d,\"rmse\":%.4f,\"psnr\":%.2f,\"share_over_1lsb\":%.3f,"
+                                  "\"ns_per_pixel\":%.3f,\"mpix_per_s_1t_cpu\":%.2f,\"mpix_per_s_1t\":%.2f,"
+                                  "\"mpix_per_s_2t\":%.2f}",
+                                  first_json ? "" : ",", scenes[si].name, filter_label(filter), pl::path_name(c.path),
+                                  rung_label, isa_label(isa), e.max_diff, e.rmse, e.psnr, e.over1, cpu1 * 1e9 / pixels,
+                                  mpc, mp1, mp2);
+                    js += buf;
+                    first_json = false;
+                }
             }
         }
     }
-    char tail[256];
+    char tail[320];
     std::snprintf(tail, sizeof tail,
-                  "],\"diffuse_only_vs_full\":{\"scene\":\"quad-dir\",\"path\":\"texel_matrix\",\"rung\":\"float_exact\","
-                  "\"full_mpix_per_s\":%.2f,\"diffuse_only_mpix_per_s\":%.2f}}",
-                  best_mpix[0][0], best_mpix[1][0]);
+                  "],\"diffuse_only_vs_full\":{\"scene\":\"quad-dir\",\"filter\":\"%s\",\"path\":\"texel_matrix\","
+                  "\"rung\":\"float_exact\",\"full_mpix_per_s\":%.2f,\"diffuse_only_mpix_per_s\":%.2f}}",
+                  filter_label(filters[0]), best_mpix[0], best_mpix[1]);
     js += tail;
     if (json) std::printf("%s\n", js.c_str());
     else
-        std::printf("\nquad-dir texel_matrix float_exact, best kernel, 1 thread: full %.1f Mpx/s, diffuse-only %.1f Mpx/s\n",
-                    best_mpix[0][0], best_mpix[1][0]);
+        std::printf("\nquad-dir texel_matrix float_exact, %s, best kernel, 1 thread (CPU time): full %.1f Mpx/s, "
+                    "diffuse-only %.1f Mpx/s\n",
+                    filter_label(filters[0]), best_mpix[0], best_mpix[1]);
     return 0;
 }

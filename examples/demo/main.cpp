@@ -145,6 +145,7 @@ int main(int argc, char** argv) {
     pl::RenderOptions opt;
     opt.path = pl::Path::texel_matrix;
     opt.rung = pl::Rung::float_exact;
+    opt.filter = pl::TexFilter::trilinear;   // the objects carry their mip chains
 #if PIXLIT_HAVE_THREADS
     pixlit::ThreadPool pool(threads);
     if (threads > 1) opt.pool = &pool;

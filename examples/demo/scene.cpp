@@ -206,6 +206,24 @@ void build_demo_scene(OwnedScene& s, std::int32_t width, std::int32_t height) {
     s.objects.push_back(object(s.meshes[2], sphere_m, s.textures[2], s.textures[4], shiny));
     s.objects.push_back(object(s.meshes[3], ellipsoid_m, s.textures[2], s.textures[5], green));
 
+    // Mip chains: normal maps (textures 0 and 2) renormalised per level, colours averaged.
+    s.mip_memory.assign(s.textures.size(), {});
+    s.mips.assign(s.textures.size(), pixlit::MipChain{});
+    for (std::size_t i = 0; i < s.textures.size(); ++i) {
+        const pixlit::TextureView v = s.textures[i].view();
+        s.mip_memory[i].assign(pixlit::mip_chain_bytes(v.width, v.height, v.format) / 4u + 1u, 0u);
+        const pixlit::MipContent content = (i == 0 || i == 2) ? pixlit::MipContent::normal_map : pixlit::MipContent::color;
+        if (pixlit::build_mip_chain(v, s.mip_memory[i].data(), s.mip_memory[i].size() * 4u, content, &s.mips[i]) !=
+            pixlit::Status::ok)
+            s.mips[i] = pixlit::MipChain{};
+    }
+    for (pl::SceneObject& o : s.objects)
+        for (std::size_t i = 0; i < s.textures.size(); ++i) {
+            if (s.mips[i].level_count == 0) continue;
+            if (o.normal_map.data == s.textures[i].texels.data()) o.normal_map_mips = &s.mips[i];
+            if (o.base_texture.data == s.textures[i].texels.data()) o.base_texture_mips = &s.mips[i];
+        }
+
     s.lights.assign(3, pl::SceneLight{});
     pl::SceneLight& spot = s.lights[0];
     spot.position_world = glm::vec4(0.6f, 4.5f, 2.2f, 1.0f);

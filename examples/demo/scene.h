@@ -27,6 +27,10 @@ struct OwnedTexture {
 struct OwnedScene {
     std::vector<OwnedMesh> meshes;
     std::vector<OwnedTexture> textures;
+    // Box-filtered mip chains of the textures (build_demo_scene fills them; the objects point
+    // at them, for TexFilter::trilinear).
+    std::vector<std::vector<std::uint32_t>> mip_memory;
+    std::vector<pixlit::MipChain> mips;
     std::vector<pixlit::lighting::SceneObject> objects;
     std::vector<pixlit::lighting::SceneLight> lights;
     pixlit::lighting::Scene scene;

@@ -115,6 +115,38 @@ inline F pow_lanes(F x, float e) {
     return simd::select(tiny, splat(0.0f), r);
 }
 
+// x^n for an integer n in [1, 128] by repeated squaring, x in [0, 1]: n - 1 + popcount(n) - 1
+// multiplies at most (24: 5, 128: 7). Each rounding is <= u = 2^-24 relative, squaring doubles
+// an operand's error, so the result's relative error is <= (n - 1) u (1 + n u), i.e.
+// <= 7.6e-6 for n = 128, 1.4e-6 for n = 24; results below 2^-126 may flush to 0 (absolute
+// error <= 2^-126). Measured by perpixel_kernels_test against double.
+inline F pow_int_lanes(F x, std::int32_t n) {
+    F r = splat(1.0f);
+    bool have = false;
+    F b = x;
+    for (;;) {
+        if ((n & 1) != 0) {
+            r = have ? r * b : b;
+            have = true;
+        }
+        n >>= 1;
+        if (n == 0) break;
+        b = b * b;
+    }
+    return r;
+}
+
+// e's integer value when pow_int_lanes can take it (1..128), else 0 (exp2/log2 path; e == 0
+// gives 1 there).
+inline std::int32_t integer_exponent(float e) {
+    if (!(e >= 1.0f && e <= 128.0f)) return 0;
+    const auto n = static_cast<std::int32_t>(e);
+    return static_cast<float>(n) == e ? n : 0;
+}
+
+// pow for the exponents of a draw: the integer path when prepare() found one.
+inline F pow_uniform(F x, float e, std::int32_t n) { return n > 0 ? pow_int_lanes(x, n) : pow_lanes(x, e); }
+
 // ---- textures ------------------------------------------------------------------------------
 
 inline const std::int32_t* texel_base(const pl::KernelTexture& t) {
@@ -143,15 +175,16 @@ inline void wrap_bilinear(F u, std::int32_t size, I& i0, I& i1, F& frac) {
     i1 = simd::select(i1 >= splat_i(size), i1 - splat_i(size), i1);
 }
 
-// RGBA in [0, 255] as floats.
-inline void fetch_float(const pl::KernelTexture& t, pl::TexFilter filter, F u, F v, F rgba[4]) {
+// The first NC channels (RGBA order) in [0, 255] as floats, from one level.
+template <int NC>
+inline void nearest_float(const pl::KernelTexture& t, F u, F v, F* out) {
+    const I idx = simd::mullo(wrap_nearest(v, t.height), splat_i(t.stride_texels)) + wrap_nearest(u, t.width);
+    const I tx = simd::gather_i32(texel_base(t), idx);
+    for (int c = 0; c < NC; ++c) out[c] = simd::to_f32(channel(tx, c));
+}
+template <int NC>
+inline void bilinear_float(const pl::KernelTexture& t, F u, F v, F* out) {
     const std::int32_t* base = texel_base(t);
-    if (filter == pl::TexFilter::nearest) {
-        const I idx = simd::mullo(wrap_nearest(v, t.height), splat_i(t.stride_texels)) + wrap_nearest(u, t.width);
-        const I tx = simd::gather_i32(base, idx);
-        for (int c = 0; c < 4; ++c) rgba[c] = simd::to_f32(channel(tx, c));
-        return;
-    }
     I x0, x1, y0, y1;
     F fx, fy;
     wrap_bilinear(u, t.width, x0, x1, fx);
@@ -159,13 +192,82 @@ inline void fetch_float(const pl::KernelTexture& t, pl::TexFilter filter, F u, F
     const I r0 = simd::mullo(y0, splat_i(t.stride_texels)), r1 = simd::mullo(y1, splat_i(t.stride_texels));
     const I t00 = simd::gather_i32(base, r0 + x0), t10 = simd::gather_i32(base, r0 + x1);
     const I t01 = simd::gather_i32(base, r1 + x0), t11 = simd::gather_i32(base, r1 + x1);
-    for (int c = 0; c < 4; ++c) {
+    for (int c = 0; c < NC; ++c) {
         const F a = simd::to_f32(channel(t00, c)), b = simd::to_f32(channel(t10, c));
         const F cc = simd::to_f32(channel(t01, c)), d = simd::to_f32(channel(t11, c));
         const F top = a + (b - a) * fx;
         const F bot = cc + (d - cc) * fx;
-        rgba[c] = top + (bot - top) * fy;
+        out[c] = top + (bot - top) * fy;
     }
+}
+
+// RGBA in [0, 255] as floats (nearest or bilinear on level 0; trilinear without
+// derivatives reads as bilinear).
+template <int NC = 4>
+inline void fetch_float(const pl::KernelTexture& t, pl::TexFilter filter, F u, F v, F* out) {
+    if (filter == pl::TexFilter::nearest) nearest_float<NC>(t, u, v, out);
+    else bilinear_float<NC>(t, u, v, out);
+}
+
+// ---- mipmaps (trilinear) -------------------------------------------------------------------
+
+// rho^2 of sampling.h's mip_lod per lane: max(|(du/dx, dv/dx) size|^2, |(du/dy, dv/dy) size|^2)
+// with size = level 0's (width, height); lod = log2(rho^2) / 2.
+inline F mip_rho2(const pl::KernelTexture& t, const Block& in, std::int32_t uv_slot) {
+    const std::size_t s = static_cast<std::size_t>(uv_slot);
+    const F w = splat(static_cast<float>(t.width)), h = splat(static_cast<float>(t.height));
+    const F ax = simd::load_f32(in.dvdx[s]) * w, bx = simd::load_f32(in.dvdx[s + 1]) * h;
+    const F ay = simd::load_f32(in.dvdy[s]) * w, by = simd::load_f32(in.dvdy[s + 1]) * h;
+    return simd::max(ax * ax + bx * bx, ay * ay + by * by);
+}
+
+// Trilinear (GL LINEAR_MIPMAP_LINEAR with LINEAR magnification): level d = floor(lod) and
+// d + 1 blended by lod - d; lod <= 0 (also non-finite or zero derivatives, as mip_lod) reads
+// level 0 bilinearly, lod >= the last level reads the last level. The lod is
+// log2_lanes(rho^2) / 2: absolute error < 3e-7 (log2_lanes), which moves the blend weight by
+// as much, i.e. < 1e-4 of a channel step. Lanes of one block may sit on different levels:
+// every level from the block's lowest d to its highest d + 1 is sampled for all lanes and
+// each lane keeps its two, so a lane's value never depends on its neighbours (same bytes
+// for any lane count).
+template <int NC>
+inline void fetch_float_mip(const pl::KernelMips& m, const Block& in, std::int32_t uv_slot, F u, F v, F* out) {
+    const F rho2 = mip_rho2(m.level[0], in, uv_slot);
+    const M minify = (rho2 > splat(1.0f)) & (rho2 <= splat(3.40282347e38f));
+    const std::uint32_t live = simd::movemask(minify) & in.mask;
+    if (live == 0 || m.count <= 1) {
+        bilinear_float<NC>(m.level[0], u, v, out);
+        return;
+    }
+    const std::int32_t top = m.count - 1;
+    F lod = splat(0.5f) * log2_lanes(simd::select(minify, rho2, splat(1.0f)));
+    lod = simd::min(lod, splat(static_cast<float>(top)));
+    const F fl = simd::floor(lod);
+    const F frac = lod - fl;
+    const I d = simd::trunc_i32(fl);   // 0 on lanes that do not minify (lod = 0 there)
+    alignas(32) std::int32_t dl[kN];
+    simd::store(dl, d);
+    std::int32_t dmin = top, dmax = 0;
+    for (std::size_t i = 0; i < static_cast<std::size_t>(kN); ++i) {
+        if (((in.mask >> i) & 1u) == 0) continue;
+        dmin = dl[i] < dmin ? dl[i] : dmin;
+        dmax = dl[i] > dmax ? dl[i] : dmax;
+    }
+    if (dmin > dmax) dmin = dmax;
+    const std::int32_t last = dmax + 1 < top ? dmax + 1 : top;
+    constexpr std::size_t kNc = static_cast<std::size_t>(NC);
+    F lo[kNc], hi[kNc];
+    for (int c = 0; c < NC; ++c) lo[c] = hi[c] = splat(0.0f);
+    for (std::int32_t level = dmin; level <= last; ++level) {
+        F smp[kNc];
+        bilinear_float<NC>(m.level[static_cast<std::size_t>(level)], u, v, smp);
+        const M is_lo = d == splat_i(level), is_hi = (d + splat_i(1)) == splat_i(level);
+        for (int c = 0; c < NC; ++c) {
+            lo[c] = simd::select(is_lo, smp[c], lo[c]);
+            hi[c] = simd::select(is_hi, smp[c], hi[c]);
+        }
+    }
+    // frac is 0 where d is the last level or the lane magnifies: lo + (hi - lo) * 0 = lo.
+    for (int c = 0; c < NC; ++c) out[c] = lo[c] + (hi[c] - lo[c]) * frac;
 }
 
 // RGBA bytes with 8-bit bilinear weights, rounded once: integers after the address
@@ -200,16 +302,61 @@ inline void fetch_bytes(const pl::KernelTexture& t, pl::TexFilter filter, F u, F
 
 // ---- the shader ----------------------------------------------------------------------------
 
-template <pl::VariantCode Code>
+// Deriv: compiled for trilinear draws (the raster delivers uv derivatives); the bilinear /
+// nearest kernel does not pay for them.
+template <pl::VariantCode Code, bool Deriv = false>
 struct PerPixelShader {
     static constexpr pl::VariantKey K = pl::decode(Code);
     static constexpr bool kInt = pl::is_integer_rung(K.rung);
-    static constexpr bool kWantsDerivatives = false;
+    static constexpr bool kWantsDerivatives = Deriv;
     static constexpr pr::ColorOutput kOutput = kInt ? pr::ColorOutput::rgba8 : pr::ColorOutput::float_rgba;
     static constexpr bool has(std::uint16_t f) { return (K.features & f) != 0; }
     static constexpr bool positional(int i) { return ((K.positional_mask >> i) & 1) != 0; }
+    // p_eye is a varying only where a light is positional or the viewer is local.
+    static constexpr bool kNeedsPosition = K.positional_mask != 0 || (K.features & pl::kFeatLocalViewer) != 0;
 
     const pl::KernelUniforms* u;
+
+    // The eye-space half vector of light i is a per-draw constant for a directional light and
+    // an infinite viewer (texel matrix): formed once here, by the same lane operations the
+    // shader would run per pixel, so the bits are those of the per-pixel computation.
+    static constexpr bool constant_half(int i) {
+        return K.path == pl::Path::texel_matrix && !positional(i) && (K.features & pl::kFeatLocalViewer) == 0;
+    }
+    static V3 half_vector(const pl::KernelUniforms& uu, const V3& l, const V3& view) {
+        return K.rung == pl::Rung::none ? normalize_float<pl::Rung::float_exact>(add(l, view))
+                                        : renorm<K.rung>(uu, add(l, view));
+    }
+    // Per-draw constants of the uniforms (draw_variant runs it on its copy).
+    static void prepare(pl::KernelUniforms& uu) {
+        uu.shininess_int = integer_exponent(uu.shininess);
+        for (int i = 0; i < K.light_count; ++i) {
+            pl::KernelLight& lt = uu.light[i];
+            lt.spot_exponent_int = integer_exponent(lt.spot_exponent);
+            if (constant_half(i)) {
+                const V3 l{splat(lt.position_eye[0]), splat(lt.position_eye[1]), splat(lt.position_eye[2])};
+                const V3 h = half_vector(uu, l, {splat(0.0f), splat(0.0f), splat(1.0f)});
+                alignas(32) float tmp[3][kN];
+                simd::store(tmp[0], h.x);
+                simd::store(tmp[1], h.y);
+                simd::store(tmp[2], h.z);
+                for (int c = 0; c < 3; ++c) uu.half_eye[i][c] = tmp[c][0];
+            }
+        }
+    }
+
+    template <int NC>
+    static void fetch(const pl::KernelUniforms& uu, const pl::KernelTexture& t, const pl::KernelMips& m,
+                      const Block& in, F* out) {
+        const F tu = load_v(in, uu.layout.uv), tv = load_v(in, uu.layout.uv + 1);
+        if constexpr (Deriv) {
+            if (uu.filter == pl::TexFilter::trilinear) {
+                fetch_float_mip<NC>(m, in, uu.layout.uv, tu, tv, out);
+                return;
+            }
+        }
+        fetch_float<NC>(t, uu.filter, tu, tv, out);
+    }
 
     void shade(const Block& in, Out& out) const {
         if constexpr (K.path == pl::Path::per_vertex) shade_per_vertex(in, out);
@@ -226,7 +373,7 @@ struct PerPixelShader {
         }
         if constexpr (has(pl::kFeatBaseTexture)) {
             F tex[4];
-            fetch_float(u->base_texture, u->filter, load_v(in, u->layout.uv), load_v(in, u->layout.uv + 1), tex);
+            fetch<4>(*u, u->base_texture, u->base_texture_mips, in, tex);
             const F k = splat(1.0f / 255.0f);
             for (int c = 0; c < 3; ++c) {
                 if constexpr (has(pl::kFeatSeparateSpecular)) pri[c] = pri[c] * (tex[c] * k) + sec[c];
@@ -256,16 +403,23 @@ struct PerPixelShader {
         const pl::KernelUniforms& uu = *u;
         // Normal, geometric normal (self-shadowing), view vector, in the path's space.
         V3 n, n_geom, view;
+        // Texel matrix: the interpolated N row, normalised (n_geom) only when a light's
+        // self-shadow term is not saturated on the whole block.
+        V3 n_row{splat(0.0f), splat(0.0f), splat(0.0f)};
+        F n_row_len2 = splat(0.0f);
+        bool have_n_geom = !kTm;
         V3 p_eye{splat(0.0f), splat(0.0f), splat(0.0f)};
         if constexpr (kTm) {
             const V3 t_row = load_v3(in, uu.layout.frame);
             const V3 b_row = load_v3(in, uu.layout.frame + 3);
-            const V3 n_row = load_v3(in, uu.layout.frame + 6);
-            p_eye = load_v3(in, uu.layout.position);
-            n_geom = K.rung == pl::Rung::none ? n_row : normalize_float<pl::Rung::float_exact>(n_row);
+            n_row = load_v3(in, uu.layout.frame + 6);
+            n_row_len2 = dot(n_row, n_row);
+            if constexpr (kNeedsPosition) p_eye = load_v3(in, uu.layout.position);
+            n_geom = n_row;
+            have_n_geom = K.rung == pl::Rung::none;
             if constexpr (has(pl::kFeatNormalMap)) {
-                F tx[4];
-                fetch_float(uu.normal_map, uu.filter, load_v(in, uu.layout.uv), load_v(in, uu.layout.uv + 1), tx);
+                F tx[3];
+                fetch<3>(uu, uu.normal_map, uu.normal_map_mips, in, tx);
                 const F k = splat(1.0f / 255.0f);
                 const F nx = (tx[0] + tx[0] - splat(255.0f)) * k;
                 const F ny = (tx[1] + tx[1] - splat(255.0f)) * k;
@@ -282,8 +436,8 @@ struct PerPixelShader {
         } else {
             n_geom = {splat(0.0f), splat(0.0f), splat(1.0f)};
             if constexpr (has(pl::kFeatNormalMap)) {
-                F tx[4];
-                fetch_float(uu.normal_map, uu.filter, load_v(in, uu.layout.uv), load_v(in, uu.layout.uv + 1), tx);
+                F tx[3];
+                fetch<3>(uu, uu.normal_map, uu.normal_map_mips, in, tx);
                 const F k = splat(1.0f / 255.0f);
                 n = {(tx[0] + tx[0] - splat(255.0f)) * k, (tx[1] + tx[1] - splat(255.0f)) * k,
                      (tx[2] + tx[2] - splat(255.0f)) * k};
@@ -323,7 +477,7 @@ struct PerPixelShader {
                                            splat(lt.spot_direction_eye[2])};
                                 const V3 le = scale(d, inv_len);
                                 const F c = -dot(le, s);
-                                const F sp = pow_lanes(simd::max(c, splat(0.0f)), lt.spot_exponent);
+                                const F sp = pow_uniform(simd::max(c, splat(0.0f)), lt.spot_exponent, lt.spot_exponent_int);
                                 att = att * simd::select(c >= splat(lt.cos_cutoff), sp, splat(0.0f));
                             }
                         }
@@ -340,17 +494,42 @@ struct PerPixelShader {
             const F ndl = dot(n, l);
             F lit = simd::max(ndl, splat(0.0f));
             F ss = splat(1.0f);
-            if constexpr (has(pl::kFeatSelfShadow)) ss = clamp01(splat(uu.self_shadow_scale) * dot(n_geom, l));
+            if constexpr (has(pl::kFeatSelfShadow)) {
+                // s = clamp(scale * L . N / |N|, 0, 1) is exactly 1 on every covered lane when
+                // scale^2 (L . N)^2 >= |N|^2 (1 + 2^-10) and L . N > 0: the rounding of the
+                // normalised form (a few ulp, amplified by cancellation at most
+                // |N| / (L . N) <= scale <= 64 times: < 2e-5) is far below the 2^-11 margin,
+                // so the block skips N's normalisation and gets the bits it would have computed.
+                const F scl = splat(uu.self_shadow_scale);
+                bool saturated = false;
+                if (!have_n_geom && uu.self_shadow_scale > 0.0f && uu.self_shadow_scale <= 64.0f) {
+                    const F dr = dot(n_row, l);
+                    const F t = scl * dr;
+                    const M sat = (dr > splat(0.0f)) & (t * t >= n_row_len2 * splat(1.0f + 1.0f / 1024.0f)) &
+                                  (n_row_len2 >= splat(1e-20f));
+                    saturated = (simd::movemask(sat) & in.mask) == in.mask;
+                }
+                if (saturated) {
+                    ss = splat(1.0f);
+                } else {
+                    if (!have_n_geom) {
+                        n_geom = normalize_float<pl::Rung::float_exact>(n_row);
+                        have_n_geom = true;
+                    }
+                    ss = clamp01(scl * dot(n_geom, l));
+                }
+            }
             lit = lit * ss;
             for (int c = 0; c < 3; ++c)
                 pri[c] = pri[c] + att * (splat(lt.ambient[c]) + lit * splat(lt.diffuse[c]));
             if constexpr (has(pl::kFeatSpecular)) {
                 // H is formed per pixel from the (renormalised) L and V; with rung none it is
                 // normalised exactly, since it is not an interpolated vector here.
-                const V3 h = K.rung == pl::Rung::none ? normalize_float<pl::Rung::float_exact>(add(l, view))
-                                                      : renorm<K.rung>(uu, add(l, view));
+                V3 h;
+                if (constant_half(i)) h = {splat(uu.half_eye[i][0]), splat(uu.half_eye[i][1]), splat(uu.half_eye[i][2])};
+                else h = half_vector(uu, l, view);
                 const F ndh = simd::max(dot(n, h), splat(0.0f));
-                F sp = pow_lanes(ndh, uu.shininess);
+                F sp = pow_uniform(ndh, uu.shininess, uu.shininess_int);
                 sp = simd::select(ndl > splat(0.0f), sp * ss * att, splat(0.0f));
                 for (int c = 0; c < 3; ++c) sec[c] = sec[c] + sp * splat(lt.specular[c]);
             }
@@ -385,6 +564,34 @@ struct PerPixelShader {
         return top * (1 - ay) + bot * ay;
     }
 
+    // Channel c of the filtered texture at lane `lane`: fetch_channel_ref, or for trilinear
+    // draws fetch_float_mip's levels and weights in double (lod from the same derivatives).
+    static double fetch_ref(const pl::KernelUniforms& uu, const pl::KernelTexture& t, const pl::KernelMips& m,
+                            const Block& in, int lane, int c) {
+        const std::size_t li = static_cast<std::size_t>(lane);
+        const std::size_t s = static_cast<std::size_t>(uu.layout.uv);
+        const double tu = static_cast<double>(in.v[s][li]), tv = static_cast<double>(in.v[s + 1][li]);
+        if (!Deriv || uu.filter != pl::TexFilter::trilinear || m.count <= 1)
+            return fetch_channel_ref(t, uu.filter == pl::TexFilter::nearest ? pl::TexFilter::nearest : pl::TexFilter::bilinear,
+                                     tu, tv, c);
+        const double w = t.width, h = t.height;
+        const double ax = static_cast<double>(in.dvdx[s][li]) * w, bx = static_cast<double>(in.dvdx[s + 1][li]) * h;
+        const double ay = static_cast<double>(in.dvdy[s][li]) * w, by = static_cast<double>(in.dvdy[s + 1][li]) * h;
+        const double rx = ax * ax + bx * bx, ry = ay * ay + by * by;
+        const double rho2 = rx > ry ? rx : ry;
+        if (!(rho2 > 1.0) || !(rho2 <= 3.4028234663852886e38))
+            return fetch_channel_ref(m.level[0], pl::TexFilter::bilinear, tu, tv, c);
+        const double top = m.count - 1;
+        double lod = 0.5 * std::log2(rho2);
+        lod = lod < top ? lod : top;
+        const double fl = std::floor(lod);
+        const auto d = static_cast<std::int32_t>(fl);
+        const double lo = fetch_channel_ref(m.level[static_cast<std::size_t>(d)], pl::TexFilter::bilinear, tu, tv, c);
+        if (d + 1 > m.count - 1 || lod == fl) return lo;
+        const double hi = fetch_channel_ref(m.level[static_cast<std::size_t>(d) + 1], pl::TexFilter::bilinear, tu, tv, c);
+        return lo + (hi - lo) * (lod - fl);
+    }
+
     void shade_reference(const Block& in, Out& out) const {
         const pl::KernelUniforms& uu = *u;
         const auto V = [&](std::int32_t slot, int lane) {
@@ -398,17 +605,16 @@ struct PerPixelShader {
         for (int i = 0; i < kN; ++i) {
             double p[3], tr[3], br[3], nr[3], n[3], ng[3];
             for (int k = 0; k < 3; ++k) {
-                p[k] = V(uu.layout.position + k, i);
+                p[k] = kNeedsPosition ? V(uu.layout.position + k, i) : 0.0;
                 tr[k] = V(uu.layout.frame + k, i);
                 br[k] = V(uu.layout.frame + 3 + k, i);
                 nr[k] = V(uu.layout.frame + 6 + k, i);
                 ng[k] = nr[k];
             }
             norm(ng);
-            const double tu = V(uu.layout.uv, i), tv = V(uu.layout.uv + 1, i);
             if (has(pl::kFeatNormalMap)) {
                 double m[3];
-                for (int c = 0; c < 3; ++c) m[c] = (2.0 * fetch_channel_ref(uu.normal_map, uu.filter, tu, tv, c) - 255.0) / 255.0;
+                for (int c = 0; c < 3; ++c) m[c] = (2.0 * fetch_ref(uu, uu.normal_map, uu.normal_map_mips, in, i, c) - 255.0) / 255.0;
                 for (int k = 0; k < 3; ++k) n[k] = tr[k] * m[0] + br[k] * m[1] + nr[k] * m[2];
             } else {
                 for (int k = 0; k < 3; ++k) n[k] = nr[k];
@@ -465,7 +671,7 @@ struct PerPixelShader {
             }
             if (has(pl::kFeatBaseTexture)) {
                 double tex[4];
-                for (int c = 0; c < 4; ++c) tex[c] = fetch_channel_ref(uu.base_texture, uu.filter, tu, tv, c) / 255.0;
+                for (int c = 0; c < 4; ++c) tex[c] = fetch_ref(uu, uu.base_texture, uu.base_texture_mips, in, i, c) / 255.0;
                 for (int c = 0; c < 3; ++c)
                     rgb[c] = has(pl::kFeatSeparateSpecular) ? clampd(pri[c] * tex[c] + sec[c]) : clampd(pri[c] + sec[c]) * tex[c];
                 alpha *= tex[3];

@@ -37,6 +37,8 @@ VariantTable variants_neon() noexcept;
 
 // Test hook: the lane pow of the kernel (scalar build), for its error bound.
 void kernel_pow_scalar(const float* x, float e, float* out, int n) noexcept;
+// Test hook: the integer-exponent lane pow (repeated squaring), n in 1..128.
+void kernel_pow_int_scalar(const float* x, std::int32_t n, float* out, int count) noexcept;
 
 }  // namespace detail
 }  // namespace lighting

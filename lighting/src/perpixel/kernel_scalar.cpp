@@ -30,6 +30,14 @@ void kernel_pow_scalar(const float* x, float e, float* out, int n) noexcept {
         simd::store_partial(out + i, k_scalar::pp_kernel::pow_lanes(v, e), m);
     }
 }
+void kernel_pow_int_scalar(const float* x, std::int32_t n, float* out, int count) noexcept {
+    namespace simd = ::pixlit::simd::scalar;
+    for (int i = 0; i < count; i += simd::kLanes) {
+        const int m = count - i < simd::kLanes ? count - i : simd::kLanes;
+        const simd::F32 v = simd::load_partial_f32(x + i, m);
+        simd::store_partial(out + i, k_scalar::pp_kernel::pow_int_lanes(v, n), m);
+    }
+}
 }  // namespace detail
 }  // namespace lighting
 }  // namespace pixlit

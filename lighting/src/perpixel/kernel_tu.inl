@@ -4,10 +4,26 @@
 
 namespace pp_tables {
 
+// The uniforms are copied so that the shader's per-draw constants (prepare()) live next to
+// them; trilinear draws of textured float variants take the kernel that receives uv
+// derivatives (the others do not pay for the raster's derivative work).
 template <::pixlit::lighting::VariantCode C>
 ::pixlit::Status draw_variant(::pixlit::raster::Rasterizer& r, const ::pixlit::raster::DrawCall& call,
                               const ::pixlit::lighting::KernelUniforms& u) {
-    const pp_kernel::PerPixelShader<C> shader{&u};
+    namespace pl = ::pixlit::lighting;
+    using Plain = pp_kernel::PerPixelShader<C, false>;
+    pl::KernelUniforms local = u;
+    Plain::prepare(local);
+    constexpr bool kTextured = (Plain::K.features & (pl::kFeatNormalMap | pl::kFeatBaseTexture)) != 0;
+    if constexpr (kTextured && !Plain::kInt) {
+        const bool mipped = (Plain::has(pl::kFeatNormalMap) && local.normal_map_mips.count > 1) ||
+                            (Plain::has(pl::kFeatBaseTexture) && local.base_texture_mips.count > 1);
+        if (local.filter == pl::TexFilter::trilinear && mipped) {
+            const pp_kernel::PerPixelShader<C, true> shader{&local};
+            return r.draw(call, tile_kernel(shader));
+        }
+    }
+    const Plain shader{&local};
     return r.draw(call, tile_kernel(shader));
 }
 

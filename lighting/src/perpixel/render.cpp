@@ -61,8 +61,13 @@ VaryingLayout layout_for(const VariantKey& k) {
         case Path::reference:
             l.uv = n;
             n += 2;
-            l.position = n;
-            n += 3;
+            // p_eye only feeds light and view vectors of positional lights / a local viewer
+            // (the float kernel's kNeedsPosition; the integer texel-matrix kernel of
+            // kernel_combiners.inl reads it unconditionally, so it keeps the slot).
+            if (k.positional_mask != 0 || (k.features & kFeatLocalViewer) != 0 || is_integer_rung(k.rung)) {
+                l.position = n;
+                n += 3;
+            }
             l.frame = n;
             n += 9;
             if (!(k.features & kFeatPerPixelAttenuation))
@@ -124,6 +129,42 @@ KernelTexture kernel_texture(const TextureView& t) {
     k.height = t.height;
     k.stride_texels = t.stride_bytes / 4;
     return k;
+}
+
+static_assert(kKernelMaxMipLevels == kMaxMipLevels, "perpixel.h mirrors sampling.h's level count");
+
+KernelMips kernel_mips(const TextureView& t, const MipChain* chain) {
+    KernelMips m;
+    m.level[0] = kernel_texture(t);
+    m.count = 1;
+    if (chain != nullptr && t.data != nullptr) {
+        for (std::int32_t i = 1; i < chain->level_count; ++i) m.level[i] = kernel_texture(chain->levels[i]);
+        m.count = chain->level_count;
+    }
+    return m;
+}
+
+Status check_texture(const TextureView& t);
+
+// A chain for texture t: level 0 is t, level i is max(1, size >> i) per axis, every level an
+// RGBA8 texture the kernels can gather from. invalid_value: level 0 is another texture or
+// the chain is empty; invalid_size: a level's size is not the halving of the one above.
+Status check_chain(const TextureView& t, const MipChain* chain) {
+    if (chain == nullptr) return Status::ok;
+    if (t.data == nullptr) return Status::invalid_value;
+    if (chain->level_count < 1 || chain->level_count > kMaxMipLevels) return Status::invalid_value;
+    const TextureView& l0 = chain->levels[0];
+    if (l0.data != t.data || l0.width != t.width || l0.height != t.height || l0.stride_bytes != t.stride_bytes)
+        return Status::invalid_value;
+    for (std::int32_t i = 1; i < chain->level_count; ++i) {
+        const TextureView& l = chain->levels[i];
+        if (l.data == nullptr) return Status::null_pointer;
+        const Status s = check_texture(l);
+        if (s != Status::ok) return s;
+        const std::int32_t w = t.width >> i, h = t.height >> i;
+        if (l.width != (w > 0 ? w : 1) || l.height != (h > 0 ? h : 1)) return Status::invalid_size;
+    }
+    return Status::ok;
 }
 
 Status check_texture(const TextureView& t) {
@@ -267,6 +308,8 @@ Status render(const Scene& scene, const RenderOptions& opt, const ColorView& col
         if (o.mesh->vertex_count > 0xFFFFFFu) return Status::invalid_size;
         if ((st = check_texture(o.normal_map)) != Status::ok) return st;
         if ((st = check_texture(o.base_texture)) != Status::ok) return st;
+        if ((st = check_chain(o.normal_map, o.normal_map_mips)) != Status::ok) return st;
+        if ((st = check_chain(o.base_texture, o.base_texture_mips)) != Status::ok) return st;
         if (!finite(o.model) || !finite(o.material.emission) || !finite(o.material.ambient) ||
             !finite(o.material.diffuse) || !finite(o.material.specular) || !finite(o.material.alpha) ||
             !finite(o.material.shininess))
@@ -329,6 +372,8 @@ Status render(const Scene& scene, const RenderOptions& opt, const ColorView& col
         u.filter = opt.filter;
         u.normal_map = kernel_texture(o.normal_map);
         u.base_texture = kernel_texture(o.base_texture);
+        u.normal_map_mips = kernel_mips(o.normal_map, o.normal_map_mips);
+        u.base_texture_mips = kernel_mips(o.base_texture, o.base_texture_mips);
         u.cube_texels = cube_texels;
         u.cube_size = opt.cube_size;
         u.cube_filter = opt.cube_filter;
@@ -442,7 +487,7 @@ Status render(const Scene& scene, const RenderOptions& opt, const ColorView& col
             const float s = len > 0.0f ? 1.0f / len : 1.0f;
             const glm::vec3 t_e = nm * t_obj * s, b_e = nm * b_obj * s, nn_e = n_e * s;
             for (int c = 0; c < 3; ++c) {
-                var[lay.position + c] = p_eye[c];
+                if (lay.position >= 0) var[lay.position + c] = p_eye[c];
                 var[lay.frame + c] = t_e[c];
                 var[lay.frame + 3 + c] = b_e[c];
                 var[lay.frame + 6 + c] = nn_e[c];

@@ -17,7 +17,13 @@
 namespace pixlit {
 namespace lighting {
 
-enum class TexFilter : std::uint8_t { nearest, bilinear };
+// trilinear: GL LINEAR_MIPMAP_LINEAR (LINEAR magnification) on the float rungs and the
+// reference, from the uv derivatives the raster delivers; textures without a chain, and the
+// register-combiner rungs (their fetch is the GeForce2's bilinear), read it as bilinear.
+enum class TexFilter : std::uint8_t { nearest, bilinear, trilinear };
+
+// sampling.h's kMaxMipLevels (render.cpp asserts they agree): 8192 -> 1.
+inline constexpr std::int32_t kKernelMaxMipLevels = 14;
 
 // A texture as the kernel reads it: RGBA8 texels packed little-endian in uint32 (R in bits
 // 0-7), wrapped (GL_REPEAT) in both directions.
@@ -28,11 +34,19 @@ struct KernelTexture {
     std::int32_t stride_texels = 0;
 };
 
+// A texture and its mip chain as the kernel reads it: level[0] is the texture itself, level i
+// is max(1, size >> i) per axis (sampling.h's build_mip_chain); count 1: no chain.
+struct KernelMips {
+    KernelTexture level[kKernelMaxMipLevels];
+    std::int32_t count = 0;
+};
+
 struct KernelLight {
     float position_eye[4] = {0, 0, 1, 0};   // w = 0: xyz is the unit direction to the light
     float spot_direction_eye[3] = {0, 0, -1};
     float cos_cutoff = -1.0f;                // -1: no spot (cutoff 180)
     float spot_exponent = 0.0f;
+    std::int32_t spot_exponent_int = 0;      // set by the kernel: spot_exponent if an integer 1..128
     float k0 = 1.0f, k1 = 0.0f, k2 = 0.0f;
     float ambient[3] = {0, 0, 0};            // a_cm * a_cl (material times light)
     float diffuse[3] = {0, 0, 0};            // d_cm * d_cl
@@ -62,6 +76,10 @@ struct KernelUniforms {
     float base[3] = {0, 0, 0};     // e_cm + a_cm * a_cs
     float alpha = 1.0f;            // d_cm.a
     float shininess = 0.0f;
+    std::int32_t shininess_int = 0;   // set by the kernel: shininess if an integer 1..128, else 0
+    // Set by the kernel for lights whose half vector is a per-draw constant (directional
+    // light, infinite viewer, texel matrix): H in eye space.
+    float half_eye[kMaxPerPixelLights][3] = {{0, 0, 1}, {0, 0, 1}, {0, 0, 1}};
     float self_shadow_scale = 8.0f;   // s = clamp(scale * L . n_geometric, 0, 1)
     std::int32_t rc_base[3] = {0, 0, 0};
     std::int32_t rc_alpha = 255;
@@ -69,6 +87,8 @@ struct KernelUniforms {
     rc::CombinerBudget budget = rc::CombinerBudget::unlimited;
     KernelTexture normal_map;      // tangent-space normals, n * 0.5 + 0.5 in RGB
     KernelTexture base_texture;
+    KernelMips normal_map_mips;    // level[0] == normal_map
+    KernelMips base_texture_mips;  // level[0] == base_texture
     TexFilter filter = TexFilter::bilinear;
     const std::uint8_t* cube_texels = nullptr;   // cube_map.h RGB8 layout
     std::int32_t cube_size = 0;

@@ -20,6 +20,7 @@
 #include "pixlit/lighting/cube_map.h"
 #include "pixlit/lighting/perpixel.h"
 #include "pixlit/lighting/rungs.h"
+#include "pixlit/lighting/sampling.h"
 #include "pixlit/lighting/variant.h"
 #include "pixlit/platform/cpu.h"
 
@@ -43,6 +44,10 @@ struct SceneObject {
     SceneMaterial material;
     TextureView normal_map;            // data == nullptr: no normal map
     TextureView base_texture;          // data == nullptr: no base texture
+    // Mip chains (sampling.h build_mip_chain; levels[0] must be the texture itself), read by
+    // TexFilter::trilinear; null: no chain (trilinear reads as bilinear).
+    const MipChain* normal_map_mips = nullptr;
+    const MipChain* base_texture_mips = nullptr;
 };
 
 // A light in world space (GL semantics: w = 0 is directional, towards the light).
@@ -76,7 +81,7 @@ struct Scene {
 struct RenderOptions {
     Path path = Path::texel_matrix;
     Rung rung = Rung::float_exact;
-    TexFilter filter = TexFilter::bilinear;
+    TexFilter filter = TexFilter::bilinear;  // trilinear needs the objects' mip chains
     bool self_shadow = true;
     bool per_pixel_attenuation = true;       // texel_matrix: attenuation and spot per pixel
     rc::CombinerBudget budget = rc::CombinerBudget::unlimited;

@@ -1,0 +1,167 @@
+// Per-pixel float kernels: the integer-exponent lane pow against double, trilinear filtering
+// (mip chains from sampling.h) against the double-precision reference, its ISA/thread
+// independence, and render()'s validation of mip chains.
+#include <doctest/doctest.h>
+
+#include <cmath>
+#include <cstdint>
+#include <random>
+#include <vector>
+
+#include "perpixel_render_util.h"
+#include "pixlit/config.h"
+#include "pixlit/lighting/sampling.h"
+#include "pixlit/platform/cpu.h"
+#include "../../examples/demo/scene.h"
+
+namespace pixlit {
+namespace lighting {
+namespace detail {
+void kernel_pow_int_scalar(const float* x, std::int32_t n, float* out, int count) noexcept;
+}  // namespace detail
+}  // namespace lighting
+}  // namespace pixlit
+
+namespace {
+
+namespace pl = pixlit::lighting;
+using pixlit_test::pp::Image;
+using pixlit_test::pp::compare;
+
+TEST_CASE("pow_int_lanes: relative error <= (n - 1) 2^-24 (1 + n 2^-24) for every exponent 1..128") {
+    std::mt19937 rng(20261212u);
+    std::uniform_real_distribution<float> d01(0.0f, 1.0f);
+    std::vector<float> x;
+    for (float e : {0.0f, 1.0f, 0.5f, 0.999999940f, 1e-3f, 0.7f, 0.9f, 0.99f}) x.push_back(e);
+#if PIXLIT_BARE_METAL
+    const int n_random = 200;
+#else
+    const int n_random = 4000;
+#endif
+    for (int i = 0; i < n_random; ++i) x.push_back(d01(rng));
+    // Values near 1, where the highlights are.
+    for (int i = 0; i < n_random; ++i) x.push_back(1.0f - d01(rng) * 0.05f);
+    std::vector<float> y(x.size());
+    double worst_ratio = 0.0;
+    for (std::int32_t n = 1; n <= 128; ++n) {
+        pixlit::lighting::detail::kernel_pow_int_scalar(x.data(), n, y.data(), static_cast<int>(x.size()));
+        const double u = std::ldexp(1.0, -24);
+        const double bound = (n - 1) * u * (1.0 + n * u);
+        for (std::size_t i = 0; i < x.size(); ++i) {
+            const double ref = std::pow(static_cast<double>(x[i]), n);
+            const double got = static_cast<double>(y[i]);
+            if (ref < std::ldexp(1.0, -126)) {
+                REQUIRE(std::fabs(got - ref) <= std::ldexp(1.0, -126));
+                continue;
+            }
+            const double rel = std::fabs(got - ref) / ref;
+            if (n > 1 && rel / bound > worst_ratio) worst_ratio = rel / bound;
+            if (rel > bound) {
+                CAPTURE(n);
+                CAPTURE(x[i]);
+                REQUIRE(rel <= bound);
+            }
+        }
+    }
+    MESSAGE("pow_int_lanes: worst error / bound = " << worst_ratio);
+}
+
+// The benchmark's quad-dir scene, rendered small enough that the 256x256 map minifies (lod
+// about 2.7 at 128x96, 4.1 at 48x32) and the chain is used.
+struct MippedQuad {
+    demo::OwnedScene s;
+    std::vector<std::uint32_t> memory;
+    pixlit::MipChain chain;
+    explicit MippedQuad(demo::QuadScene kind) {
+        demo::build_quad_scene(s, kind, pixlit_test::pp::kW, pixlit_test::pp::kH);
+        const pixlit::TextureView nm = s.objects[0].normal_map;
+        memory.assign(pixlit::mip_chain_bytes(nm.width, nm.height, nm.format) / 4u + 1u, 0u);
+        REQUIRE(pixlit::build_mip_chain(nm, memory.data(), memory.size() * 4u, pixlit::MipContent::normal_map,
+                                        &chain) == pixlit::Status::ok);
+        s.objects[0].normal_map_mips = &chain;
+    }
+};
+
+pl::RenderOptions trilinear(pl::Path path) {
+    pl::RenderOptions o;
+    o.path = path;
+    o.rung = pl::Rung::float_exact;
+    o.filter = pl::TexFilter::trilinear;
+    o.isa = pixlit::Isa::scalar;
+    return o;
+}
+
+TEST_CASE("trilinear: float_exact within 1 LSB of the double reference, and the chain is used") {
+    for (demo::QuadScene kind : {demo::QuadScene::dir, demo::QuadScene::spot}) {
+        MippedQuad q(kind);
+        Image ref, tm, sl, bil;
+        if (!pixlit_test::pp::render_checked(q.s.scene, trilinear(pl::Path::reference), &ref)) continue;
+        if (pixlit_test::pp::render_checked(q.s.scene, trilinear(pl::Path::texel_matrix), &tm)) {
+            const auto e = compare(tm, ref);
+            MESSAGE("trilinear texel_matrix float_exact vs reference: max " << e.max_diff << " rmse " << e.rmse);
+            CHECK(e.max_diff <= 1);
+        }
+        if (kind == demo::QuadScene::dir &&
+            pixlit_test::pp::render_checked(q.s.scene, trilinear(pl::Path::surface_local), &sl)) {
+            const auto e = compare(sl, ref);
+            MESSAGE("trilinear surface_local float_exact vs reference: max " << e.max_diff << " rmse " << e.rmse);
+            CHECK(e.max_diff <= 1);
+        }
+        // The same draw without the chain reads level 0 bilinearly: visibly different at
+        // this minification.
+        pl::RenderOptions b = trilinear(pl::Path::reference);
+        q.s.objects[0].normal_map_mips = nullptr;
+        REQUIRE(pixlit_test::pp::render_checked(q.s.scene, b, &bil));
+        CHECK(compare(bil, ref).max_diff > 8);
+        b.filter = pl::TexFilter::bilinear;
+        Image bil2;
+        REQUIRE(pixlit_test::pp::render_checked(q.s.scene, b, &bil2));
+        CHECK(compare(bil, bil2).max_diff == 0);
+    }
+}
+
+TEST_CASE("trilinear: the same bytes on every ISA this CPU runs and on 1 or 2 threads") {
+    for (demo::QuadScene kind : {demo::QuadScene::dir, demo::QuadScene::spot}) {
+        MippedQuad q(kind);
+        for (pl::Path path : {pl::Path::texel_matrix, pl::Path::surface_local}) {
+            pl::RenderOptions o = trilinear(path);
+            Image base;
+            if (!pixlit_test::pp::render_checked(q.s.scene, o, &base)) continue;
+            for (pixlit::Isa isa : {pixlit::Isa::sse2, pixlit::Isa::avx2, pixlit::Isa::neon}) {
+                if (!pixlit::isa_supported(isa)) continue;
+                o.isa = isa;
+                Image other;
+                REQUIRE(pixlit_test::pp::render_checked(q.s.scene, o, &other));
+                CAPTURE(static_cast<int>(isa));
+                CHECK(compare(other, base).max_diff == 0);
+            }
+        }
+    }
+}
+
+TEST_CASE("render: a mip chain that does not belong to its texture is refused before drawing") {
+    MippedQuad q(demo::QuadScene::dir);
+    pl::RenderOptions o = trilinear(pl::Path::texel_matrix);
+    o.isa = pixlit::best_isa();
+    pixlit::MipChain bad = q.chain;
+    q.s.objects[0].normal_map_mips = &bad;
+    bad.levels[0].data = q.memory.data();   // level 0 is not the normal map
+    CHECK(pixlit_test::pp::render_image(q.s.scene, o).status == pixlit::Status::invalid_value);
+    bad = q.chain;
+    bad.level_count = 0;
+    CHECK(pixlit_test::pp::render_image(q.s.scene, o).status == pixlit::Status::invalid_value);
+    bad = q.chain;
+    bad.levels[2].height += 1;   // not the halving of level 1
+    CHECK(pixlit_test::pp::render_image(q.s.scene, o).status == pixlit::Status::invalid_size);
+    bad = q.chain;
+    bad.levels[1].data = nullptr;
+    CHECK(pixlit_test::pp::render_image(q.s.scene, o).status == pixlit::Status::null_pointer);
+    bad = q.chain;
+    const pixlit::TextureView nm = q.s.objects[0].normal_map;
+    q.s.objects[0].normal_map = pixlit::TextureView{};
+    CHECK(pixlit_test::pp::render_image(q.s.scene, o).status == pixlit::Status::invalid_value);
+    q.s.objects[0].normal_map = nm;
+    CHECK(pixlit_test::pp::render_image(q.s.scene, o).status == pixlit::Status::ok);
+}
+
+}  // namespace
