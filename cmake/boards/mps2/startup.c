@@ -49,6 +49,10 @@ static void sh_hex(const char *name, uint32_t v) {
     buf[i++] = ' '; buf[i] = 0; sh_puts(buf);
 }
 
+/* The doctest test case that is running (tests/support/test_main.cpp sets it); weak, so a
+ * program without it links too. */
+extern const char *volatile pixlit_current_test __attribute__((weak));
+
 /* called with the fault name and the SP at fault entry */
 __attribute__((noreturn, used)) void fault_report(const char *what, const uint32_t *frame) {
     sh_puts("\n*** ");
@@ -58,6 +62,10 @@ __attribute__((noreturn, used)) void fault_report(const char *what, const uint32
     uint32_t f = (uint32_t)frame;
     if ((f & 7u) == 0 && f >= 0x20000000u && f < 0xA0000000u)   /* looks like RAM */
         sh_hex("PC=", frame[6]);                                  /* stacked PC */
+    if (&pixlit_current_test != 0 && pixlit_current_test != 0) {
+        sh_puts("in test case: ");
+        sh_puts(pixlit_current_test);
+    }
     sh_puts("\n");
     sh_call(0x18, (const void *)0x20023);   /* SYS_EXIT, ADP_Stopped_RunTimeError */
     for (;;) {}
