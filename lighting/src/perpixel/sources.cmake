@@ -177,6 +177,21 @@ foreach(_item IN LISTS PIXLIT_VARIANTS)
   string(APPEND _pp_keys " X(${_code}u, \"${_item}\")")
 endforeach()
 string(APPEND _pp_header "#define PIXLIT_PERPIXEL_KEYS(X)${_pp_keys}\n")
+# Keys that use every name the parser knows, parsed here on every configure and checked by the
+# compiler against parse_variant_key() (variant_list.h), whatever PIXLIT_VARIANTS holds. They
+# are not compiled as kernels.
+set(_pp_self "")
+foreach(_item "per_vertex/float_exact/L0[]/-"
+              "surface_local/float_fast/L2[p,d]/spot+att+spec+sep+lv+nm+tex+ss"
+              "texel_matrix/cube_map/L3[d,p,p]/att+spec+ppatt"
+              "reference/float_exact/L1[p]/ppatt"
+              "surface_local/combiner_newton/L1[d]/nm"
+              "surface_local/register_combiners/L1[d]/ss"
+              "texel_matrix/none/L1[d]/spec+sep")
+  _pp_parse_key(_code "${_item}")
+  string(APPEND _pp_self " X(${_code}u, \"${_item}\")")
+endforeach()
+string(APPEND _pp_header "#define PIXLIT_PERPIXEL_SELFTEST_KEYS(X)${_pp_self}\n")
 set(_pp_gen_dir ${PROJECT_BINARY_DIR}/generated/perpixel)
 file(MAKE_DIRECTORY ${_pp_gen_dir})
 set(_pp_gen ${_pp_gen_dir}/pixlit_perpixel_variants.h)

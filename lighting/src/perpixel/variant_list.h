@@ -82,6 +82,9 @@ struct ConfiguredKey {
 };
 #define PIXLIT_PP_CONFIGURED_KEY(code, text) ConfiguredKey{code, text},
 inline constexpr ConfiguredKey kConfiguredKeys[] = {PIXLIT_PERPIXEL_KEYS(PIXLIT_PP_CONFIGURED_KEY) ConfiguredKey{0, nullptr}};
+// Not compiled: keys with every path, rung and feature name, so that each build checks
+// sources.cmake's parser against parse_variant_key() whatever PIXLIT_VARIANTS holds.
+inline constexpr ConfiguredKey kSelfTestKeys[] = {PIXLIT_PERPIXEL_SELFTEST_KEYS(PIXLIT_PP_CONFIGURED_KEY) ConfiguredKey{0, nullptr}};
 #undef PIXLIT_PP_CONFIGURED_KEY
 
 constexpr std::size_t text_length(const char* s) {
@@ -92,8 +95,9 @@ constexpr std::size_t text_length(const char* s) {
 
 // sources.cmake's parser and canonical form against variant.h's: each key's text parses to
 // its code, is canonical, and names a kernel the build can compile.
-constexpr bool configured_keys_valid() {
-    for (const ConfiguredKey& c : kConfiguredKeys) {
+template <std::size_t N>
+constexpr bool keys_valid(const ConfiguredKey (&keys)[N]) {
+    for (const ConfiguredKey& c : keys) {
         if (c.text == nullptr) break;
         const ParsedVariantKey p = parse_variant_key(c.text, text_length(c.text));
         if (!p.ok || encode(p.key) != c.code || !(canonical(p.key) == p.key)) return false;
@@ -103,7 +107,8 @@ constexpr bool configured_keys_valid() {
     }
     return true;
 }
-static_assert(configured_keys_valid(),
+static_assert(keys_valid(kSelfTestKeys), "sources.cmake and parse_variant_key() disagree (self-test keys)");
+static_assert(keys_valid(kConfiguredKeys),
               "PIXLIT_VARIANTS: sources.cmake and parse_variant_key() disagree on a key (see the generated "
               "pixlit_perpixel_variants.h)");
 
