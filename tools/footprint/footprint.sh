@@ -1,8 +1,8 @@
 #!/usr/bin/env bash
 # Footprint report for the Cortex-M4F build of pixlit (arm-none-eabi, release at -Os and -O2),
-# for two build configurations: "everything" (PIXLIT_VARIANTS=all, PIXLIT_GL_VERTEX_STAGE=all)
+# for the build configurations "everything" (PIXLIT_VARIANTS=all, PIXLIT_GL_VERTEX_STAGE=all)
 # and "minimal" (one per-pixel variant key, $FOOTPRINT_KEY, and the float eye-space Gouraud
-# vertex stage only):
+# vertex stage only), plus "minimal-float" at -Os (the same with a float-rung key):
 #  1. every module compiled: .text / .rodata / .data+.bss summed over each static library;
 #  2. linked configurations: the apps in tools/footprint/apps/, linked with --gc-sections,
 #     minus the empty baseline app, split per module from the linker map;
@@ -11,7 +11,8 @@
 #  4. for each minimal app, the largest objects it links (tools/footprint/map_objects.sh).
 #   tools/footprint/footprint.sh [work dir]     (default <clone>/build-footprint)
 # FOOTPRINT_KEY: the per-pixel variant of the minimal build (default below; the
-# perpixel_strips app draws with whatever single key is compiled).
+# perpixel_strips app draws with whatever single key is compiled); FOOTPRINT_FLOAT_KEY: the
+# one of the third, -Os only, minimal build.
 # Needs: gcc-arm-none-eabi libnewlib-arm-none-eabi libstdc++-arm-none-eabi-newlib
 #        qemu-system-arm (optional: without it the apps are not run), cmake, ninja-build.
 set -euo pipefail
@@ -65,10 +66,13 @@ have_qemu=0
 command -v qemu-system-arm >/dev/null 2>&1 && have_qemu=1
 
 key=${FOOTPRINT_KEY:-surface_local/register_combiners/L1[d]/nm+ss}
+# A float-rung key as well, at -Os only: the cheapest per-pixel kernel on a core with an FPU.
+float_key=${FOOTPRINT_FLOAT_KEY:-surface_local/float_exact/L1[d]/nm+ss}
 
 # Configurations: optimisation level, a label, PIXLIT_VARIANTS (the per-pixel kernels
 # compiled) and PIXLIT_GL_VERTEX_STAGE (what the Gouraud vertex stage compiles).
-for config in "Os minimal $key minimal" "O2 minimal $key minimal" "Os all all all" "O2 all all all"; do
+for config in "Os minimal $key minimal" "O2 minimal $key minimal" "Os minimal-float $float_key minimal" \
+              "Os all all all" "O2 all all all"; do
   read -r opt label variants glstage <<<"$config"
   b=$work/m4f-$opt-$label
   variants_text="PIXLIT_VARIANTS=$variants PIXLIT_GL_VERTEX_STAGE=$glstage"
@@ -148,7 +152,7 @@ for config in "Os minimal $key minimal" "O2 minimal $key minimal" "Os all all al
     done < <(map_by_module "$b/fp-$app.map")
     echo "$line"
   done
-  if [ "$label" = minimal ]; then
+  if [ "$label" != all ]; then
     for app in gouraud_strips perpixel_strips; do
       [ -f "$b/fp-$app.map" ] || continue
       echo
