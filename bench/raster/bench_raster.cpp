@@ -1,8 +1,12 @@
-// pixlit-bench-raster: throughput of the raster with the built-in flat shader.
+// pixlit-bench-raster: throughput of the raster with the built-in shaders.
 //   small: 100k triangles of about 10 pixels per frame at 1920x1080, depth test -> Mtri/s
 //   fill:  two triangles covering 1920x1080, depth test lequal + write -> Mpixel/s
+//   vary16: the same fill with 16 perspective-correct varyings (varyings-as-colour shader),
+//           the interpolation cost a per-pixel lighting kernel pays -> Mpixel/s
 // for every supported ISA kernel and 1 and 2 threads, plus memset of the same colour and
-// depth buffers (the bandwidth limit) and fill rate as a fraction of it.
+// depth buffers (the bandwidth limit) and fill rates as a fraction of it. The buffers are
+// 64-byte aligned, as frame buffers normally are (an unaligned buffer splits every other
+// 32-byte vector across two cache lines).
 // Usage: pixlit-bench-raster [--json] [--quick]
 #include <algorithm>
 #include <cstdint>
@@ -79,6 +83,32 @@ Scene full_screen() {
     return s;
 }
 
+constexpr int kVaryings = 16;
+
+// The full-screen quad tilted in depth (w from 1 to 4: perspective matters) with 16
+// varyings per vertex.
+Scene full_screen_varyings(std::vector<float>* var) {
+    Scene s;
+    const float v[4][2] = {{-1, -1}, {1, -1}, {1, 1}, {-1, 1}};
+    const float w[4] = {1.0f, 1.0f, 4.0f, 4.0f};
+    for (int i = 0; i < 4; ++i) {
+        s.pos.push_back(v[i][0] * w[i]);
+        s.pos.push_back(v[i][1] * w[i]);
+        s.pos.push_back(0.0f);
+        s.pos.push_back(w[i]);
+        for (int k = 0; k < kVaryings; ++k) var->push_back(static_cast<float>((i * 7 + k * 3) % 11) / 10.0f);
+    }
+    s.idx = {0, 1, 2, 0, 2, 3};
+    return s;
+}
+
+// A 64-byte aligned block inside a vector.
+template <class T>
+T* aligned_in(std::vector<T>& v) {
+    const std::uintptr_t p = reinterpret_cast<std::uintptr_t>(v.data());
+    return v.data() + ((64u - p % 64u) % 64u) / sizeof(T);
+}
+
 pr::DrawCall make_call(const Scene& s, const ColorView& c, const DepthView* d, pr::DepthFunc f) {
     pr::DrawCall call;
     call.state.viewport = Rect{0, 0, kW, kH};
@@ -111,10 +141,13 @@ int main(int argc, char** argv) {
         if (std::strcmp(argv[i], "--quick") == 0) quick = true;
     }
     const int reps = quick ? 2 : 10;
-    std::vector<std::uint32_t> color(static_cast<std::size_t>(kW) * kH);
-    std::vector<float> depth(static_cast<std::size_t>(kW) * kH, 1.0f);
-    const ColorView cv = make_color_view(color.data(), kW, kH, kW * 4, PixelFormat::rgba8888);
-    const DepthView dv = make_depth_view(depth.data(), kW, kH, kW * 4, DepthFormat::f32);
+    const std::size_t npix = static_cast<std::size_t>(kW) * kH;
+    std::vector<std::uint32_t> color_store(npix + 16);
+    std::vector<float> depth_store(npix + 16, 1.0f);
+    std::uint32_t* const color = aligned_in(color_store);
+    float* const depth = aligned_in(depth_store);
+    const ColorView cv = make_color_view(color, kW, kH, kW * 4, PixelFormat::rgba8888);
+    const DepthView dv = make_depth_view(depth, kW, kH, kW * 4, DepthFormat::f32);
     const std::size_t arena_bytes = pr::Rasterizer::arena_bytes_for(kW, kH, 110000, 0);
     std::vector<std::uint8_t> arena(arena_bytes);
     pr::Rasterizer rast(arena.data(), arena.size());
@@ -126,8 +159,8 @@ int main(int argc, char** argv) {
     double memset_s = 1e30, memset_cpu = 1e30;
     for (int r = 0; r < reps + 2; ++r) {
         const double t0 = now_seconds(), c0 = cpu_seconds();
-        std::memset(color.data(), r & 0xFF, color.size() * 4);
-        std::memset(depth.data(), 0x3F, depth.size() * 4);
+        std::memset(color, r & 0xFF, npix * 4);
+        std::memset(depth, 0x3F, npix * 4);
         memset_s = std::min(memset_s, now_seconds() - t0);
         memset_cpu = std::min(memset_cpu, cpu_seconds() - c0);
     }
@@ -136,6 +169,9 @@ int main(int argc, char** argv) {
 
     const Scene small = small_triangles(quick ? 20000 : 100000);
     const Scene fill = full_screen();
+    std::vector<float> vary_values;
+    const Scene vary = full_screen_varyings(&vary_values);
+    pr::VaryingColorUniforms vu;
     std::vector<Row> rows;
     for (Isa isa : {Isa::scalar, Isa::sse2, Isa::avx2, Isa::neon}) {
         if (!isa_supported(isa)) continue;
@@ -144,7 +180,7 @@ int main(int argc, char** argv) {
             // Small triangles, depth less against a cleared buffer each frame.
             double best = 1e30, best_cpu = 1e30;
             for (int r = 0; r < reps; ++r) {
-                std::fill(depth.begin(), depth.end(), 1.0f);
+                std::fill(depth, depth + npix, 1.0f);
                 const double t0 = now_seconds(), c0 = cpu_seconds();
                 if (pr::draw_flat(rast, make_call(small, cv, &dv, pr::DepthFunc::less), u, isa) != Status::ok) return 1;
                 best = std::min(best, now_seconds() - t0);
@@ -163,6 +199,22 @@ int main(int argc, char** argv) {
             const double mpix = static_cast<double>(kW) * kH / best * 1e-6;
             const double mpix_core = static_cast<double>(kW) * kH / best_cpu * 1e-6;
             rows.push_back({"fill_mpix_s", isa, threads, mpix, mpix / memset_mpix, mpix_core, mpix_core / memset_core});
+            best = 1e30;
+            best_cpu = 1e30;
+            for (int r = 0; r < reps; ++r) {
+                std::fill(depth, depth + npix, 1.0f);
+                pr::DrawCall call = make_call(vary, cv, &dv, pr::DepthFunc::lequal);
+                call.vertices.varyings = vary_values.data();
+                call.vertices.varying_count = kVaryings;
+                call.vertices.varying_stride_bytes = kVaryings * 4;
+                const double t0 = now_seconds(), c0 = cpu_seconds();
+                if (pr::draw_varying_color(rast, call, vu, isa) != Status::ok) return 1;
+                best = std::min(best, now_seconds() - t0);
+                best_cpu = std::min(best_cpu, cpu_seconds() - c0);
+            }
+            const double vpix = static_cast<double>(kW) * kH / best * 1e-6;
+            const double vpix_core = static_cast<double>(kW) * kH / best_cpu * 1e-6;
+            rows.push_back({"vary16_mpix_s", isa, threads, vpix, vpix / memset_mpix, vpix_core, vpix_core / memset_core});
         }
     }
     (void)rast.set_threads(1);

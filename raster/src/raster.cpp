@@ -255,6 +255,20 @@ Status Rasterizer::validate(const DrawCall& c) const noexcept {
     return Status::ok;
 }
 
+namespace detail {
+// Shared by draw() and snapped_triangles(): clip, snap, cull, set up one input triangle; the
+// sink receives each fan triangle's record (already filled) and returns false to stop.
+struct SetupContext {
+    const DrawCall* call;
+    ClipPlanes guard;
+    double vp_x, vp_y, vp_hw, vp_hh;   // viewport origin and half size
+    double depth_n, depth_f;
+    std::int32_t x0, y0, x1, y1;       // writable frame rectangle
+    std::int32_t nv, nf;
+    RasterStats* stats;
+};
+}  // namespace detail
+
 // Per-draw binning state in the arena.
 struct Rasterizer::Batch {
     // Region of the frame this draw may write: view rectangle intersected with the viewport.
@@ -272,17 +286,7 @@ struct Rasterizer::Batch {
 
 namespace {
 
-// Shared by draw() and snapped_triangles(): clip, snap, cull, set up one input triangle; the
-// sink receives each fan triangle's record (already filled) and returns false to stop.
-struct SetupContext {
-    const DrawCall* call;
-    ClipPlanes guard;
-    double vp_x, vp_y, vp_hw, vp_hh;   // viewport origin and half size
-    double depth_n, depth_f;
-    std::int32_t x0, y0, x1, y1;       // writable frame rectangle
-    std::int32_t nv, nf;
-    RasterStats* stats;
-};
+using detail::SetupContext;
 
 void fetch(const SetupContext& ctx, std::uint32_t index, ClipVertex* out) noexcept {
     const VertexInput& v = ctx.call->vertices;
@@ -371,8 +375,8 @@ bool setup_triangle(const SetupContext& ctx, const WindowVertex* wv[3], const Cl
     if (py1 > ctx.y1 - 1) py1 = ctx.y1 - 1;
     if ((px0 > px1 || py0 > py1) && !keep_outside) return false;   // no pixel centre of the region in the box
 
+    // Every field is assigned below (no zero fill of the whole record first).
     auto* rec = reinterpret_cast<TriangleRecord*>(rec_bytes);
-    *rec = TriangleRecord{};
     rec->min_x = static_cast<std::int32_t>(px0);
     rec->max_x = static_cast<std::int32_t>(px1);
     rec->min_y = static_cast<std::int32_t>(py0);
@@ -402,8 +406,12 @@ bool setup_triangle(const SetupContext& ctx, const WindowVertex* wv[3], const Cl
     }
     // Inside the triangle each E_k <= area2 < 2^49; shift so that E * inv_w (Q24) < 2^61.
     {
+#if defined(__GNUC__)
+        const int bits = 64 - __builtin_clzll(static_cast<unsigned long long>(area2));   // area2 > 0
+#else
         int bits = 0;
         while (bits < 62 && (area2 >> bits) != 0) ++bits;
+#endif
         rec->fixed_shift = bits > 37 ? bits - 37 : 0;
     }
 
@@ -419,6 +427,13 @@ bool setup_triangle(const SetupContext& ctx, const WindowVertex* wv[3], const Cl
         return s;
     };
     rec->z = plane(p[0]->z, p[1]->z, p[2]->z);
+    auto* planes = reinterpret_cast<PlaneSetup*>(rec + 1);
+    if (ctx.nv == 0 && ctx.nf == 0) {
+        // Nothing reads 1/w without varyings (traverse.inl): skip its divisions.
+        rec->w_min = 1.0f;
+        for (int i = 0; i < 3; ++i) rec->fixed_inv_w[i] = 1;
+        return true;
+    }
     // 1/w scaled by w_min so that values lie in (0, 1] whatever the clip w.
     double qmax = p[0]->q;
     if (p[1]->q > qmax) qmax = p[1]->q;
@@ -429,7 +444,6 @@ bool setup_triangle(const SetupContext& ctx, const WindowVertex* wv[3], const Cl
         std::int32_t fq = static_cast<std::int32_t>(round_even(qs[i] * 16777216.0));
         rec->fixed_inv_w[i] = fq < 1 ? 1 : fq;
     }
-    auto* planes = reinterpret_cast<PlaneSetup*>(rec + 1);
     if (ctx.nv > 0) {
         planes[0] = plane(qs[0], qs[1], qs[2]);
         for (std::int32_t k = 0; k < ctx.nv; ++k)
@@ -501,9 +515,19 @@ bool process_triangle(const SetupContext& ctx, std::int32_t t, Emit&& emit) noex
     }
     unsigned out_any = 0, out_all = (1u << kPlaneCount) - 1u;
     for (int i = 0; i < 3; ++i) {
+        // The seven distances of plane_distance(), written out (same operations) so that no
+        // switch runs per plane and vertex.
+        const ClipVertex& v = buf_a[i];
+        const ClipPlanes& g = ctx.guard;
         unsigned out = 0;
-        for (int pl = 0; pl < kPlaneCount; ++pl)
-            if (!(plane_distance(buf_a[i], pl, ctx.guard) >= 0.0)) out |= 1u << pl;
+        out |= !(v.z + v.w >= 0.0) ? 1u : 0u;
+        out |= !(v.w - v.z >= 0.0) ? 2u : 0u;
+        out |= !(v.w - kMinW >= 0.0) ? 4u : 0u;
+        out |= !(v.x - g.gx_min * v.w >= 0.0) ? 8u : 0u;
+        out |= !(g.gx_max * v.w - v.x >= 0.0) ? 16u : 0u;
+        out |= !(v.y - g.gy_min * v.w >= 0.0) ? 32u : 0u;
+        out |= !(g.gy_max * v.w - v.y >= 0.0) ? 64u : 0u;
+        static_assert(kPlaneCount == 7, "one term per clip plane");
         out_any |= out;
         out_all &= out;
     }
@@ -606,6 +630,12 @@ void Rasterizer::flush(Batch& b, const DrawCall& call, const TileKernel& kernel)
             for (std::int32_t tx = tx0; tx <= tx1; ++tx) bins[b.tile_offset[ty * b.tiles_x + tx]++] = r;
     }
     // tile_offset now points at each tile's end.
+    render_tiles(b, call, kernel, bins);
+}
+
+void Rasterizer::render_tiles(Batch& b, const DrawCall& call, const TileKernel& kernel,
+                              const std::uint32_t* bins) noexcept {
+    const std::int32_t tiles = b.tiles_x * b.tiles_y;
     detail::TileSet set;
     set.batch_tiles_x = b.tiles_x;
     set.tiles = tiles;
@@ -636,6 +666,215 @@ void Rasterizer::flush(Batch& b, const DrawCall& call, const TileKernel& kernel)
     for (std::int32_t i = 0; i < tiles; ++i) b.tile_count[i] = 0;
     b.record_count = 0;
     b.bin_entries = 0;
+}
+
+
+// ---- Parallel setup ------------------------------------------------------------------------
+//
+// With a pool of T >= 2 threads and enough triangles, setup (clip, snap, planes) and binning
+// run in parallel too, else they would bound small-triangle throughput at any thread count.
+// Each round splits the remaining input triangles into T consecutive chunks; chunk c writes
+// its records into its own slots [c * cap, (c + 1) * cap) of the record area and counts its
+// bins per tile. A chunk that runs out of record slots or bin budget stops before the input
+// triangle that did not fit (that triangle's fan records, tile counts and statistics are
+// undone). The round then commits chunks 0..k, k the first chunk that stopped early (its
+// records up to the stop), discards the later chunks' work, renders (one flush) and resumes
+// at the stop. Record indices are slot indices (gaps are never binned) and bins are written
+// chunk by chunk, so every tile sees its triangles in draw order: the output is the serial
+// output; only the flush points (and so RasterStats::flushes) may differ.
+
+namespace {
+
+constexpr std::int32_t kMaxSetupChunks = 8;
+constexpr std::int32_t kParallelSetupMinTriangles = 512;
+constexpr std::uint32_t kMaxFan = kMaxClipVertices - 2;   // records per input triangle, at most
+
+struct SetupChunk {
+    std::int32_t t_begin = 0, t_end = 0;   // input triangles of the chunk
+    std::uint32_t slot0 = 0;               // first record slot
+    std::uint32_t* tile_count = nullptr;   // per tile (this chunk's bins), then its bin cursor
+    std::uint32_t records = 0;             // slots used
+    std::size_t bins = 0;                  // bin entries
+    std::int32_t t_stop = 0;               // first input triangle not set up
+    RasterStats stats;
+};
+
+struct ParallelSetup {
+    const SetupContext* ctx = nullptr;
+    SetupChunk* chunks = nullptr;
+    std::uint8_t* records = nullptr;
+    std::size_t stride = 0;
+    std::uint32_t slot_cap = 0;
+    std::size_t bin_cap = 0;
+    std::int32_t tiles = 0, tiles_x = 0, tile_col0 = 0, tile_row0 = 0;
+    std::uint32_t* bins = nullptr;
+};
+
+struct TileRange {
+    std::int32_t tx0, tx1, ty0, ty1;
+};
+
+TileRange tile_range(const TriangleRecord* tri, const ParallelSetup& ps) noexcept {
+    return TileRange{(tri->min_x >> kTileShift) - ps.tile_col0, (tri->max_x >> kTileShift) - ps.tile_col0,
+                     (tri->min_y >> kTileShift) - ps.tile_row0, (tri->max_y >> kTileShift) - ps.tile_row0};
+}
+
+void setup_chunk(void* p, int c) noexcept {
+    auto* ps = static_cast<ParallelSetup*>(p);
+    SetupChunk& ch = ps->chunks[c];
+    SetupContext ctx = *ps->ctx;
+    ch.stats = RasterStats{};
+    ctx.stats = &ch.stats;
+    for (std::int32_t i = 0; i < ps->tiles; ++i) ch.tile_count[i] = 0;
+    ch.records = 0;
+    ch.bins = 0;
+    ch.t_stop = ch.t_end;
+    for (std::int32_t t = ch.t_begin; t < ch.t_end; ++t) {
+        const std::uint32_t rec0 = ch.records;
+        const std::size_t bins0 = ch.bins;
+        const RasterStats stats0 = ch.stats;
+        bool full = false;
+        process_triangle(ctx, t, [&](const WindowVertex* w3[3], const ClipVertex* c3[3]) {
+            if (ch.records >= ps->slot_cap) {
+                full = true;
+                return false;
+            }
+            std::uint8_t* rec = ps->records + static_cast<std::size_t>(ch.slot0 + ch.records) * ps->stride;
+            if (!setup_triangle(ctx, w3, c3, rec)) return true;
+            const TileRange r = tile_range(reinterpret_cast<const TriangleRecord*>(rec), *ps);
+            const std::size_t n = static_cast<std::size_t>(r.tx1 - r.tx0 + 1) * static_cast<std::size_t>(r.ty1 - r.ty0 + 1);
+            if (ch.bins + n > ps->bin_cap) {
+                full = true;
+                return false;
+            }
+            PIXLIT_RASTER_STAT(ctx.stats, triangles_setup, 1);
+            for (std::int32_t ty = r.ty0; ty <= r.ty1; ++ty)
+                for (std::int32_t tx = r.tx0; tx <= r.tx1; ++tx) ++ch.tile_count[ty * ps->tiles_x + tx];
+            ch.bins += n;
+            ++ch.records;
+            return true;
+        });
+        if (full) {
+            // Undo the part of this input triangle's fan that fitted.
+            for (std::uint32_t k = rec0; k < ch.records; ++k) {
+                const TileRange r = tile_range(reinterpret_cast<const TriangleRecord*>(
+                                                   ps->records + static_cast<std::size_t>(ch.slot0 + k) * ps->stride),
+                                               *ps);
+                for (std::int32_t ty = r.ty0; ty <= r.ty1; ++ty)
+                    for (std::int32_t tx = r.tx0; tx <= r.tx1; ++tx) --ch.tile_count[ty * ps->tiles_x + tx];
+            }
+            ch.records = rec0;
+            ch.bins = bins0;
+            ch.stats = stats0;
+            ch.t_stop = t;
+            return;
+        }
+    }
+}
+
+// Writes chunk c's bins at its per-tile cursors (tile_count holds them after the prefix sum).
+void bin_chunk(void* p, int c) noexcept {
+    auto* ps = static_cast<ParallelSetup*>(p);
+    SetupChunk& ch = ps->chunks[c];
+    for (std::uint32_t k = 0; k < ch.records; ++k) {
+        const std::uint32_t slot = ch.slot0 + k;
+        const TileRange r =
+            tile_range(reinterpret_cast<const TriangleRecord*>(ps->records + static_cast<std::size_t>(slot) * ps->stride), *ps);
+        for (std::int32_t ty = r.ty0; ty <= r.ty1; ++ty)
+            for (std::int32_t tx = r.tx0; tx <= r.tx1; ++tx) ps->bins[ch.tile_count[ty * ps->tiles_x + tx]++] = slot;
+    }
+}
+
+}  // namespace
+
+bool Rasterizer::draw_parallel(Batch& b, const DrawCall& call, const TileKernel& kernel,
+                               const SetupContext& ctx) noexcept {
+    const std::int32_t ntri = call.indices.count / 3;
+    int chunks = detail::pool_threads(pool_);
+    if (chunks > kMaxSetupChunks) chunks = kMaxSetupChunks;
+    if (chunks < 2 || ntri < kParallelSetupMinTriangles) return false;
+    const std::int32_t tiles = b.tiles_x * b.tiles_y;
+    const std::size_t ut = static_cast<std::size_t>(tiles);
+    // Space: per-chunk tile counters, then the record slots, then the bins.
+    const std::size_t counters = align8(static_cast<std::size_t>(chunks) * ut * sizeof(std::uint32_t));
+    if (b.space <= counters) return false;
+    const std::size_t avail = b.space - counters;
+    // Records take the share arena_bytes_for() gives them (a record and two bins a triangle).
+    const std::size_t per_tri = b.record_stride + 2u * sizeof(std::uint32_t);
+    const std::size_t slot_cap = (avail / per_tri) / static_cast<std::size_t>(chunks);
+    const std::size_t record_bytes_all = slot_cap * static_cast<std::size_t>(chunks) * b.record_stride;
+    const std::size_t bin_cap = (avail - record_bytes_all) / sizeof(std::uint32_t) / static_cast<std::size_t>(chunks);
+    // Every chunk must hold the worst input triangle (a full fan over every tile), so that
+    // chunk 0 always makes progress; and be worth splitting.
+    if (slot_cap < 64 || bin_cap < kMaxFan * ut) return false;
+
+    SetupChunk ch[kMaxSetupChunks];
+    ParallelSetup ps;
+    ps.ctx = &ctx;
+    ps.chunks = ch;
+    ps.records = b.records + counters;
+    ps.stride = b.record_stride;
+    ps.slot_cap = static_cast<std::uint32_t>(slot_cap);
+    ps.bin_cap = bin_cap;
+    ps.tiles = tiles;
+    ps.tiles_x = b.tiles_x;
+    ps.tile_col0 = b.tile_col0;
+    ps.tile_row0 = b.tile_row0;
+    ps.bins = reinterpret_cast<std::uint32_t*>(ps.records + record_bytes_all);
+    for (int c = 0; c < chunks; ++c) {
+        ch[c].tile_count = reinterpret_cast<std::uint32_t*>(b.records) + static_cast<std::size_t>(c) * ut;
+        ch[c].slot0 = static_cast<std::uint32_t>(static_cast<std::size_t>(c) * slot_cap);
+    }
+
+    std::int32_t t = 0;
+    while (t < ntri) {
+        // Chunks of at most slot_cap - kMaxFan triangles: unclipped triangles always fit.
+        std::int32_t per = (ntri - t + chunks - 1) / chunks;
+        const std::int32_t max_per = static_cast<std::int32_t>(slot_cap - kMaxFan);
+        if (per > max_per) per = max_per;
+        int used = 0;
+        for (int c = 0; c < chunks; ++c) {
+            const std::int32_t t0 = t + c * per;
+            if (t0 >= ntri) break;
+            ch[c].t_begin = t0;
+            ch[c].t_end = t0 + per < ntri ? t0 + per : ntri;
+            ++used;
+        }
+        detail::run_tasks(pool_, used, &setup_chunk, &ps);
+        int commit = used;
+        for (int c = 0; c < used; ++c)
+            if (ch[c].t_stop < ch[c].t_end) {
+                commit = c + 1;
+                break;
+            }
+        // Per-tile totals and each chunk's cursor into the bins (chunk order = draw order).
+        std::size_t entries = 0;
+        for (std::int32_t i = 0; i < tiles; ++i) {
+            b.tile_count[i] = 0;
+            for (int c = 0; c < commit; ++c) b.tile_count[i] += ch[c].tile_count[i];
+        }
+        std::uint32_t run = 0;
+        for (std::int32_t i = 0; i < tiles; ++i) {
+            for (int c = 0; c < commit; ++c) {
+                const std::uint32_t n = ch[c].tile_count[i];
+                ch[c].tile_count[i] = run;
+                run += n;
+            }
+            b.tile_offset[i] = run;   // each tile's end
+        }
+        for (int c = 0; c < commit; ++c) {
+            entries += ch[c].bins;
+            stats_.add(ch[c].stats);
+        }
+        (void)entries;
+        detail::run_tasks(pool_, commit, &bin_chunk, &ps);
+        PIXLIT_RASTER_STAT(&stats_, flushes, 1);
+        b.records = ps.records;   // record indices are slot indices from here
+        render_tiles(b, call, kernel, ps.bins);
+        b.records = ps.records - counters;
+        t = ch[commit - 1].t_stop;
+    }
+    return true;
 }
 
 Status Rasterizer::draw(const DrawCall& call, const TileKernel& kernel) noexcept {
@@ -671,6 +910,7 @@ Status Rasterizer::draw(const DrawCall& call, const TileKernel& kernel) noexcept
     b.record_count = 0;
     b.bin_entries = 0;
     for (std::size_t i = 0; i < tiles; ++i) b.tile_count[i] = 0;
+    if (draw_parallel(b, call, kernel, ctx)) return Status::ok;
 
     for (std::int32_t t = 0; t < call.indices.count / 3; ++t) {
         process_triangle(ctx, t, [&](const WindowVertex* w3[3], const ClipVertex* c3[3]) {

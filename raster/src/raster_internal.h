@@ -29,6 +29,11 @@ bool make_job(const TileSet& set, std::int32_t i, TileJob* job) noexcept;
 // worker order (sums, so the totals do not depend on the schedule either).
 void run_tiles(const TileSet& set, ThreadPool* pool, RasterStats* stats) noexcept;
 
+// Runs fn(ctx, i) for i in [0, count) on the pool's threads (serially without a pool or
+// threads); returns when all have finished. Tasks must be independent.
+using TaskFn = void (*)(void* ctx, int task);
+void run_tasks(ThreadPool* pool, int count, TaskFn fn, void* ctx) noexcept;
+
 bool threads_available() noexcept;
 int pool_threads(const ThreadPool* pool) noexcept;
 ThreadPool* create_pool(int count) noexcept;   // null if threads are unavailable

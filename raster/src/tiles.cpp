@@ -30,15 +30,29 @@ bool make_job(const TileSet& set, std::int32_t i, TileJob* job) noexcept {
 
 namespace {
 
-struct ParallelRun {
-    const TileSet* set;
-    RasterStats stats[ThreadPool::kMaxThreads];
+// One cache line (at least) per worker: the counters are written at the end of every tile.
+struct alignas(64) WorkerStats {
+    RasterStats s;
 };
 
+struct ParallelRun {
+    const TileSet* set;
+    std::int32_t tiles_y;
+    WorkerStats stats[ThreadPool::kMaxThreads];
+};
+
+// Tasks are handed out in column-major tile order, so tiles that run at the same time on
+// different threads are vertically adjacent: they share no cache line whatever the
+// buffer's alignment. (In row-major order two threads write horizontally adjacent tiles,
+// whose rows meet inside one cache line unless the row start is 64-byte aligned and a tile
+// row a multiple of 64 bytes: false sharing on every row, which made 2 threads slower than
+// 1 on a full-screen fill.)
 void run_one(void* ctx, int task, int worker) noexcept {
     auto* run = static_cast<ParallelRun*>(ctx);
+    const std::int32_t col = task / run->tiles_y, row = task % run->tiles_y;
     TileJob job;
-    if (make_job(*run->set, task, &job)) run->set->kernel.fn(run->set->kernel.shader, job, &run->stats[worker]);
+    if (make_job(*run->set, row * run->set->batch_tiles_x + col, &job))
+        run->set->kernel.fn(run->set->kernel.shader, job, &run->stats[worker].s);
 }
 
 }  // namespace
@@ -52,8 +66,29 @@ void run_tiles(const TileSet& set, ThreadPool* pool, RasterStats* stats) noexcep
     }
     ParallelRun run;
     run.set = &set;
+    run.tiles_y = set.tiles / set.batch_tiles_x;
     pool->run(set.tiles, &run_one, &run);
-    for (int w = 0; w < pool->thread_count(); ++w) stats->add(run.stats[w]);
+    for (int w = 0; w < pool->thread_count(); ++w) stats->add(run.stats[w].s);
+}
+
+namespace {
+struct TaskRun {
+    TaskFn fn;
+    void* ctx;
+};
+void run_task(void* ctx, int task, int /*worker*/) noexcept {
+    const auto* r = static_cast<const TaskRun*>(ctx);
+    r->fn(r->ctx, task);
+}
+}  // namespace
+
+void run_tasks(ThreadPool* pool, int count, TaskFn fn, void* ctx) noexcept {
+    if (pool == nullptr || pool->thread_count() <= 1) {
+        for (int i = 0; i < count; ++i) fn(ctx, i);
+        return;
+    }
+    TaskRun r{fn, ctx};
+    pool->run(count, &run_task, &r);
 }
 
 bool threads_available() noexcept { return true; }
@@ -67,6 +102,10 @@ void run_tiles(const TileSet& set, ThreadPool* /*pool*/, RasterStats* stats) noe
     TileJob job;
     for (std::int32_t i = 0; i < set.tiles; ++i)
         if (make_job(set, i, &job)) set.kernel.fn(set.kernel.shader, job, stats);
+}
+
+void run_tasks(ThreadPool* /*pool*/, int count, TaskFn fn, void* ctx) noexcept {
+    for (int i = 0; i < count; ++i) fn(ctx, i);
 }
 
 bool threads_available() noexcept { return false; }

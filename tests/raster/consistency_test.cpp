@@ -154,6 +154,47 @@ TEST_CASE("raster: every ISA kernel, thread count and arena size gives the scala
     CHECK(small.r.stats().flushes > 10 * small.r.stats().triangles_setup / 1000);
 }
 
+#if PIXLIT_HAVE_THREADS
+// Parallel setup (2+ threads, enough triangles): chunks that overflow their share of the
+// arena stop and later chunks are redone after the flush. Bytes and every statistic except
+// the flush count equal the serial draw.
+TEST_CASE("raster: parallel setup with overflowing chunks gives the serial bytes and counts") {
+    const std::int32_t W = 237, H = 141;
+    const Rect vp{-9, 4, 256, 128};
+    const Mesh m = make_scene(77, 3000);
+    for (const std::int32_t per_flush : {200, 600, 5000}) {
+        CAPTURE(per_flush);
+        TestRasterizer serial(pr::Rasterizer::arena_bytes_for(W, H, per_flush, 4));
+        TestRasterizer parallel(pr::Rasterizer::arena_bytes_for(W, H, per_flush, 4));
+        ThreadPool pool(2);
+        REQUIRE(parallel.r.set_thread_pool(&pool) == Status::ok);
+        Target a(W, H, PixelFormat::rgba8888, DepthFormat::d32, 0, 0);
+        Target b(W, H, PixelFormat::rgba8888, DepthFormat::d32, 0, 0);
+        REQUIRE(render(serial.r, m, a, vp, Isa::scalar) == Status::ok);
+        REQUIRE(render(parallel.r, m, b, vp, Isa::scalar) == Status::ok);
+        CHECK(region(a.color, 0, 0, W, H) == region(b.color, 0, 0, W, H));
+        CHECK(region(a.depth, 0, 0, W, H) == region(b.depth, 0, 0, W, H));
+        CHECK(b.color.check_guards().ok());
+        CHECK(b.depth.check_guards().ok());
+        const pr::RasterStats& s = serial.r.stats();
+        const pr::RasterStats& p = parallel.r.stats();
+        CHECK(s.triangles_in == p.triangles_in);
+        CHECK(s.triangles_clipped == p.triangles_clipped);
+        CHECK(s.triangles_culled == p.triangles_culled);
+        CHECK(s.rejected_non_finite == p.rejected_non_finite);
+        CHECK(s.rejected_zero_area == p.rejected_zero_area);
+        CHECK(s.triangles_setup == p.triangles_setup);
+        CHECK(s.pixels_shaded == p.pixels_shaded);
+        CHECK(s.pixels_depth_failed == p.pixels_depth_failed);
+#if PIXLIT_HAVE_STATS
+        CHECK(p.triangles_in == 3000);
+        CHECK(p.flushes >= 1);
+        if (per_flush == 200) CHECK(p.flushes > 5);   // the arena forced many rounds
+#endif
+    }
+}
+#endif
+
 TEST_CASE("raster: strips and tiles give exactly the pixels of a whole-frame render") {
     const std::int32_t W = 203, H = 150;
     const Rect vp{0, 0, W, H};

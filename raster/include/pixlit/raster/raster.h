@@ -63,6 +63,10 @@ class ThreadPool;   // pixlit/platform/threads.h (hosted builds with PIXLIT_HAVE
 
 namespace pixlit::raster {
 
+namespace detail {
+struct SetupContext;   // raster.cpp
+}
+
 // ---- Fixed-point formats and the limits derived from them ----------------------------------
 
 // Snapped screen positions: frame pixels in Fx24_8 (8 sub-pixel bits, as D3D10+ and
@@ -353,6 +357,10 @@ private:
     struct Batch;
     Status validate(const DrawCall& call) const noexcept;
     void flush(Batch& b, const DrawCall& call, const TileKernel& kernel) noexcept;
+    void render_tiles(Batch& b, const DrawCall& call, const TileKernel& kernel,
+                      const std::uint32_t* bins) noexcept;
+    bool draw_parallel(Batch& b, const DrawCall& call, const TileKernel& kernel,
+                       const detail::SetupContext& ctx) noexcept;
 
     std::uint8_t* arena_ = nullptr;
     std::size_t arena_bytes_ = 0;

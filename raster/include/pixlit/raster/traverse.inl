@@ -119,9 +119,8 @@ inline void pack_rgba8(const pr::ColorBlock<kN>& c, std::uint32_t* out) {
 // Writes lanes [lo, hi) that are set in mask; p points at lane 0's pixel (may be outside the
 // view for lanes outside [lo, hi): never dereferenced there).
 template <class Shader>
-inline void write_color(const ::pixlit::ColorView& view, std::int32_t vx0, std::int32_t vy,
-                        std::uint32_t mask, bool full, const pr::ColorBlock<kN>& c) {
-    std::uint8_t* row = view.row(vy);
+inline void write_color_row(::pixlit::PixelFormat format, std::uint8_t* row, std::int32_t vx0,
+                            std::uint32_t mask, bool full, const pr::ColorBlock<kN>& c) {
     // The whole-vector path stores packed 32-bit lanes as they sit in memory, which is the
     // RGBA8888 byte order only on little-endian hosts; big-endian hosts take the per-byte path.
 #if defined(__BYTE_ORDER__) && __BYTE_ORDER__ == __ORDER_BIG_ENDIAN__
@@ -130,7 +129,7 @@ inline void write_color(const ::pixlit::ColorView& view, std::int32_t vx0, std::
     constexpr bool kLanesInByteOrder = true;
 #endif
     if (kLanesInByteOrder && full &&
-        (view.format == ::pixlit::PixelFormat::rgba8888 || view.format == ::pixlit::PixelFormat::bgra8888)) {
+        (format == ::pixlit::PixelFormat::rgba8888 || format == ::pixlit::PixelFormat::bgra8888)) {
         // Every lane is inside the view: blend with the old pixels and store whole vectors.
         simd::I32 v;
         if constexpr (Shader::kOutput == pr::ColorOutput::rgba8) {
@@ -141,7 +140,7 @@ inline void write_color(const ::pixlit::ColorView& view, std::int32_t vx0, std::
             pack_rgba8<Shader>(c, px);
             v = simd::load_i32(reinterpret_cast<const std::int32_t*>(px));
         }
-        if (view.format == ::pixlit::PixelFormat::bgra8888)
+        if (format == ::pixlit::PixelFormat::bgra8888)
             v = (v & simd::set1_i32(static_cast<std::int32_t>(0xFF00FF00u))) |
                 simd::sll<16>(v & simd::set1_i32(0xFF)) | (simd::srl<16>(v) & simd::set1_i32(0xFF));
         std::uint8_t* d = row + static_cast<std::ptrdiff_t>(vx0) * 4;
@@ -149,12 +148,12 @@ inline void write_color(const ::pixlit::ColorView& view, std::int32_t vx0, std::
         simd::store_bytes(d, v);
         return;
     }
-    switch (view.format) {
+    switch (format) {
         case ::pixlit::PixelFormat::rgba8888:
         case ::pixlit::PixelFormat::bgra8888: {
             alignas(32) std::uint32_t px[kN];
             pack_rgba8<Shader>(c, px);
-            const bool swap = view.format == ::pixlit::PixelFormat::bgra8888;
+            const bool swap = format == ::pixlit::PixelFormat::bgra8888;
             for (int i = 0; i < kN; ++i) {
                 if (((mask >> i) & 1u) == 0) continue;
                 std::uint32_t v = px[i];
@@ -262,6 +261,451 @@ inline void interpolate_fixed(const pr::TriangleRecord& tri, const std::int32_t*
     }
 }
 
+// ---- Traversal ----------------------------------------------------------------------------
+//
+// Per tile and triangle, the rows of the triangle's pixel box are walked in chunks of rows
+// (at most kChunkFloats lanes each), two passes per chunk:
+//  1. coverage + early depth test (depth_rows, specialised per depth format, depth function
+//     and "any live edge", and independent of the shader): per block the coverage mask, the
+//     mask of lanes that passed, and window z, into small arrays; depth is tested and
+//     written here, with whole-vector loads and stores for blocks inside the job rectangle;
+//  2. varyings, shader and colour (shade_rows, per shader): only blocks with a passing lane.
+// Nothing changes order or value against a one-pass walk: the shader never sees or changes
+// depth, so testing and writing the depth of a chunk before shading it gives the same bytes.
+//
+// Values keep their exact operations:
+//  - edge values per lane: int32 wrapping arithmetic, started in int64 at the triangle's
+//    first row and stepped by B per row and A * kN per block (exact modulo 2^32, as before,
+//    so every in-box value is the exact integer);
+//  - planes (t + dy * j) + dx * (i0 + i): the row term is a scalar per plane and row, and
+//    the products dx * fl(i0 + i) are computed once per triangle and tile for the blocks its
+//    box spans (the same float operands as before), then added per block.
+// Same IEEE operations, same bits, fewer of them.
+
+enum class DepthKind : int { none, d16, d32, f32 };
+
+// Lanes of one chunk (bounds the stack arrays of RowMasks: 4 KiB of z).
+inline constexpr std::int32_t kChunkFloats = 1024;
+static_assert(kChunkFloats >= pr::kTileSize, "a chunk holds at least one tile row");
+
+// Pass-1 inputs for the rows of a triangle inside a tile (chunk by chunk).
+struct RowBlocks {
+    std::int32_t bx_begin = 0;   // frame x of block 0 (aligned to kN within the tile)
+    std::int32_t nb = 0;         // blocks per row
+    std::int32_t rx0 = 0, rx1 = 0;   // covered frame x range [rx0, rx1) of the box
+    std::int32_t full_b0 = 0, full_b1 = 0;   // blocks [full_b0, full_b1) lie inside the job rect
+    std::int32_t inner_b0 = 0, inner_b1 = 0; // blocks [inner_b0, inner_b1) lie inside [rx0, rx1)
+    int live = 0;                // edges that are not trivially accepted
+    std::int32_t ea[3] = {0, 0, 0};
+    std::int32_t eb[3] = {0, 0, 0};
+    simd::I32 erow[3];           // edge values of the lanes of block 0 in row py (advanced per call)
+    std::int32_t py = 0;         // first frame row of the chunk
+    std::int32_t rows = 0;       // rows in the chunk
+    std::int32_t tile_y = 0;
+    float zt = 0.0f, zdy = 0.0f;  // z plane at the tile origin and per row
+    const float* zx = nullptr;   // dx * (x - tile_x) for the z plane, from x = bx_begin
+    float zmin = 0.0f, zmax = 1.0f;
+    std::uint8_t* depth = nullptr;       // depth bytes of (bx_begin, py) (advanced per call)
+    std::ptrdiff_t depth_stride = 0;
+    bool depth_write = true;
+    pr::DepthFunc depth_func = pr::DepthFunc::less;
+    // Prefetch of the colour and depth bytes two rows ahead, for rows below pf_end.
+    const std::uint8_t* color_pf = nullptr;   // colour bytes of (rx0, py)
+    const std::uint8_t* depth_pf = nullptr;   // depth bytes of (rx0, py), or null
+    std::ptrdiff_t color_stride = 0, color_bytes = 0, depth_bytes = 0;
+    std::int32_t pf_end = 0;
+};
+
+// Per chunk, block (row r, block b) at index r * nb + b; z lanes at (r * nb + b) * kN.
+struct RowMasks {
+    std::uint32_t cover[kChunkFloats / kN];
+    std::uint32_t pass[kChunkFloats / kN];
+    alignas(32) float z[kChunkFloats];
+};
+
+// less and lequal (the common depth functions) get their own pass-1 code; every other
+// function shares one copy that switches per block (kDynamicFunc): fewer instantiations
+// (code size on small cores).
+inline constexpr int kDynamicFunc = -1;
+
+template <int F, class T>
+inline simd::M32 depth_compare_fixed(pr::DepthFunc f, T frag, T stored) {
+    if constexpr (F == static_cast<int>(pr::DepthFunc::less)) return frag < stored;
+    else if constexpr (F == static_cast<int>(pr::DepthFunc::lequal)) return frag <= stored;
+    else return depth_compare(f, frag, stored);
+}
+
+// Depth test (and write) of one block of covered lanes `mask` (vector form `cover`), z
+// already clamped. Full: every lane is inside the job rectangle (whole-vector access);
+// otherwise only lanes [lo, hi) are touched. Returns the passing lanes.
+template <DepthKind DK, int F, bool Full>
+inline std::uint32_t depth_block(std::uint8_t* lane0, simd::M32 cover, std::uint32_t mask, simd::F32 z,
+                                 bool write, int lo, int hi, pr::DepthFunc func) {
+    constexpr std::uint32_t kAll = (1u << kN) - 1u;
+    if constexpr (DK == DepthKind::d16) {
+        std::uint16_t* d = reinterpret_cast<std::uint16_t*>(lane0);
+        const simd::I32 q = depth_to_d16(z);
+        if constexpr (Full) {
+            const simd::I32 old = simd::load_u16(d);
+            const simd::M32 pass = cover & depth_compare_fixed<F>(func, q, old);
+            mask = simd::movemask(pass);
+            if (write && mask != 0) simd::store_u16(d, mask == kAll ? q : simd::select(pass, q, old));
+        } else {
+            alignas(32) std::int32_t old[kN] = {};
+            for (int i = lo; i < hi; ++i) old[i] = d[i];
+            mask &= simd::movemask(depth_compare_fixed<F>(func, q, simd::load_i32(old)));
+            if (write && mask != 0) {
+                alignas(32) std::int32_t nq[kN];
+                simd::store(nq, q);
+                for (int i = lo; i < hi; ++i)
+                    if ((mask >> i) & 1u) d[i] = static_cast<std::uint16_t>(nq[i]);
+            }
+        }
+    } else if constexpr (DK == DepthKind::d32) {
+        std::uint32_t* d = reinterpret_cast<std::uint32_t*>(lane0);
+        const simd::I32 q = depth_to_d32_biased(z);
+        if constexpr (Full) {
+            const simd::I32 bias = simd::set1_i32(static_cast<std::int32_t>(0x80000000u));
+            const simd::I32 old = simd::load_i32(reinterpret_cast<const std::int32_t*>(d)) ^ bias;
+            const simd::M32 pass = cover & depth_compare_fixed<F>(func, q, old);
+            mask = simd::movemask(pass);
+            if (write && mask != 0)
+                simd::store(reinterpret_cast<std::int32_t*>(d), (mask == kAll ? q : simd::select(pass, q, old)) ^ bias);
+        } else {
+            alignas(32) std::int32_t old[kN] = {};
+            for (int i = lo; i < hi; ++i) old[i] = static_cast<std::int32_t>(d[i] ^ 0x80000000u);
+            mask &= simd::movemask(depth_compare_fixed<F>(func, q, simd::load_i32(old)));
+            if (write && mask != 0) {
+                alignas(32) std::int32_t nq[kN];
+                simd::store(nq, q);
+                for (int i = lo; i < hi; ++i)
+                    if ((mask >> i) & 1u) d[i] = static_cast<std::uint32_t>(nq[i]) ^ 0x80000000u;
+            }
+        }
+    } else if constexpr (DK == DepthKind::f32) {
+        float* d = reinterpret_cast<float*>(lane0);
+        if constexpr (Full) {
+            const simd::F32 old = simd::load_f32(d);
+            const simd::M32 pass = cover & depth_compare_fixed<F>(func, z, old);
+            mask = simd::movemask(pass);
+            if (write && mask != 0) simd::store(d, mask == kAll ? z : simd::select(pass, z, old));
+        } else {
+            alignas(32) float old[kN] = {};
+            for (int i = lo; i < hi; ++i) old[i] = d[i];
+            mask &= simd::movemask(depth_compare_fixed<F>(func, z, simd::load_f32(old)));
+            if (write && mask != 0) {
+                alignas(32) float nz[kN];
+                simd::store(nz, z);
+                for (int i = lo; i < hi; ++i)
+                    if ((mask >> i) & 1u) d[i] = nz[i];
+            }
+        }
+    } else {
+        (void)lane0;
+        (void)cover;
+        (void)z;
+        (void)write;
+        (void)lo;
+        (void)hi;
+        (void)func;
+    }
+    return mask;
+}
+
+// Pass 1 for the rows of one chunk. Returns the number of covered lanes that failed the
+// depth test. Edges: false when every edge is trivially accepted over the box (no edge test
+// at all); true tests three edges, the trivially accepted ones replaced by a constant
+// positive value (one code path for 1..3 live edges; the values stay in registers).
+template <DepthKind DK, int F, bool Edges>
+inline std::uint64_t depth_rows(RowBlocks& r, RowMasks& out) {
+    constexpr std::ptrdiff_t kDepthBytes = DK == DepthKind::d16 ? 2 : 4;
+    const simd::I32 lane_i = simd::iota_i32(0);
+    const simd::I32 minus1 = simd::set1_i32(-1);
+    std::uint64_t failed = 0;
+    simd::I32 r0 = simd::set1_i32(0x3FFFFFFF), r1 = r0, r2 = r0;   // row starts
+    simd::I32 s0 = simd::set1_i32(0), s1 = s0, s2 = s0;            // block steps
+    simd::I32 t0 = s0, t1 = s0, t2 = s0;                           // row steps
+    if constexpr (Edges) {
+        const auto step = [](std::int32_t a) {
+            return simd::set1_i32(static_cast<std::int32_t>(static_cast<std::uint32_t>(a) *
+                                                            static_cast<std::uint32_t>(kN)));
+        };
+        r0 = r.erow[0];
+        s0 = step(r.ea[0]);
+        t0 = simd::set1_i32(r.eb[0]);
+        if (r.live > 1) {
+            r1 = r.erow[1];
+            s1 = step(r.ea[1]);
+            t1 = simd::set1_i32(r.eb[1]);
+        }
+        if (r.live > 2) {
+            r2 = r.erow[2];
+            s2 = step(r.ea[2]);
+            t2 = simd::set1_i32(r.eb[2]);
+        }
+    }
+    // Every field in a local: stores through the SIMD types may alias anything, so fields
+    // read through r would be reloaded after every store.
+    const std::int32_t nb = r.nb, inner_b0 = r.inner_b0, inner_b1 = r.inner_b1;
+    const std::int32_t full_b0 = r.full_b0, full_b1 = r.full_b1;
+    const std::int32_t bx_begin = r.bx_begin, rx0 = r.rx0, rx1 = r.rx1;
+    const float* const zx = r.zx;
+    const float zt = r.zt, zdy = r.zdy;
+    const simd::F32 zmin = simd::set1_f32(r.zmin), zmax = simd::set1_f32(r.zmax);
+    const simd::I32 range_lo = simd::set1_i32(rx0 - 1), range_hi = simd::set1_i32(rx1);
+    std::uint8_t* depth = r.depth;
+    const std::ptrdiff_t depth_stride = r.depth_stride;
+    const bool depth_write = r.depth_write;
+    const pr::DepthFunc func = r.depth_func;
+    const std::uint8_t* color_pf = r.color_pf;
+    const std::uint8_t* depth_pf = r.depth_pf;
+    const std::ptrdiff_t color_stride = r.color_stride, color_bytes = r.color_bytes, depth_bytes = r.depth_bytes;
+    const std::int32_t py0 = r.py, rows = r.rows, pf_end = r.pf_end, tile_y = r.tile_y;
+    std::uint32_t* const out_cover = out.cover;
+    std::uint32_t* const out_pass = out.pass;
+    float* const out_z = out.z;
+    constexpr std::uint32_t kAll = (1u << kN) - 1u;
+    // Blocks [f0, f1) are inside both the box and the job rectangle: no range mask, whole
+    // vectors; the blocks before and after take the general path.
+    std::int32_t f0 = inner_b0 > full_b0 ? inner_b0 : full_b0;
+    std::int32_t f1 = inner_b1 < full_b1 ? inner_b1 : full_b1;
+    if (f1 < f0) f1 = f0;
+    if (f0 > nb) f0 = f1 = nb;
+
+    for (std::int32_t row = 0; row < rows; ++row) {
+        const std::int32_t py = py0 + row;
+#if defined(__GNUC__)
+        // Tile rows are a stride apart, which hardware prefetchers follow poorly: fetch the
+        // colour and depth bytes of the row two ahead.
+        if (py + 2 < pf_end) {
+            const std::uint8_t* cp = color_pf + 2 * color_stride;
+            for (std::ptrdiff_t o = 0; o < color_bytes; o += 64) __builtin_prefetch(cp + o, 1);
+            if (depth_pf != nullptr) {
+                const std::uint8_t* dp = depth_pf + 2 * depth_stride;
+                for (std::ptrdiff_t o = 0; o < depth_bytes; o += 64) __builtin_prefetch(dp + o, 1);
+            }
+        }
+        color_pf += color_stride;
+        if (depth_pf != nullptr) depth_pf += depth_stride;
+#endif
+        const simd::F32 zrow = simd::set1_f32(zt + zdy * static_cast<float>(py - tile_y));
+        simd::I32 e0 = r0, e1 = r1, e2 = r2;
+        std::uint32_t* const cov = out_cover + row * nb;
+        std::uint32_t* const pas = out_pass + row * nb;
+        float* const zo = out_z + row * nb * kN;
+
+        const auto general = [&](std::int32_t b) {
+            const std::int32_t bx = bx_begin + b * kN;
+            simd::M32 cover = simd::mask_true();
+            if (b < inner_b0 || b >= inner_b1) {
+                const simd::I32 x = simd::set1_i32(bx) + lane_i;
+                cover = (x > range_lo) & (x < range_hi);
+            }
+            if constexpr (Edges) {
+                cover = cover & (e0 > minus1) & (e1 > minus1) & (e2 > minus1);   // e >= 0
+                e0 = e0 + s0;
+                e1 = e1 + s1;
+                e2 = e2 + s2;
+            }
+            std::uint32_t mask = simd::movemask(cover);
+            cov[b] = mask;
+            if (mask == 0) {
+                pas[b] = 0;
+                return;
+            }
+            simd::F32 z = zrow + simd::load_f32(zx + b * kN);
+            z = simd::max(simd::min(z, zmax), zmin);
+            simd::store(zo + b * kN, z);
+            if constexpr (DK != DepthKind::none) {
+                const std::uint32_t before = mask;
+                std::uint8_t* lane0 = depth + b * kN * kDepthBytes;
+                if (b >= full_b0 && b < full_b1) {
+                    mask = depth_block<DK, F, true>(lane0, cover, mask, z, depth_write, 0, kN, func);
+                } else {
+                    const int lo = rx0 > bx ? rx0 - bx : 0;   // lanes [lo, hi) are in the view
+                    const int hi = rx1 - bx < kN ? rx1 - bx : kN;
+                    mask = depth_block<DK, F, false>(lane0, cover, mask, z, depth_write, lo, hi, func);
+                }
+                if (before != mask) failed += count_bits(before & ~mask);
+            }
+            pas[b] = mask;
+        };
+        std::int32_t b = 0;
+        for (; b < f0; ++b) general(b);
+        for (; b < f1; ++b) {
+            simd::M32 cover = simd::mask_true();
+            std::uint32_t mask = kAll;
+            if constexpr (Edges) {
+                cover = (e0 > minus1) & (e1 > minus1) & (e2 > minus1);   // e >= 0
+                e0 = e0 + s0;
+                e1 = e1 + s1;
+                e2 = e2 + s2;
+                mask = simd::movemask(cover);
+                if (mask == 0) {
+                    cov[b] = 0;
+                    pas[b] = 0;
+                    continue;
+                }
+            }
+            cov[b] = mask;
+            simd::F32 z = zrow + simd::load_f32(zx + b * kN);
+            z = simd::max(simd::min(z, zmax), zmin);
+            simd::store(zo + b * kN, z);
+            if constexpr (DK != DepthKind::none) {
+                const std::uint32_t before = mask;
+                mask = depth_block<DK, F, true>(depth + b * kN * kDepthBytes, cover, mask, z, depth_write, 0, kN, func);
+                if (before != mask) failed += count_bits(before & ~mask);
+            }
+            pas[b] = mask;
+        }
+        for (; b < nb; ++b) general(b);
+        if constexpr (Edges) {
+            r0 = r0 + t0;
+            r1 = r1 + t1;
+            r2 = r2 + t2;
+        }
+        depth += depth_stride;
+    }
+    // Hand the state of the next row to the next chunk.
+    r.erow[0] = r0;
+    r.erow[1] = r1;
+    r.erow[2] = r2;
+    r.depth = depth;
+    r.color_pf = color_pf;
+    r.depth_pf = depth_pf;
+    r.py = py0 + rows;
+    return failed;
+}
+
+using DepthRowsFn = std::uint64_t (*)(RowBlocks&, RowMasks&);
+
+// [0]: no live edge, [1]: 1..3 live edges.
+struct DepthRowsFns {
+    DepthRowsFn fn[2];
+};
+
+template <DepthKind DK, int F>
+inline DepthRowsFns depth_rows_fns() {
+    return DepthRowsFns{{&depth_rows<DK, F, false>, &depth_rows<DK, F, true>}};
+}
+
+template <DepthKind DK>
+inline DepthRowsFns depth_rows_for(pr::DepthFunc f) {
+    switch (f) {
+        case pr::DepthFunc::less: return depth_rows_fns<DK, static_cast<int>(pr::DepthFunc::less)>();
+        case pr::DepthFunc::lequal: return depth_rows_fns<DK, static_cast<int>(pr::DepthFunc::lequal)>();
+        default: break;
+    }
+    return depth_rows_fns<DK, kDynamicFunc>();
+}
+
+// The pass-1 functions of a job (chosen once per tile: no format or function switch in
+// any loop).
+inline DepthRowsFns depth_rows_for(const pr::TileJob& job) {
+    if (!job.has_depth) return depth_rows_fns<DepthKind::none, kDynamicFunc>();
+    switch (job.depth.format) {
+        case ::pixlit::DepthFormat::d16: return depth_rows_for<DepthKind::d16>(job.depth_func);
+        case ::pixlit::DepthFormat::d32: return depth_rows_for<DepthKind::d32>(job.depth_func);
+        case ::pixlit::DepthFormat::f32: return depth_rows_for<DepthKind::f32>(job.depth_func);
+    }
+    return depth_rows_fns<DepthKind::none, kDynamicFunc>();
+}
+
+// Products dx * fl(o) of one plane for the tile x offsets o in [o_begin, o_end) (block
+// aligned), stored at out[o - o_begin]: the same float product eval_plane forms per block.
+inline void plane_products(float dx, std::int32_t o_begin, std::int32_t o_end, float* out) {
+    alignas(32) float tmp[kN];
+    for (int i = 0; i < kN; ++i) tmp[i] = static_cast<float>(i);
+    const simd::F32 lane_f = simd::load_f32(tmp);
+    const simd::F32 d = simd::set1_f32(dx);
+    for (std::int32_t o = o_begin; o < o_end; o += kN)
+        simd::store(out + (o - o_begin), d * (simd::set1_f32(static_cast<float>(o)) + lane_f));
+}
+
+// Pass-2 inputs for the rows of a triangle inside a tile (copied to locals in shade_rows).
+struct ShadeRows {
+    std::int32_t bx_begin = 0, nb = 0, full_b0 = 0, full_b1 = 0;
+    std::int32_t py = 0, rows = 0, tile_y = 0;
+    std::uint8_t* crow = nullptr;       // colour row py of the view (advanced per call)
+    std::ptrdiff_t color_stride = 0;
+    std::int32_t vx_begin = 0;          // view x of block 0
+    ::pixlit::PixelFormat format = ::pixlit::PixelFormat::rgba8888;
+    std::int32_t nvary = 0;
+    const float* qx = nullptr;          // plane products from x = bx_begin
+    const float (*vx)[pr::kTileSize] = nullptr;
+    const TilePlane* qp = nullptr;
+    const TilePlane* vp = nullptr;
+    float w_min = 1.0f;
+    const pr::TriangleRecord* tri = nullptr;
+    const std::int32_t* fixed = nullptr;
+    std::int32_t fixed_count = 0;
+};
+
+// Pass 2 for the rows of one chunk: varyings, shader, colour for every block with a passing
+// lane. fb.front_facing is set by the caller. Returns the lanes shaded.
+template <class Shader>
+inline std::uint64_t shade_rows(const Shader& shader, ShadeRows& r, const RowMasks& rm,
+                                                pr::FragmentBlock<kN>& fb, pr::ColorBlock<kN>& cb) {
+    const std::int32_t bx_begin = r.bx_begin, nb = r.nb, full_b0 = r.full_b0, full_b1 = r.full_b1;
+    const std::int32_t py0 = r.py, rows = r.rows, tile_y = r.tile_y;
+    std::uint8_t* crow = r.crow;
+    const std::ptrdiff_t color_stride = r.color_stride;
+    const std::int32_t vx_begin = r.vx_begin;
+    const ::pixlit::PixelFormat format = r.format;
+    const std::int32_t nvary = r.nvary, fixed_count = r.fixed_count;
+    std::uint64_t shaded = 0;
+    float vrow[pr::kMaxVaryings];
+    float qrow = 0.0f;
+    for (std::int32_t row = 0; row < rows; ++row) {
+        const std::int32_t py = py0 + row;
+        fb.y = py;
+        if (nvary > 0) {
+            const float fj = static_cast<float>(py - tile_y);
+            qrow = r.qp->t + r.qp->dy * fj;
+            for (std::int32_t k = 0; k < nvary; ++k) vrow[k] = r.vp[k].t + r.vp[k].dy * fj;
+        }
+        for (std::int32_t b = 0; b < nb; ++b) {
+            const std::int32_t m = row * nb + b;
+            const std::uint32_t mask = rm.pass[m];
+            if (mask == 0) continue;
+            const std::int32_t bx = bx_begin + b * kN;
+            fb.x0 = bx;
+            fb.mask = mask;
+            simd::store(fb.z, simd::load_f32(rm.z + m * kN));
+            if (nvary > 0) {
+                const std::int32_t ox = b * kN;
+                const simd::F32 q = simd::set1_f32(qrow) + simd::load_f32(r.qx + ox);
+                // Uncovered lanes may hold any q (even 0 or negative): force 1 there so that
+                // every lane stays finite.
+                const simd::F32 qs = simd::select(simd::mask_from_bits(rm.cover[m]), q, simd::set1_f32(1.0f));
+                const simd::F32 w = simd::set1_f32(1.0f) / qs;
+                // The 1/w planes are scaled by 1/w_min (so their values stay <= 1 for any
+                // clip w); the true clip w is w * w_min.
+                simd::store(fb.w, w * simd::set1_f32(r.w_min));
+                for (std::int32_t k = 0; k < nvary; ++k) {
+                    const simd::F32 v = (simd::set1_f32(vrow[k]) + simd::load_f32(r.vx[k] + ox)) * w;
+                    simd::store(fb.v[k], v);
+                    if constexpr (Shader::kWantsDerivatives) {
+                        const simd::F32 ddx = (simd::set1_f32(r.vp[k].dx) - v * simd::set1_f32(r.qp->dx)) * w;
+                        const simd::F32 ddy = (simd::set1_f32(r.vp[k].dy) - v * simd::set1_f32(r.qp->dy)) * w;
+                        simd::store(fb.dvdx[k], ddx);
+                        simd::store(fb.dvdy[k], ddy);
+                    }
+                }
+            }
+            if (fixed_count > 0) interpolate_fixed(*r.tri, r.fixed, fixed_count, bx, py, mask, fb);
+
+            shader.shade(fb, cb);
+            write_color_row<Shader>(format, crow, vx_begin + b * kN, mask, b >= full_b0 && b < full_b1, cb);
+            shaded += count_bits(mask);
+        }
+        crow += color_stride;
+    }
+    r.crow = crow;
+    r.py = py0 + rows;
+    return shaded;
+}
+
 template <class Shader>
 void rasterize_tile(const Shader& shader, const pr::TileJob& job, pr::RasterStats* stats) {
     alignas(32) pr::FragmentBlock<kN> fb;
@@ -282,14 +726,34 @@ void rasterize_tile(const Shader& shader, const pr::TileJob& job, pr::RasterStat
     }
 
     std::uint64_t shaded = 0, depth_failed = 0;
-    simd::F32 lane_f;
-    {
-        alignas(32) float tmp[kN];
-        for (int i = 0; i < kN; ++i) tmp[i] = static_cast<float>(i);
-        lane_f = simd::load_f32(tmp);
-    }
     const simd::I32 lane_i = simd::iota_i32(0);
     const std::int32_t nvary = job.varying_count;
+    const DepthRowsFns depth_fns = depth_rows_for(job);
+    const std::ptrdiff_t cbpp = ::pixlit::bytes_per_pixel(job.color.format);
+    const std::ptrdiff_t dbpp = job.has_depth ? ::pixlit::bytes_per_depth(job.depth.format) : 0;
+
+    // Per triangle: plane products for the blocks of its box (z, then 1/w, then v/w).
+    alignas(32) float zx[pr::kTileSize];
+    alignas(32) float qx[pr::kTileSize];
+    alignas(32) float vx[pr::kMaxVaryings][pr::kTileSize];
+    RowMasks rm;
+    RowBlocks rb;
+    rb.tile_y = job.tile_y;
+    rb.zmin = job.depth_min;
+    rb.zmax = job.depth_max;
+    rb.depth_write = job.depth_write;
+    rb.depth_func = job.depth_func;
+    rb.zx = zx;
+    rb.color_stride = job.color.stride_bytes;
+    rb.depth_stride = job.has_depth ? job.depth.stride_bytes : 0;
+    ShadeRows sr;
+    sr.tile_y = job.tile_y;
+    sr.color_stride = job.color.stride_bytes;
+    sr.format = job.color.format;
+    sr.nvary = nvary;
+    sr.qx = qx;
+    sr.vx = vx;
+    sr.fixed_count = job.fixed_count;
 
     for (std::int32_t ti = 0; ti < job.triangle_count; ++ti) {
         const auto* tri = reinterpret_cast<const pr::TriangleRecord*>(
@@ -312,7 +776,6 @@ void rasterize_tile(const Shader& shader, const pr::TileJob& job, pr::RasterStat
 
         // Trivial reject / accept per edge over the rectangle [rx0, rx1) x [ry0, ry1).
         int live = 0;
-        std::int32_t ea[3], eb[3];
         std::int64_t ec[3];
         bool rejected = false;
         for (int k = 0; k < 3; ++k) {
@@ -327,182 +790,86 @@ void rasterize_tile(const Shader& shader, const pr::TileJob& job, pr::RasterStat
                 break;
             }
             if (emin >= 0) continue;   // trivially accepted over the rectangle
-            ea[live] = e.a;
-            eb[live] = e.b;
+            rb.ea[live] = e.a;
+            rb.eb[live] = e.b;
             ec[live] = e.c;
             ++live;
         }
         if (rejected) continue;
+        rb.live = live;
+        const DepthRowsFn depth_pass = depth_fns.fn[live > 0 ? 1 : 0];
+
+        // Blocks are aligned to kN inside the tile, so every lane is inside the tile.
+        const std::int32_t bx_begin = job.tile_x + ((rx0 - job.tile_x) / kN) * kN;
+        const std::int32_t nb = (rx1 - bx_begin + kN - 1) / kN;
+        const std::int32_t o_begin = bx_begin - job.tile_x, o_end = o_begin + nb * kN;
+        rb.bx_begin = bx_begin;
+        rb.nb = nb;
+        rb.rx0 = rx0;
+        rb.rx1 = rx1;
+        // Blocks wholly inside [rx0, rx1) need no range compare; blocks wholly inside the
+        // job's rectangle (inside the view and viewport, written by no other thread) may be
+        // loaded and stored as whole vectors.
+        rb.inner_b0 = (rx0 - bx_begin + kN - 1) / kN;
+        rb.inner_b1 = (rx1 - bx_begin) / kN;
+        rb.full_b0 = job.x0 > bx_begin ? (job.x0 - bx_begin + kN - 1) / kN : 0;
+        rb.full_b1 = job.x1 > bx_begin ? (job.x1 - bx_begin) / kN : 0;
+        for (int k = 0; k < live; ++k)
+            rb.erow[k] = simd::set1_i32(wrap_i32(ec[k] + static_cast<std::int64_t>(rb.ea[k]) * bx_begin +
+                                                 static_cast<std::int64_t>(rb.eb[k]) * ry0)) +
+                         simd::mullo(simd::set1_i32(rb.ea[k]), lane_i);
 
         const pr::PlaneSetup* planes = pr::record_planes(tri);
-        const std::int32_t* fixed = reinterpret_cast<const std::int32_t*>(planes + 1 + nvary);
         const TilePlane zp = tile_plane(tri->z, *tri, job.tile_x, job.tile_y);
+        plane_products(zp.dx, o_begin, o_end, zx);
+        rb.zt = zp.t;
+        rb.zdy = zp.dy;
         TilePlane qp{0.0f, 0.0f, 0.0f};
         TilePlane vp[pr::kMaxVaryings];
         if (nvary > 0) {
             qp = tile_plane(planes[0], *tri, job.tile_x, job.tile_y);
-            for (std::int32_t k = 0; k < nvary; ++k)
+            plane_products(qp.dx, o_begin, o_end, qx);
+            for (std::int32_t k = 0; k < nvary; ++k) {
                 vp[k] = tile_plane(planes[1 + k], *tri, job.tile_x, job.tile_y);
+                plane_products(vp[k].dx, o_begin, o_end, vx[k]);
+            }
         }
         fb.front_facing = tri->front_facing;
 
-        // Blocks are aligned to kN inside the tile, so every lane is inside the tile.
-        const std::int32_t bx_begin = job.tile_x + ((rx0 - job.tile_x) / kN) * kN;
-        for (std::int32_t py = ry0; py < ry1; ++py) {
-            const float fj = static_cast<float>(py - job.tile_y);
-#if defined(__GNUC__)
-            // Tile rows are a stride apart, which hardware prefetchers follow poorly: fetch
-            // the colour and depth bytes of the row two ahead.
-            if (py + 2 < ry1) {
-                const std::int32_t vyp = py + 2 - job.color.origin_y;
-                const std::uint8_t* cp = job.color.row(vyp) +
-                    static_cast<std::ptrdiff_t>(rx0 - job.color.origin_x) * ::pixlit::bytes_per_pixel(job.color.format);
-                const std::ptrdiff_t cbytes = static_cast<std::ptrdiff_t>(rx1 - rx0) * ::pixlit::bytes_per_pixel(job.color.format);
-                for (std::ptrdiff_t o = 0; o < cbytes; o += 64) __builtin_prefetch(cp + o, 1);
-                if (job.has_depth) {
-                    const std::uint8_t* dp = job.depth.row(vyp) +
-                        static_cast<std::ptrdiff_t>(rx0 - job.depth.origin_x) * ::pixlit::bytes_per_depth(job.depth.format);
-                    const std::ptrdiff_t dbytes = static_cast<std::ptrdiff_t>(rx1 - rx0) * ::pixlit::bytes_per_depth(job.depth.format);
-                    for (std::ptrdiff_t o = 0; o < dbytes; o += 64) __builtin_prefetch(dp + o, 1);
-                }
-            }
-#endif
-            simd::I32 erow[3];
-            for (int k = 0; k < live; ++k)
-                erow[k] = simd::set1_i32(wrap_i32(ec[k] + static_cast<std::int64_t>(ea[k]) * bx_begin +
-                                                  static_cast<std::int64_t>(eb[k]) * py)) +
-                          simd::mullo(simd::set1_i32(ea[k]), lane_i);
-            for (std::int32_t bx = bx_begin; bx < rx1; bx += kN) {
-                // Blocks wholly inside [rx0, rx1) need no range compare.
-                simd::M32 cover = (bx >= rx0 && bx + kN <= rx1)
-                                      ? simd::mask_true()
-                                      : (simd::iota_i32(bx) >= simd::set1_i32(rx0)) &
-                                            (simd::iota_i32(bx) < simd::set1_i32(rx1));
-                for (int k = 0; k < live; ++k) {
-                    cover = cover & (erow[k] >= simd::set1_i32(0));
-                    erow[k] = erow[k] + simd::set1_i32(static_cast<std::int32_t>(
-                                            static_cast<std::uint32_t>(ea[k]) * static_cast<std::uint32_t>(kN)));
-                }
-                std::uint32_t mask = simd::movemask(cover);
-                if (mask == 0) continue;
+        const std::int32_t vy0 = ry0 - job.color.origin_y;   // view row of the first row
+        rb.py = ry0;
+        rb.pf_end = ry1;
+        rb.color_pf = job.color.row(vy0) + static_cast<std::ptrdiff_t>(rx0 - job.color.origin_x) * cbpp;
+        rb.color_bytes = static_cast<std::ptrdiff_t>(rx1 - rx0) * cbpp;
+        rb.depth = nullptr;
+        rb.depth_pf = nullptr;
+        rb.depth_bytes = 0;
+        if (job.has_depth) {
+            std::uint8_t* drow = job.depth.row(vy0);
+            rb.depth = drow + static_cast<std::ptrdiff_t>(bx_begin - job.depth.origin_x) * dbpp;
+            rb.depth_pf = drow + static_cast<std::ptrdiff_t>(rx0 - job.depth.origin_x) * dbpp;
+            rb.depth_bytes = static_cast<std::ptrdiff_t>(rx1 - rx0) * dbpp;
+        }
+        sr.bx_begin = bx_begin;
+        sr.nb = nb;
+        sr.full_b0 = rb.full_b0;
+        sr.full_b1 = rb.full_b1;
+        sr.py = ry0;
+        sr.crow = job.color.row(vy0);
+        sr.vx_begin = bx_begin - job.color.origin_x;
+        sr.qp = &qp;
+        sr.vp = vp;
+        sr.w_min = tri->w_min;
+        sr.tri = tri;
+        sr.fixed = reinterpret_cast<const std::int32_t*>(planes + 1 + nvary);
 
-                const simd::F32 fi = simd::set1_f32(static_cast<float>(bx - job.tile_x)) + lane_f;
-                simd::F32 z = eval_plane(zp, fi, fj);
-                z = simd::max(simd::min(z, simd::set1_f32(job.depth_max)), simd::set1_f32(job.depth_min));
-                const std::int32_t vx0 = bx - job.depth.origin_x;   // view-relative x of lane 0
-                const std::int32_t vy = py - job.color.origin_y;
-                const int lo = rx0 > bx ? rx0 - bx : 0;             // lanes [lo, hi) in the view
-                const int hi = rx1 - bx < kN ? rx1 - bx : kN;
-                // Whole-vector loads and stores (blending unchanged lanes back) are allowed
-                // when every lane is inside the rectangle this tile job owns: inside the view
-                // and viewport, and written by no other thread.
-                const bool full = bx >= job.x0 && bx + kN <= job.x1;
-                if (job.has_depth) {
-                    std::uint8_t* drow = job.depth.row(vy);
-                    const std::uint32_t before = mask;
-                    switch (job.depth.format) {
-                        case ::pixlit::DepthFormat::d16: {
-                            std::uint16_t* d = reinterpret_cast<std::uint16_t*>(drow) + vx0;
-                            const simd::I32 q = depth_to_d16(z);
-                            if (full) {
-                                const simd::I32 old = simd::load_u16(d);
-                                mask &= simd::movemask(depth_compare(job.depth_func, q, old));
-                                if (job.depth_write && mask != 0)
-                                    simd::store_u16(d, simd::select(simd::mask_from_bits(mask), q, old));
-                                break;
-                            }
-                            alignas(32) std::int32_t old[kN] = {};
-                            for (int i = lo; i < hi; ++i) old[i] = d[i];
-                            mask &= simd::movemask(depth_compare(job.depth_func, q, simd::load_i32(old)));
-                            if (job.depth_write && mask != 0) {
-                                alignas(32) std::int32_t nq[kN];
-                                simd::store(nq, q);
-                                for (int i = lo; i < hi; ++i)
-                                    if ((mask >> i) & 1u) d[i] = static_cast<std::uint16_t>(nq[i]);
-                            }
-                            break;
-                        }
-                        case ::pixlit::DepthFormat::d32: {
-                            std::uint32_t* d = reinterpret_cast<std::uint32_t*>(drow) + vx0;
-                            const simd::I32 q = depth_to_d32_biased(z);
-                            if (full) {
-                                const simd::I32 bias = simd::set1_i32(static_cast<std::int32_t>(0x80000000u));
-                                const simd::I32 old = simd::load_i32(reinterpret_cast<const std::int32_t*>(d)) ^ bias;
-                                mask &= simd::movemask(depth_compare(job.depth_func, q, old));
-                                if (job.depth_write && mask != 0)
-                                    simd::store(reinterpret_cast<std::int32_t*>(d),
-                                                simd::select(simd::mask_from_bits(mask), q, old) ^ bias);
-                                break;
-                            }
-                            alignas(32) std::int32_t old[kN] = {};
-                            for (int i = lo; i < hi; ++i)
-                                old[i] = static_cast<std::int32_t>(d[i] ^ 0x80000000u);
-                            mask &= simd::movemask(depth_compare(job.depth_func, q, simd::load_i32(old)));
-                            if (job.depth_write && mask != 0) {
-                                alignas(32) std::int32_t nq[kN];
-                                simd::store(nq, q);
-                                for (int i = lo; i < hi; ++i)
-                                    if ((mask >> i) & 1u)
-                                        d[i] = static_cast<std::uint32_t>(nq[i]) ^ 0x80000000u;
-                            }
-                            break;
-                        }
-                        case ::pixlit::DepthFormat::f32: {
-                            float* d = reinterpret_cast<float*>(drow) + vx0;
-                            if (full) {
-                                const simd::F32 old = simd::load_f32(d);
-                                mask &= simd::movemask(depth_compare(job.depth_func, z, old));
-                                if (job.depth_write && mask != 0)
-                                    simd::store(d, simd::select(simd::mask_from_bits(mask), z, old));
-                                break;
-                            }
-                            alignas(32) float old[kN] = {};
-                            for (int i = lo; i < hi; ++i) old[i] = d[i];
-                            mask &= simd::movemask(depth_compare(job.depth_func, z, simd::load_f32(old)));
-                            if (job.depth_write && mask != 0) {
-                                alignas(32) float nz[kN];
-                                simd::store(nz, z);
-                                for (int i = lo; i < hi; ++i)
-                                    if ((mask >> i) & 1u) d[i] = nz[i];
-                            }
-                            break;
-                        }
-                    }
-                    if (before != mask) depth_failed += count_bits(before & ~mask);
-                    if (mask == 0) continue;
-                }
-
-                fb.x0 = bx;
-                fb.y = py;
-                fb.mask = mask;
-                simd::store(fb.z, z);
-                if (nvary > 0) {
-                    const simd::F32 q = eval_plane(qp, fi, fj);
-                    // Uncovered lanes may hold any q (even 0 or negative): force 1 there so
-                    // that every lane stays finite.
-                    const simd::F32 qs = simd::select(cover, q, simd::set1_f32(1.0f));
-                    const simd::F32 w = simd::set1_f32(1.0f) / qs;
-                    // The 1/w planes are scaled by 1/w_min (so their values stay <= 1 for any
-                    // clip w); the true clip w is w * w_min.
-                    simd::store(fb.w, w * simd::set1_f32(tri->w_min));
-                    for (std::int32_t k = 0; k < nvary; ++k) {
-                        const simd::F32 v = eval_plane(vp[k], fi, fj) * w;
-                        simd::store(fb.v[k], v);
-                        if constexpr (Shader::kWantsDerivatives) {
-                            const simd::F32 ddx = (simd::set1_f32(vp[k].dx) - v * simd::set1_f32(qp.dx)) * w;
-                            const simd::F32 ddy = (simd::set1_f32(vp[k].dy) - v * simd::set1_f32(qp.dy)) * w;
-                            simd::store(fb.dvdx[k], ddx);
-                            simd::store(fb.dvdy[k], ddy);
-                        }
-                    }
-                }
-                if (job.fixed_count > 0)
-                    interpolate_fixed(*tri, fixed, job.fixed_count, bx, py, mask, fb);
-
-                shader.shade(fb, cb);
-                write_color<Shader>(job.color, bx - job.color.origin_x, vy, mask, full, cb);
-                shaded += count_bits(mask);
-            }
+        const std::int32_t chunk_rows = kChunkFloats / (nb * kN);
+        for (std::int32_t py = ry0; py < ry1; py += chunk_rows) {
+            const std::int32_t rows = ry1 - py < chunk_rows ? ry1 - py : chunk_rows;
+            rb.rows = rows;
+            sr.rows = rows;
+            depth_failed += depth_pass(rb, rm);
+            shaded += shade_rows(shader, sr, rm, fb, cb);
         }
     }
     PIXLIT_RASTER_STAT(stats, pixels_shaded, shaded);
