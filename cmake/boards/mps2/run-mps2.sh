@@ -17,7 +17,10 @@ cfg="enable=on,target=native,arg=$(q "$(basename "$elf")")"
 for a in "$@"; do cfg="$cfg,arg=$(q "$a")"; done
 limit=${PIXLIT_MPS2_TIMEOUT:-900}
 status=0
-timeout "$limit" "${QEMU_SYSTEM_ARM:-qemu-system-arm}" \
+# --foreground: keep QEMU in the caller's process group, so that when an outer limit (ctest's
+# TIMEOUT, the CI step's timeout) kills the group, QEMU goes too; without it timeout makes a
+# group of its own and an orphaned QEMU ran on for the full $limit after the step had failed.
+timeout --foreground "$limit" "${QEMU_SYSTEM_ARM:-qemu-system-arm}" \
     -M "$machine" -nographic -monitor none -serial none \
     -semihosting-config "$cfg" -kernel "$elf" || status=$?
 case $status in
