@@ -6,6 +6,7 @@
 #include <cmath>
 #include <cstdint>
 #include <random>
+#include <string>
 #include <vector>
 
 #include "perpixel_render_util.h"
@@ -162,6 +163,68 @@ TEST_CASE("render: a mip chain that does not belong to its texture is refused be
     CHECK(pixlit_test::pp::render_image(q.s.scene, o).status == pixlit::Status::invalid_value);
     q.s.objects[0].normal_map = nm;
     CHECK(pixlit_test::pp::render_image(q.s.scene, o).status == pixlit::Status::ok);
+}
+
+}  // namespace
+
+namespace {
+
+// The "tests" variant set's textured key: one positional light with attenuation, specular,
+// local viewer, normal map and base texture (per-vertex attenuation, no self-shadowing),
+// both textures with chains.
+struct TexturedQuad {
+    MippedQuad q{demo::QuadScene::dir};
+    demo::OwnedTexture colors = demo::brick_colors(128);
+    std::vector<std::uint32_t> memory;
+    pixlit::MipChain chain;
+    TexturedQuad() {
+        const pixlit::TextureView c = colors.view();
+        memory.assign(pixlit::mip_chain_bytes(c.width, c.height, c.format) / 4u + 1u, 0u);
+        REQUIRE(pixlit::build_mip_chain(c, memory.data(), memory.size() * 4u, pixlit::MipContent::color, &chain) ==
+                pixlit::Status::ok);
+        pl::SceneObject& o = q.s.objects[0];
+        o.base_texture = c;
+        o.base_texture_mips = &chain;
+        q.s.lights[0].position_world = glm::vec4(0.3f, 0.4f, 1.5f, 1.0f);
+        q.s.lights[0].k1 = 0.2f;
+        q.s.scene.local_viewer = true;
+    }
+};
+
+pl::RenderOptions textured(pl::Path path, pl::TexFilter f) {
+    pl::RenderOptions o = trilinear(path);
+    o.filter = f;
+    o.self_shadow = false;
+    o.per_pixel_attenuation = false;
+    return o;
+}
+
+TEST_CASE("trilinear with a base texture: kernels agree across ISAs, and with the reference as bilinear does") {
+    TexturedQuad t;
+    const pl::Scene& sc = t.q.s.scene;
+    for (pl::Path path : {pl::Path::texel_matrix, pl::Path::surface_local}) {
+        Image tri, ref_tri, bil, ref_bil;
+        if (!pixlit_test::pp::render_checked(sc, textured(path, pl::TexFilter::trilinear), &tri)) continue;
+        REQUIRE(pixlit_test::pp::render_checked(sc, textured(pl::Path::reference, pl::TexFilter::trilinear), &ref_tri));
+        REQUIRE(pixlit_test::pp::render_checked(sc, textured(path, pl::TexFilter::bilinear), &bil));
+        REQUIRE(pixlit_test::pp::render_checked(sc, textured(pl::Path::reference, pl::TexFilter::bilinear), &ref_bil));
+        // The per-vertex attenuation is the dominant error in both settings; the filtering
+        // adds at most a rounding step.
+        const auto et = compare(tri, ref_tri), eb = compare(bil, ref_bil);
+        MESSAGE(std::string(pl::path_name(path)) << " textured: trilinear max " << et.max_diff << " rmse " << et.rmse
+                                    << ", bilinear max " << eb.max_diff << " rmse " << eb.rmse);
+        CHECK(et.max_diff <= eb.max_diff + 1);
+        CHECK(et.rmse <= eb.rmse + 0.05);
+        CHECK(compare(ref_tri, ref_bil).max_diff > 4);   // the chains are read
+        pl::RenderOptions o = textured(path, pl::TexFilter::trilinear);
+        for (pixlit::Isa isa : {pixlit::Isa::sse2, pixlit::Isa::avx2, pixlit::Isa::neon}) {
+            if (!pixlit::isa_supported(isa)) continue;
+            o.isa = isa;
+            Image other;
+            REQUIRE(pixlit_test::pp::render_checked(sc, o, &other));
+            CHECK(compare(other, tri).max_diff == 0);
+        }
+    }
 }
 
 }  // namespace
