@@ -28,6 +28,15 @@ endif()
 option(PIXLIT_HOST_IO "Build host image I/O (stb_image, stb_image_write)" ${_pixlit_hosted})
 option(PIXLIT_THREADS "Allow rendering tiles on several threads" ${_pixlit_hosted})
 option(PIXLIT_STATS "Compile raster statistics counters" ON)
+# The raster's depth pass has code specialised per depth function (less, lequal) on top of
+# the generic one: faster on hosts, about 3x more depth-pass code. Off on bare metal, where
+# flash counts more (docs/embedded.md has the sizes).
+if(PIXLIT_BARE_METAL)
+  set(_pixlit_raster_specialize OFF)
+else()
+  set(_pixlit_raster_specialize ON)
+endif()
+option(PIXLIT_RASTER_SPECIALIZE "Raster depth pass specialised per depth function (speed over code size)" ${_pixlit_raster_specialize})
 option(PIXLIT_WERROR "Treat warnings as errors" OFF)
 set(PIXLIT_SANITIZE "" CACHE STRING "Sanitizers for every pixlit target, e.g. address,undefined")
 

@@ -430,9 +430,11 @@ inline std::uint64_t depth_rows(RowBlocks& r, RowMasks& out) {
             return simd::set1_i32(static_cast<std::int32_t>(static_cast<std::uint32_t>(a) *
                                                             static_cast<std::uint32_t>(kN)));
         };
-        r0 = r.erow[0];
-        s0 = step(r.ea[0]);
-        t0 = simd::set1_i32(r.eb[0]);
+        if (r.live > 0) {   // live == 0 runs here too when PIXLIT_RASTER_SPECIALIZE is 0
+            r0 = r.erow[0];
+            s0 = step(r.ea[0]);
+            t0 = simd::set1_i32(r.eb[0]);
+        }
         if (r.live > 1) {
             r1 = r.erow[1];
             s1 = step(r.ea[1]);
@@ -586,16 +588,25 @@ struct DepthRowsFns {
 
 template <DepthKind DK, int F>
 inline DepthRowsFns depth_rows_fns() {
+#if PIXLIT_RASTER_SPECIALIZE
     return DepthRowsFns{{&depth_rows<DK, F, false>, &depth_rows<DK, F, true>}};
+#else
+    // One copy: the edge-testing pass also serves triangles with no live edge.
+    return DepthRowsFns{{&depth_rows<DK, F, true>, &depth_rows<DK, F, true>}};
+#endif
 }
 
 template <DepthKind DK>
 inline DepthRowsFns depth_rows_for(pr::DepthFunc f) {
+#if !PIXLIT_RASTER_SPECIALIZE
+    (void)f;
+#else
     switch (f) {
         case pr::DepthFunc::less: return depth_rows_fns<DK, static_cast<int>(pr::DepthFunc::less)>();
         case pr::DepthFunc::lequal: return depth_rows_fns<DK, static_cast<int>(pr::DepthFunc::lequal)>();
         default: break;
     }
+#endif
     return depth_rows_fns<DK, kDynamicFunc>();
 }
 
