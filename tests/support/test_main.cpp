@@ -11,6 +11,8 @@
 
 #include <cstdio>
 
+#include "golden.h"
+
 extern "C" {
 // Read by the bare-metal fault handler (a weak reference there). Points at doctest's static
 // test-case name, so it stays valid for the whole run.
@@ -20,12 +22,15 @@ const char* volatile pixlit_current_test = nullptr;
 namespace {
 
 struct CurrentTestListener : doctest::IReporter {
-    explicit CurrentTestListener(const doctest::ContextOptions&) {}
+    // Quiet while regenerating goldens: stdout then carries table lines to paste, and a
+    // trace line on stderr would interleave with them when both go to one file.
+    explicit CurrentTestListener(const doctest::ContextOptions&) : quiet_(pixlit::test::regenerate_goldens()) {}
     void report_query(const doctest::QueryData&) override {}
     void test_run_start() override {}
     void test_run_end(const doctest::TestRunStats&) override {}
     void test_case_start(const doctest::TestCaseData& tc) override {
         pixlit_current_test = tc.m_name;
+        if (quiet_) return;
         std::fprintf(stderr, "[pixlit] test case: %s\n", tc.m_name);
         std::fflush(stderr);
     }
@@ -37,6 +42,9 @@ struct CurrentTestListener : doctest::IReporter {
     void log_assert(const doctest::AssertData&) override {}
     void log_message(const doctest::MessageData&) override {}
     void test_case_skipped(const doctest::TestCaseData&) override {}
+
+private:
+    bool quiet_ = false;
 };
 
 }  // namespace
