@@ -652,6 +652,22 @@ struct ShadeRows {
     std::int32_t fixed_count = 0;
 };
 
+// How many leading varyings get screen-space derivatives: Shader::kDerivativeVaryings when
+// the shader declares it (a texture lookup needs only its uv slots), else all of them. The
+// dvdx/dvdy rows past it are left unwritten.
+template <class Shader, class = void>
+struct DerivativeVaryings {
+    static constexpr std::int32_t value = pr::kMaxVaryings;
+};
+template <class Shader>
+struct DerivativeVaryings<Shader, decltype(void(Shader::kDerivativeVaryings))> {
+    static constexpr std::int32_t value = Shader::kDerivativeVaryings;
+};
+template <class Shader>
+constexpr std::int32_t derivative_varyings() {
+    return DerivativeVaryings<Shader>::value;
+}
+
 // Pass 2 for the rows of one chunk: varyings, shader, colour for every block with a passing
 // lane. fb.front_facing is set by the caller. Returns the lanes shaded.
 template <class Shader>
@@ -697,6 +713,7 @@ inline std::uint64_t shade_rows(const Shader& shader, ShadeRows& r, const RowMas
                     const simd::F32 v = (simd::set1_f32(vrow[k]) + simd::load_f32(r.vx[k] + ox)) * w;
                     simd::store(fb.v[k], v);
                     if constexpr (Shader::kWantsDerivatives) {
+                        if (k >= derivative_varyings<Shader>()) continue;
                         const simd::F32 ddx = (simd::set1_f32(r.vp[k].dx) - v * simd::set1_f32(r.qp->dx)) * w;
                         const simd::F32 ddy = (simd::set1_f32(r.vp[k].dy) - v * simd::set1_f32(r.qp->dy)) * w;
                         simd::store(fb.dvdx[k], ddx);
