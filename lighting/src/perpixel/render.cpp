@@ -6,6 +6,7 @@
 #include <cstring>
 
 #include "kernel_isa.h"
+#include "variant_list.h"
 #include "pixlit/lighting/tangent_frame.h"
 #include "pixlit/raster/raster.h"
 
@@ -98,18 +99,20 @@ EyeLight to_eye(const SceneLight& l, const glm::mat4& view) {
     const glm::vec3 s = glm::mat3(view) * l.spot_direction_world;
     const float sl = glm::length(s);
     e.spot_dir = sl > 0.0f ? s / sl : glm::vec3(0, 0, -1);
-    e.cos_cutoff = l.spot_cutoff_deg >= 180.0f ? -1.0f
-                                               : std::cos(l.spot_cutoff_deg * 3.14159265358979f / 180.0f);
+    e.cos_cutoff = -1.0f;
+    if constexpr (detail::kAnyPositionalLight && detail::feature_compiled(kFeatSpot))
+        if (l.spot_cutoff_deg < 180.0f) e.cos_cutoff = std::cos(l.spot_cutoff_deg * 3.14159265358979f / 180.0f);
     return e;
 }
 
 // att * spot at an eye-space point (the GL per-vertex terms).
 float att_spot(const SceneLight& l, const EyeLight& e, const glm::vec3& p_eye) {
+    if constexpr (!detail::kAnyPositionalLight) return 1.0f;
     if (e.position.w == 0.0f) return 1.0f;
     const glm::vec3 d = glm::vec3(e.position) - p_eye;
     const float dist = glm::length(d);
     float a = 1.0f / (l.k0 + l.k1 * dist + l.k2 * dist * dist);
-    if (e.cos_cutoff > -1.0f) {
+    if (detail::feature_compiled(kFeatSpot) && e.cos_cutoff > -1.0f) {
         const glm::vec3 ln = dist > 0.0f ? d / dist : glm::vec3(0, 0, 1);
         const float c = -glm::dot(ln, e.spot_dir);
         a *= c >= e.cos_cutoff ? (l.spot_exponent == 0.0f ? 1.0f : std::pow(c > 0.0f ? c : 0.0f, l.spot_exponent)) : 0.0f;
@@ -216,7 +219,7 @@ struct WorkspaceLayout {
 WorkspaceLayout workspace_layout(const Scene& scene, const RenderOptions& opt, std::int32_t w,
                                  std::int32_t h) {
     WorkspaceLayout l;
-    if (uses_cube_map(opt.rung) && opt.cube_map == nullptr &&
+    if (detail::kAnyCubeMapRung && uses_cube_map(opt.rung) && opt.cube_map == nullptr &&
         (opt.path == Path::surface_local || opt.path == Path::texel_matrix))
         l.cube_bytes = cube::cube_map_bytes(opt.cube_size);
     l.vertex_offset = align_up(l.cube_bytes);
@@ -332,7 +335,7 @@ Status render(const Scene& scene, const RenderOptions& opt, const ColorView& col
     std::uint8_t* base = static_cast<std::uint8_t*>(workspace);
     base += (kAlign - (reinterpret_cast<std::uintptr_t>(base) & (kAlign - 1))) & (kAlign - 1);
     const std::uint8_t* cube_texels = opt.cube_map;
-    if (wl.cube_bytes > 0) {
+    if (detail::kAnyCubeMapRung && wl.cube_bytes > 0) {
         cube::CubeMapView cv;
         st = cube::generate_normalization_cube_map(base + wl.cube_offset, wl.cube_bytes, opt.cube_size, &cv);
         if (st != Status::ok) return st;
@@ -401,14 +404,18 @@ Status render(const Scene& scene, const RenderOptions& opt, const ColorView& col
         // ---- vertex stage ------------------------------------------------------------------
         const glm::mat4 mv = scene.camera.view * o.model;
         const glm::mat4 mvp = scene.camera.projection * mv;
-        const glm::mat3 mv3(mv);
-        const glm::mat3 nm = glm::transpose(glm::inverse(mv3));
-        const glm::mat4 inv_mv = glm::inverse(mv);
+        constexpr bool kSl = detail::path_compiled(Path::surface_local);
+        constexpr bool kPv = detail::path_compiled(Path::per_vertex);
+        constexpr bool kEyeFrame = detail::path_compiled(Path::texel_matrix) || detail::path_compiled(Path::reference);
+        glm::mat3 nm(1.0f);
+        if constexpr (kPv || kEyeFrame) nm = glm::transpose(glm::inverse(glm::mat3(mv)));
+        glm::mat4 inv_mv(1.0f);
+        if constexpr (kSl) inv_mv = glm::inverse(mv);
         const glm::vec3 eye_object = glm::vec3(inv_mv * glm::vec4(0, 0, 0, 1));
         glm::vec3 view_dir_object = glm::mat3(inv_mv) * glm::vec3(0, 0, 1);
-        view_dir_object = glm::normalize(view_dir_object);
+        if constexpr (kSl) view_dir_object = glm::normalize(view_dir_object);
         glm::vec4 light_object[kMaxPerPixelLights];
-        for (std::int32_t i = 0; i < scene.light_count; ++i) {
+        for (std::int32_t i = 0; kSl && i < scene.light_count; ++i) {
             const glm::vec4& pe = eye_lights[i].position;
             light_object[i] = inv_mv * pe;
             if (pe.w == 0.0f) light_object[i] = glm::vec4(glm::normalize(glm::vec3(light_object[i])), 0.0f);
@@ -427,7 +434,7 @@ Status render(const Scene& scene, const RenderOptions& opt, const ColorView& col
                 var[lay.uv] = t.x;
                 var[lay.uv + 1] = t.y;
             }
-            if (k.path == Path::per_vertex) {
+            if constexpr (kPv) if (k.path == Path::per_vertex) {
                 glm::vec3 n = nm * n_obj;
                 const float nl = glm::length(n);
                 n = nl > 0.0f ? n / nl : glm::vec3(0.0f);
@@ -442,7 +449,7 @@ Status render(const Scene& scene, const RenderOptions& opt, const ColorView& col
                     const float ndl = glm::dot(n, l);
                     const float d = ndl > 0.0f ? ndl : 0.0f;
                     for (int c = 0; c < 3; ++c) pri[c] += a * (kl.ambient[c] + d * kl.diffuse[c]);
-                    if (ndl > 0.0f && (k.features & kFeatSpecular)) {
+                    if (detail::feature_compiled(kFeatSpecular) && ndl > 0.0f && (k.features & kFeatSpecular)) {
                         const glm::vec3 h = glm::normalize(l + view);
                         const float ndh = glm::dot(n, h);
                         const float s = mat.shininess == 0.0f ? 1.0f : std::pow(ndh > 0.0f ? ndh : 0.0f, mat.shininess);
@@ -461,7 +468,7 @@ Status render(const Scene& scene, const RenderOptions& opt, const ColorView& col
                 t_obj = glm::vec3(t4);
                 b_obj = t4.w * glm::cross(n_obj, t_obj);
             }
-            if (k.path == Path::surface_local) {
+            if constexpr (kSl) if (k.path == Path::surface_local) {
                 // GeForce2 set-up: object-space L and V, moved into the tangent frame by its
                 // transpose. Under a non-uniform model scale the object-space angles are not
                 // the eye-space ones: the error this path is known for (tests measure it).
@@ -482,6 +489,7 @@ Status render(const Scene& scene, const RenderOptions& opt, const ColorView& col
             }
             // texel matrix and reference: T, B, N through the normal matrix (correct for any
             // invertible modelview), scaled together so that the geometric normal is unit.
+            if constexpr (!kEyeFrame) continue;
             const glm::vec3 n_e = nm * n_obj;
             const float len = glm::length(n_e);
             const float s = len > 0.0f ? 1.0f / len : 1.0f;
