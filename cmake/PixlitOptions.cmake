@@ -140,6 +140,12 @@ if(CMAKE_CXX_COMPILER_ID MATCHES "GNU|Clang")
   target_compile_options(pixlit_library_flags INTERFACE
     $<$<COMPILE_LANGUAGE:CXX>:-fno-exceptions -fno-rtti>)
 endif()
+if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU" AND PIXLIT_ENABLE_NEON AND NOT _pixlit_neon_baseline)
+  # 32-bit Arm with NEON: GCC 12.2 miscompiles the scalar lane backend's memcpy bit casts at
+  # -O3 (docs/ontarget.md, "armv7 findings"); -fno-strict-aliasing avoids it. Here, not only
+  # in our toolchain file, so that a user's own armv7 toolchain gets it too.
+  target_compile_options(pixlit_library_flags INTERFACE -fno-strict-aliasing)
+endif()
 if(_pixlit_bare_metal)
   # No threads on bare metal, so function-local statics need no thread-safe guard: the guard
   # (__cxa_guard_acquire) would pull about 4 KiB of libstdc++ exception support into the app.
