@@ -31,7 +31,7 @@ option(PIXLIT_STATS "Compile raster statistics counters" ON)
 # The raster's depth pass has code specialised per depth function (less, lequal) on top of
 # the generic one: faster on hosts, about 3x more depth-pass code. Off on bare metal, where
 # flash counts more (docs/embedded.md has the sizes).
-if(PIXLIT_BARE_METAL)
+if(_pixlit_bare_metal)
   set(_pixlit_raster_specialize OFF)
 else()
   set(_pixlit_raster_specialize ON)
