@@ -284,8 +284,9 @@ inline void interpolate_fixed(const pr::TriangleRecord& tri, const std::int32_t*
 
 enum class DepthKind : int { none, d16, d32, f32 };
 
-// Lanes of one chunk (bounds the stack arrays of RowMasks: 4 KiB of z).
-inline constexpr std::int32_t kChunkFloats = 1024;
+// Lanes of one chunk (bounds the stack arrays of RowMasks: 4 KiB of z). Bare metal: one
+// tile row (256 B of z, 6 KiB less stack); chunks only group rows, so the bytes are the same.
+inline constexpr std::int32_t kChunkFloats = PIXLIT_BARE_METAL ? pr::kTileSize : 1024;
 static_assert(kChunkFloats >= pr::kTileSize, "a chunk holds at least one tile row");
 
 // Pass-1 inputs for the rows of a triangle inside a tile (chunk by chunk).
