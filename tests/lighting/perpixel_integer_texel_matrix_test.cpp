@@ -65,35 +65,10 @@ TEST_CASE("perpixel integer: texel matrix at the integer rungs on quad-dir is wi
 }
 
 TEST_CASE("perpixel integer: under non-uniform scale the texel matrix integer rungs stay within their bound") {
-    pixlit::MeshSpec spec = pixlit::sphere_spec(1.0f, 32, 16);
-    const std::uint32_t nv = pixlit::required_vertices(spec), ni = pixlit::required_indices(spec);
-    std::vector<float> pos(3 * nv), nrm(3 * nv), uv(2 * nv), tan(4 * nv);
-    std::vector<std::uint32_t> idx(ni);
-    pixlit::MeshBuffers b;
-    b.positions = pos.data();
-    b.normals = nrm.data();
-    b.uvs = uv.data();
-    b.tangents = tan.data();
-    b.indices = idx.data();
-    b.index_type = pixlit::IndexType::u32;
-    b.vertex_capacity = nv;
-    b.index_capacity = ni;
-    pixlit::Mesh mesh;
-    REQUIRE(pixlit::generate_mesh(spec, b, &mesh) == pixlit::Status::ok);
-    pl::SceneObject obj;
-    obj.mesh = &mesh;
-    obj.material.specular = glm::vec3(0.6f);
-    obj.material.shininess = 20.0f;
-    obj.model = glm::rotate(glm::mat4(1.0f), 0.4f, glm::vec3(0, 0, 1)) * glm::scale(glm::mat4(1.0f), glm::vec3(2.0f, 0.5f, 1.0f));
-    pl::SceneLight light;
-    light.position_world = glm::vec4(glm::normalize(glm::vec3(0.6f, 0.7f, 0.5f)), 0.0f);
-    pl::Scene scene;
-    scene.objects = &obj;
-    scene.object_count = 1;
-    scene.lights = &light;
-    scene.light_count = 1;
-    scene.camera.view = glm::lookAt(glm::vec3(0, 0, 5), glm::vec3(0, 0, 0), glm::vec3(0, 1, 0));
-    scene.camera.projection = glm::perspective(0.8f, static_cast<float>(kW) / static_cast<float>(kH), 1.0f, 10.0f);
+    SphereScene sph;
+    build_sphere_scene(sph);
+    sph.obj.model = glm::rotate(glm::mat4(1.0f), 0.4f, glm::vec3(0, 0, 1)) * glm::scale(glm::mat4(1.0f), glm::vec3(2.0f, 0.5f, 1.0f));
+    const pl::Scene& scene = sph.scene;
     pl::RenderOptions o;
     o.self_shadow = false;
     o.path = pl::Path::reference;

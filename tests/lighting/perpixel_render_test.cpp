@@ -112,34 +112,10 @@ TEST_CASE("perpixel: each rung's error against the reference on quad-dir stays w
 
 TEST_CASE("perpixel: non-uniform scale breaks surface-local, not the texel matrix") {
     // A sphere squashed to (2, 0.5, 1): object-space angles are not eye-space angles.
-    pixlit::MeshSpec spec = pixlit::sphere_spec(1.0f, 32, 16);
-    const std::uint32_t nv = pixlit::required_vertices(spec), ni = pixlit::required_indices(spec);
-    std::vector<float> pos(3 * nv), nrm(3 * nv), uv(2 * nv), tan(4 * nv);
-    std::vector<std::uint32_t> idx(ni);
-    pixlit::MeshBuffers b;
-    b.positions = pos.data();
-    b.normals = nrm.data();
-    b.uvs = uv.data();
-    b.tangents = tan.data();
-    b.indices = idx.data();
-    b.index_type = pixlit::IndexType::u32;
-    b.vertex_capacity = nv;
-    b.index_capacity = ni;
-    pixlit::Mesh mesh;
-    REQUIRE(pixlit::generate_mesh(spec, b, &mesh) == pixlit::Status::ok);
-    pl::SceneObject obj;
-    obj.mesh = &mesh;
-    obj.material.specular = glm::vec3(0.6f);
-    obj.material.shininess = 20.0f;
-    pl::SceneLight light;
-    light.position_world = glm::vec4(glm::normalize(glm::vec3(0.6f, 0.7f, 0.5f)), 0.0f);
-    pl::Scene scene;
-    scene.objects = &obj;
-    scene.object_count = 1;
-    scene.lights = &light;
-    scene.light_count = 1;
-    scene.camera.view = glm::lookAt(glm::vec3(0, 0, 5), glm::vec3(0, 0, 0), glm::vec3(0, 1, 0));
-    scene.camera.projection = glm::perspective(0.8f, static_cast<float>(kW) / static_cast<float>(kH), 1.0f, 10.0f);
+    SphereScene sph;
+    build_sphere_scene(sph);
+    pl::SceneObject& obj = sph.obj;
+    const pl::Scene& scene = sph.scene;
     pl::RenderOptions o;
     o.self_shadow = false;
     Err err[2][2];   // [uniform, non-uniform][surface-local, texel matrix]

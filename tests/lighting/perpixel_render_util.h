@@ -11,7 +11,10 @@
 #include <vector>
 
 #include "pixlit/config.h"
+#include <glm/gtc/matrix_transform.hpp>
+
 #include "pixlit/core/color.h"
+#include "pixlit/core/mesh_gen.h"
 #include "pixlit/lighting/render.h"
 
 namespace pixlit_test {
@@ -73,6 +76,51 @@ inline bool render_checked(const pl::Scene& s, const pl::RenderOptions& o, Image
     }
     REQUIRE(out->status == pixlit::Status::ok);
     return true;
+}
+
+// One lit 32x16 sphere seen from z = 5 under a directional light: the scene of the
+// non-uniform-scale tests, which set obj.model. Not copyable (the scene points into it).
+struct SphereScene {
+    std::vector<float> pos, nrm, uv, tan;
+    std::vector<std::uint32_t> idx;
+    pixlit::Mesh mesh;
+    pl::SceneObject obj;
+    pl::SceneLight light;
+    pl::Scene scene;
+    SphereScene() = default;
+    SphereScene(const SphereScene&) = delete;
+    SphereScene& operator=(const SphereScene&) = delete;
+};
+
+inline void build_sphere_scene(SphereScene& s) {
+    const pixlit::MeshSpec spec = pixlit::sphere_spec(1.0f, 32, 16);
+    const std::uint32_t nv = pixlit::required_vertices(spec), ni = pixlit::required_indices(spec);
+    s.pos.assign(3 * nv, 0.0f);
+    s.nrm.assign(3 * nv, 0.0f);
+    s.uv.assign(2 * nv, 0.0f);
+    s.tan.assign(4 * nv, 0.0f);
+    s.idx.assign(ni, 0u);
+    pixlit::MeshBuffers b;
+    b.positions = s.pos.data();
+    b.normals = s.nrm.data();
+    b.uvs = s.uv.data();
+    b.tangents = s.tan.data();
+    b.indices = s.idx.data();
+    b.index_type = pixlit::IndexType::u32;
+    b.vertex_capacity = nv;
+    b.index_capacity = ni;
+    REQUIRE(pixlit::generate_mesh(spec, b, &s.mesh) == pixlit::Status::ok);
+    s.obj.mesh = &s.mesh;
+    s.obj.material.specular = glm::vec3(0.6f);
+    s.obj.material.shininess = 20.0f;
+    s.light.position_world = glm::vec4(glm::normalize(glm::vec3(0.6f, 0.7f, 0.5f)), 0.0f);
+    s.scene.objects = &s.obj;
+    s.scene.object_count = 1;
+    s.scene.lights = &s.light;
+    s.scene.light_count = 1;
+    s.scene.camera.view = glm::lookAt(glm::vec3(0, 0, 5), glm::vec3(0, 0, 0), glm::vec3(0, 1, 0));
+    s.scene.camera.projection =
+        glm::perspective(0.8f, static_cast<float>(kW) / static_cast<float>(kH), 1.0f, 10.0f);
 }
 
 }  // namespace pp
