@@ -309,9 +309,8 @@ struct PerPixelShader {
     static constexpr pl::VariantKey K = pl::decode(Code);
     static constexpr bool kInt = pl::is_integer_rung(K.rung);
     static constexpr bool kWantsDerivatives = Deriv;
-    // Only uv needs derivatives (mip level selection): render.cpp's layout_for puts uv at
-    // slot 0, or 6 on the per-vertex path (after the two colours).
-    static constexpr std::int32_t kDerivativeVaryings = K.path == pl::Path::per_vertex ? 8 : 2;
+    // Only uv needs derivatives (mip level selection).
+    static constexpr std::int32_t kDerivativeVaryings = pl::uv_slot(K.path) + 2;
     static constexpr pr::ColorOutput kOutput = kInt ? pr::ColorOutput::rgba8 : pr::ColorOutput::float_rgba;
     static constexpr bool has(std::uint16_t f) { return (K.features & f) != 0; }
     static constexpr bool positional(int i) { return ((K.positional_mask >> i) & 1) != 0; }

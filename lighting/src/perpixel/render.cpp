@@ -42,13 +42,13 @@ VaryingLayout layout_for(const VariantKey& k) {
             l.secondary = n;
             n += 3;
             if (textured) {
-                l.uv = n;
-                n += 2;
+                l.uv = uv_slot(k.path);
+                n = l.uv + 2;
             }
             break;
         case Path::surface_local:
-            l.uv = n;
-            n += 2;
+            l.uv = uv_slot(k.path);
+            n = l.uv + 2;
             l.view = n;
             n += 3;
             for (int i = 0; i < k.light_count; ++i) {
@@ -60,8 +60,8 @@ VaryingLayout layout_for(const VariantKey& k) {
             break;
         case Path::texel_matrix:
         case Path::reference:
-            l.uv = n;
-            n += 2;
+            l.uv = uv_slot(k.path);
+            n = l.uv + 2;
             // p_eye only feeds light and view vectors of positional lights / a local viewer
             // (the float kernel's kNeedsPosition; the integer texel-matrix kernel of
             // kernel_combiners.inl reads it unconditionally, so it keeps the slot).

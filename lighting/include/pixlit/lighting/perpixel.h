@@ -69,6 +69,11 @@ struct VaryingLayout {
     std::int32_t secondary = -1;                           // 3
 };
 
+// The first slot of uv in each path's layout (after the two colours on the per-vertex
+// path): render.cpp places uv there, and the trilinear kernels ask the raster for
+// derivatives of the slots up to uv only.
+constexpr std::int32_t uv_slot(Path p) noexcept { return p == Path::per_vertex ? 6 : 0; }
+
 struct KernelUniforms {
     VaryingLayout layout;
     std::int32_t light_count = 0;
