@@ -1,5 +1,6 @@
 #include "pixlit/lighting/gouraud.h"
 
+#include "../common/triangle_chunks.h"
 #include "gouraud_isa.h"
 #include "vertex_stage_plan.h"
 
@@ -28,14 +29,7 @@ Status draw_gouraud(raster::Rasterizer& r, const raster::DrawCall& call, const G
 
 namespace {
 
-// Chunked drawing (scratch smaller than the mesh): at most kChunkTriangles triangles per draw,
-// their distinct vertices lit into the scratch's first slots, indices rewritten to the slots.
-// The raster draws triangles in order and each one's pixels depend only on its own vertices,
-// so the image is the one a single draw gives (tests compare the bytes). Costs 576 bytes of
-// stack; a vertex shared by two chunks is lit twice.
-constexpr std::uint32_t kChunkTriangles = 32;
-constexpr std::uint32_t kChunkSlots = 3 * kChunkTriangles;
-
+// Chunked drawing (scratch smaller than the mesh): ../common/triangle_chunks.h.
 // Its own frame (the plan stays alive across the chunk draws); the whole-mesh path keeps the
 // vertex stage's frame apart from the draw's, so its stack high-water mark is the larger of
 // the two, not their sum.
@@ -51,45 +45,19 @@ __attribute__((noinline)) Status render_chunked(raster::Rasterizer& r, const Mes
     scratch->space_used = plan.used;
     call.vertices.varying_count = plan.nv;
     call.vertices.varying_stride_bytes = 4 * plan.nv;
-    const std::uint32_t slots_max = scratch->capacity < kChunkSlots ? scratch->capacity : kChunkSlots;
-    std::uint32_t vertex_of_slot[kChunkSlots];
-    std::uint16_t local[3 * kChunkTriangles];
-    call.indices.indices = local;
+    lighting_detail::TriangleChunk chunk;
+    call.indices.indices = chunk.indices;
     call.indices.type = raster::IndexType::u16;
     const std::uint32_t triangles = mesh.index_count / 3u;   // >= 1: validate(mesh) passed
     std::uint32_t t = 0;
     while (t < triangles) {
-        std::uint32_t slots = 0, n = 0;
-        while (t < triangles && n < kChunkTriangles) {
-            std::uint32_t slot[3];
-            std::uint32_t used = slots;   // slots taken including this triangle's new ones
-            bool fits = true;
-            for (std::uint32_t k = 0; k < 3 && fits; ++k) {
-                const std::uint32_t v = mesh.index(3u * t + k);
-                std::uint32_t s = used;
-                for (std::uint32_t j = used; j-- > 0;)   // newest first: neighbours share vertices
-                    if (vertex_of_slot[j] == v) {
-                        s = j;
-                        break;
-                    }
-                if (s == used) {
-                    if (used == slots_max) fits = false;
-                    else vertex_of_slot[used++] = v;
-                }
-                slot[k] = s;
-            }
-            if (!fits) break;   // the next chunk starts with this triangle
-            for (std::uint32_t k = 0; k < 3; ++k) local[3u * n + k] = static_cast<std::uint16_t>(slot[k]);
-            slots = used;
-            ++n;
-            ++t;
-        }
-        if (n == 0) return Status::buffer_too_small;   // unreachable with slots_max >= 3
-        for (std::uint32_t s = 0; s < slots; ++s)
-            detail::light_vertex_at(plan, mesh, vertex_of_slot[s], scratch->clip + 4u * s,
+        if (!lighting_detail::next_chunk(mesh, scratch->capacity, &t, &chunk))
+            return Status::buffer_too_small;   // unreachable with capacity >= 3
+        for (std::uint32_t s = 0; s < chunk.slots; ++s)
+            detail::light_vertex_at(plan, mesh, chunk.vertex_of_slot[s], scratch->clip + 4u * s,
                                     scratch->varyings + static_cast<std::size_t>(plan.nv) * s);
-        call.vertices.vertex_count = static_cast<std::int32_t>(slots);
-        call.indices.count = static_cast<std::int32_t>(3u * n);
+        call.vertices.vertex_count = static_cast<std::int32_t>(chunk.slots);
+        call.indices.count = static_cast<std::int32_t>(3u * chunk.triangles);
         st = draw_gouraud(r, call, u, isa);
         if (st != Status::ok) return st;
     }
