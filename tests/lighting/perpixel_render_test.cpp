@@ -2,6 +2,7 @@
 // thread counts, the non-uniform-scale case, variant selection and bad input.
 #include <doctest/doctest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdint>
 #include <cstring>
@@ -244,3 +245,65 @@ TEST_CASE("perpixel: a frame rendered as two strips equals the whole frame") {
     CHECK(strips == whole.px);
 }
 
+
+TEST_CASE("perpixel: a small workspace (vertex chunks, short flushes) draws the default bytes") {
+    SphereScene s;
+    build_sphere_scene(s);
+    s.obj.model = glm::rotate(glm::mat4(1.0f), 0.4f, glm::vec3(1, 1, 0));
+    struct PathRung {
+        pl::Path path;
+        pl::Rung rung;
+    };
+    const PathRung cases[] = {{pl::Path::texel_matrix, pl::Rung::float_exact},
+                              {pl::Path::surface_local, pl::Rung::combiner_newton},
+                              {pl::Path::per_vertex, pl::Rung::float_exact}};
+    const std::int32_t flushes[] = {1, 7, 0};
+    int ran = 0;   // builds with a few variants compile the texel-matrix key only
+    for (const PathRung& pr : cases) {
+        pl::RenderOptions o;
+        o.path = pr.path;
+        o.rung = pr.rung;
+        Image whole;
+        if (!render_checked(s.scene, o, &whole)) continue;
+        ++ran;
+        const std::size_t whole_bytes = pl::render_workspace_bytes(s.scene, o, kW, kH);
+        const std::uint32_t nv = s.mesh.vertex_count;
+        REQUIRE(nv > 200u);
+        // Chunks hold at most 96 slots: below, at and above that, and one short of the mesh.
+        const std::uint32_t slots[] = {3, 4, 5, 50, 96, 97, 200, nv - 1};
+        std::size_t smallest = whole_bytes;
+        for (std::uint32_t vs : slots)
+            for (std::int32_t tpf : flushes) {
+                pl::RenderOptions so = o;
+                so.vertex_slots = vs;
+                so.triangles_per_flush = tpf;
+                const std::size_t bytes = pl::render_workspace_bytes(s.scene, so, kW, kH);
+                CHECK(bytes < whole_bytes);
+                smallest = bytes < smallest ? bytes : smallest;
+                const Image img = render_image(s.scene, so);
+                REQUIRE(img.status == pixlit::Status::ok);
+                INFO("path " << static_cast<int>(pr.path) << " slots " << vs << " triangles per flush " << tpf);
+                CHECK(img.px == whole.px);
+            }
+        MESSAGE("workspace: default " << whole_bytes << " B, smallest " << smallest << " B");
+        CHECK(smallest * 20 < whole_bytes);
+    }
+    CHECK(ran >= 1);
+    // Out of range: no workspace size, and render() returns a status without drawing.
+    std::vector<std::uint8_t> ws(pl::render_workspace_bytes(s.scene, pl::RenderOptions{}, kW, kH));
+    std::vector<std::uint8_t> px(static_cast<std::size_t>(kW * kH * 4), 7);
+    const pixlit::ColorView cv = pixlit::make_color_view(px.data(), kW, kH, kW * 4, pixlit::PixelFormat::rgba8888);
+    const auto rejected = [&](const pl::RenderOptions& bad) {
+        CHECK(pl::render_workspace_bytes(s.scene, bad, kW, kH) == 0u);
+        CHECK(pl::render(s.scene, bad, cv, nullptr, ws.data(), ws.size()) == pixlit::Status::invalid_value);
+    };
+    pl::RenderOptions bad;
+    bad.vertex_slots = 2;
+    rejected(bad);
+    bad.vertex_slots = 0;
+    bad.triangles_per_flush = -1;
+    rejected(bad);
+    bad.triangles_per_flush = pl::kMaxTrianglesPerFlush + 1;
+    rejected(bad);
+    CHECK(std::all_of(px.begin(), px.end(), [](std::uint8_t b) { return b == 7; }));
+}

@@ -4,9 +4,12 @@
 
 #include <cmath>
 #include <cstring>
+#include <type_traits>
 
+#include "../common/triangle_chunks.h"
 #include "kernel_isa.h"
 #include "variant_list.h"
+#include "pixlit/lighting/gl_lighting.h"
 #include "pixlit/lighting/tangent_frame.h"
 #include "pixlit/raster/raster.h"
 
@@ -15,7 +18,6 @@ namespace lighting {
 
 namespace {
 
-constexpr std::int32_t kTrianglesPerFlush = 2048;
 constexpr std::size_t kAlign = 64;
 
 std::size_t align_up(std::size_t v) { return (v + kAlign - 1) & ~(kAlign - 1); }
@@ -120,6 +122,131 @@ float att_spot(const SceneLight& l, const EyeLight& e, const glm::vec3& p_eye) {
     return a;
 }
 
+// The per-vertex path's lighting: the GL fixed-function state the scene and the material
+// stand for (lights placed with the camera's view as the modelview, as glLight does), prepared
+// in eye space, so that this path is gl_lighting.h's equation and not a copy of it. Separate
+// specular always: the kernel adds the secondary colour itself when the scene does not ask
+// for it, which is the GL's clamp(primary + secondary) because both are non-negative.
+// Its own frame: LightingState is about 1 KB and is not needed while drawing.
+__attribute__((noinline)) Status prepare_per_vertex(const Scene& scene, const SceneMaterial& m,
+                                                    gl::PreparedLighting<float>* out) {
+    gl::LightingState g = gl::default_state();
+    const gl::Face f = gl::Face::front_and_back;
+    Status st = Status::ok;
+    const auto ok = [&st](Status s) {
+        if (st == Status::ok) st = s;
+    };
+    ok(gl::set_material_color(g, f, gl::MaterialColor::emission, glm::vec4(m.emission, 1.0f)));
+    ok(gl::set_material_color(g, f, gl::MaterialColor::ambient, glm::vec4(m.ambient, 1.0f)));
+    ok(gl::set_material_color(g, f, gl::MaterialColor::diffuse, glm::vec4(m.diffuse, m.alpha)));
+    ok(gl::set_material_color(g, f, gl::MaterialColor::specular, glm::vec4(m.specular, 1.0f)));
+    ok(gl::set_shininess(g, f, m.shininess));
+    ok(gl::set_light_model_ambient(g, glm::vec4(scene.global_ambient, 1.0f)));
+    gl::set_local_viewer(g, scene.local_viewer);
+    gl::set_color_control(g, gl::ColorControl::separate_specular_color);
+    for (int i = 0; i < scene.light_count; ++i) {
+        const SceneLight& l = scene.lights[i];
+        ok(gl::set_light_enabled(g, i, true));
+        ok(gl::set_light_color(g, i, gl::LightColor::ambient, glm::vec4(l.ambient, 1.0f)));
+        ok(gl::set_light_color(g, i, gl::LightColor::diffuse, glm::vec4(l.diffuse, 1.0f)));
+        ok(gl::set_light_color(g, i, gl::LightColor::specular, glm::vec4(l.specular, 1.0f)));
+        ok(gl::set_light_position(g, i, l.position_world, scene.camera.view));
+        ok(gl::set_spot_direction(g, i, l.spot_direction_world, scene.camera.view));
+        ok(gl::set_spot_cutoff(g, i, l.spot_cutoff_deg));
+        ok(gl::set_spot_exponent(g, i, l.spot_exponent));
+        ok(gl::set_attenuation(g, i, l.k0, l.k1, l.k2));
+    }
+    if (st != Status::ok) return st;
+    return gl::prepare_eye(g, out);
+}
+
+// One object's vertex stage (setup code, GLM allowed): clip position and the path's varyings
+// of mesh vertex v into out[0..stride).
+struct VertexStage {
+    static constexpr bool kSl = detail::path_compiled(Path::surface_local);
+    static constexpr bool kPv = detail::path_compiled(Path::per_vertex);
+    static constexpr bool kEyeFrame = detail::path_compiled(Path::texel_matrix) || detail::path_compiled(Path::reference);
+
+    const Scene* scene = nullptr;
+    const Mesh* mesh = nullptr;
+    const EyeLight* eye_lights = nullptr;
+    const gl::PreparedLighting<float>* gl = nullptr;   // per_vertex
+    VariantKey key;
+    VaryingLayout lay;
+    std::size_t stride = 0;
+    glm::mat4 mv{1.0f}, mvp{1.0f};
+    glm::mat3 nm{1.0f};                                // inverse transpose of mv
+    glm::vec3 eye_object{0.0f}, view_dir_object{0.0f, 0.0f, 1.0f};   // surface_local
+    glm::vec4 light_object[kMaxPerPixelLights];
+
+    void run(std::uint32_t v, float* out) const {
+        const Mesh& m = *mesh;
+        float* var = out + 4;
+        const glm::vec3 p = m.position(v);
+        const glm::vec4 clip = mvp * glm::vec4(p, 1.0f);
+        for (int c = 0; c < 4; ++c) out[c] = clip[c];
+        const glm::vec3 p_eye = glm::vec3(mv * glm::vec4(p, 1.0f));
+        const glm::vec3 n_obj = m.normal(v);
+        if (lay.uv >= 0) {
+            const glm::vec2 t = m.uvs ? m.uv(v) : glm::vec2(0.0f);
+            var[lay.uv] = t.x;
+            var[lay.uv + 1] = t.y;
+        }
+        if constexpr (kPv) if (key.path == Path::per_vertex) {
+            // GL_NORMALIZE semantics: the transformed normal made unit.
+            glm::vec3 n = nm * n_obj;
+            const float nl = glm::length(n);
+            n = nl > 0.0f ? n / nl : glm::vec3(0.0f);
+            const gl::LitColor<float> c = gl::light_vertex(*gl, p_eye, n, false, nullptr);
+            for (int i = 0; i < 3; ++i) {
+                var[lay.primary + i] = c.primary[i];
+                var[lay.secondary + i] = c.secondary[i];
+            }
+            return;
+        }
+        glm::vec3 t_obj(1, 0, 0), b_obj(0, 1, 0);
+        if (m.tangents != nullptr) {
+            const glm::vec4 t4 = m.tangent(v);
+            t_obj = glm::vec3(t4);
+            b_obj = t4.w * glm::cross(n_obj, t_obj);
+        }
+        if constexpr (kSl) if (key.path == Path::surface_local) {
+            // GeForce2 set-up: object-space L and V, moved into the tangent frame by its
+            // transpose. Under a non-uniform model scale the object-space angles are not
+            // the eye-space ones: the error this path is known for (tests measure it).
+            const auto to_tangent = [&](const glm::vec3& d) {
+                return glm::vec3(glm::dot(t_obj, d), glm::dot(b_obj, d), glm::dot(n_obj, d));
+            };
+            const glm::vec3 v_obj = scene->local_viewer ? glm::normalize(eye_object - p) : view_dir_object;
+            const glm::vec3 vt = to_tangent(v_obj);
+            for (int c = 0; c < 3; ++c) var[lay.view + c] = vt[c];
+            for (std::int32_t i = 0; i < scene->light_count; ++i) {
+                const glm::vec4& lo = light_object[i];
+                const glm::vec3 l_obj = lo.w != 0.0f ? glm::normalize(glm::vec3(lo) / lo.w - p) : glm::vec3(lo);
+                const glm::vec3 lt = to_tangent(l_obj);
+                for (int c = 0; c < 3; ++c) var[lay.light[i] + c] = lt[c];
+                if (lay.atten[i] >= 0) var[lay.atten[i]] = att_spot(scene->lights[i], eye_lights[i], p_eye);
+            }
+            return;
+        }
+        // texel matrix and reference: T, B, N through the normal matrix (correct for any
+        // invertible modelview), scaled together so that the geometric normal is unit.
+        if constexpr (!kEyeFrame) return;
+        const glm::vec3 n_e = nm * n_obj;
+        const float len = glm::length(n_e);
+        const float s = len > 0.0f ? 1.0f / len : 1.0f;
+        const glm::vec3 t_e = nm * t_obj * s, b_e = nm * b_obj * s, nn_e = n_e * s;
+        for (int c = 0; c < 3; ++c) {
+            if (lay.position >= 0) var[lay.position + c] = p_eye[c];
+            var[lay.frame + c] = t_e[c];
+            var[lay.frame + 3 + c] = b_e[c];
+            var[lay.frame + 6 + c] = nn_e[c];
+        }
+        for (std::int32_t i = 0; i < scene->light_count; ++i)
+            if (lay.atten[i] >= 0) var[lay.atten[i]] = att_spot(scene->lights[i], eye_lights[i], p_eye);
+    }
+};
+
 std::int32_t to_rc_u(float x) {
     const float c = x < 0.0f ? 0.0f : (x > 1.0f ? 1.0f : x);
     return static_cast<std::int32_t>(c * 255.0f + 0.5f);
@@ -201,38 +328,57 @@ detail::VariantTable table_for(Isa isa) {
     }
 }
 
-std::uint32_t max_vertices(const Scene& scene) {
-    std::uint32_t m = 0;
-    for (std::int32_t i = 0; i < scene.object_count; ++i)
-        if (scene.objects[i].mesh != nullptr && scene.objects[i].mesh->vertex_count > m)
-            m = scene.objects[i].mesh->vertex_count;
-    return m;
-}
-
 struct WorkspaceLayout {
     std::size_t cube_offset = 0, cube_bytes = 0;
     std::size_t vertex_offset = 0, vertex_bytes = 0;
+    std::uint32_t vertex_slots = 0;   // a mesh with more vertices is drawn in chunks
     std::size_t arena_offset = 0, arena_bytes = 0;
     std::size_t total = 0;
 };
 
+VariantKey variant_for_object(const Scene& scene, const SceneObject& o, const RenderOptions& opt);
+
+// Inputs already validated (render_workspace_bytes and render check them first).
 WorkspaceLayout workspace_layout(const Scene& scene, const RenderOptions& opt, std::int32_t w,
                                  std::int32_t h) {
     WorkspaceLayout l;
     if (detail::kAnyCubeMapRung && uses_cube_map(opt.rung) && opt.cube_map == nullptr &&
         (opt.path == Path::surface_local || opt.path == Path::texel_matrix))
         l.cube_bytes = cube::cube_map_bytes(opt.cube_size);
+    std::uint32_t vertices = 0;
+    std::int32_t varyings = 0;
+    for (std::int32_t i = 0; i < scene.object_count; ++i) {
+        const SceneObject& o = scene.objects[i];
+        if (o.mesh == nullptr) continue;
+        if (o.mesh->vertex_count > vertices) vertices = o.mesh->vertex_count;
+        const std::int32_t n = layout_for(variant_for_object(scene, o, opt)).count;
+        if (n > varyings) varyings = n;
+    }
+    if (varyings > raster::kMaxVaryings) varyings = raster::kMaxVaryings;   // render() rejects it
+    l.vertex_slots = opt.vertex_slots == 0 || opt.vertex_slots > vertices ? vertices : opt.vertex_slots;
     l.vertex_offset = align_up(l.cube_bytes);
-    l.vertex_bytes = static_cast<std::size_t>(max_vertices(scene)) * (4u + raster::kMaxVaryings) * sizeof(float);
+    l.vertex_bytes = static_cast<std::size_t>(l.vertex_slots) * (4u + static_cast<std::size_t>(varyings)) * sizeof(float);
     l.arena_offset = align_up(l.vertex_offset + l.vertex_bytes);
-    l.arena_bytes = raster::Rasterizer::arena_bytes_for(w, h, kTrianglesPerFlush, raster::kMaxVaryings, 0);
+    const std::int32_t tpf = opt.triangles_per_flush > 0 ? opt.triangles_per_flush : kDefaultTrianglesPerFlush;
+    l.arena_bytes = raster::Rasterizer::arena_bytes_for(w, h, tpf, varyings, 0);
     l.total = l.arena_offset + l.arena_bytes + kAlign;
     return l;
+}
+
+Status check_memory_options(const RenderOptions& opt) {
+    if (opt.triangles_per_flush < 0 || opt.triangles_per_flush > kMaxTrianglesPerFlush) return Status::invalid_value;
+    if (opt.vertex_slots > 0 && opt.vertex_slots < 3) return Status::invalid_value;
+    return Status::ok;
 }
 
 }  // namespace
 
 VariantKey variant_for(const Scene& scene, const SceneObject& o, const RenderOptions& opt) noexcept {
+    return variant_for_object(scene, o, opt);
+}
+
+namespace {
+VariantKey variant_for_object(const Scene& scene, const SceneObject& o, const RenderOptions& opt) {
     VariantKey k;
     k.path = opt.path;
     k.rung = opt.rung;
@@ -258,15 +404,16 @@ VariantKey variant_for(const Scene& scene, const SceneObject& o, const RenderOpt
     k.features = f;
     return canonical(k);
 }
+}  // namespace
 
 std::size_t render_workspace_bytes(const Scene& scene, const RenderOptions& opt, std::int32_t width,
                                    std::int32_t height) noexcept {
     if (width <= 0 || height <= 0 || width > kMaxViewDimension || height > kMaxViewDimension) return 0;
     if (scene.object_count < 0 || (scene.object_count > 0 && scene.objects == nullptr)) return 0;
-    const std::int32_t fw = opt.frame_width > 0 ? opt.frame_width : width;
-    const std::int32_t fh = opt.frame_height > 0 ? opt.frame_height : height;
-    (void)fw;
-    (void)fh;
+    if (scene.light_count < 0 || scene.light_count > kMaxPerPixelLights ||
+        (scene.light_count > 0 && scene.lights == nullptr))
+        return 0;
+    if (check_memory_options(opt) != Status::ok) return 0;
     return workspace_layout(scene, opt, width, height).total;
 }
 
@@ -286,6 +433,7 @@ Status render(const Scene& scene, const RenderOptions& opt, const ColorView& col
     if (scene.light_count > 0 && scene.lights == nullptr) return Status::null_pointer;
     if (scene.light_count > kMaxPerPixelLights) return Status::too_many_lights;
     if (!isa_supported(opt.isa)) return Status::not_available;
+    if ((st = check_memory_options(opt)) != Status::ok) return st;
     if (!finite(scene.camera.view) || !finite(scene.camera.projection) || !finite(scene.global_ambient))
         return Status::non_finite;
     if (uses_cube_map(opt.rung) && (opt.cube_size < cube::kMinFaceSize || opt.cube_size > cube::kMaxFaceSize))
@@ -351,6 +499,8 @@ Status render(const Scene& scene, const RenderOptions& opt, const ColorView& col
     EyeLight eye_lights[kMaxPerPixelLights];
     for (std::int32_t i = 0; i < scene.light_count; ++i) eye_lights[i] = to_eye(scene.lights[i], scene.camera.view);
 
+    // Only a build with the per-vertex path carries the prepared GL state (about 1.5 KB).
+    std::conditional_t<VertexStage::kPv, gl::PreparedLighting<float>, char> pv_lighting{};
     for (std::int32_t oi = 0; oi < scene.object_count; ++oi) {
         const SceneObject& o = scene.objects[oi];
         const Mesh& mesh = *o.mesh;
@@ -402,106 +552,33 @@ Status render(const Scene& scene, const RenderOptions& opt, const ColorView& col
         }
 
         // ---- vertex stage ------------------------------------------------------------------
-        const glm::mat4 mv = scene.camera.view * o.model;
-        const glm::mat4 mvp = scene.camera.projection * mv;
-        constexpr bool kSl = detail::path_compiled(Path::surface_local);
-        constexpr bool kPv = detail::path_compiled(Path::per_vertex);
-        constexpr bool kEyeFrame = detail::path_compiled(Path::texel_matrix) || detail::path_compiled(Path::reference);
-        glm::mat3 nm(1.0f);
-        if constexpr (kPv || kEyeFrame) nm = glm::transpose(glm::inverse(glm::mat3(mv)));
-        glm::mat4 inv_mv(1.0f);
-        if constexpr (kSl) inv_mv = glm::inverse(mv);
-        const glm::vec3 eye_object = glm::vec3(inv_mv * glm::vec4(0, 0, 0, 1));
-        glm::vec3 view_dir_object = glm::mat3(inv_mv) * glm::vec3(0, 0, 1);
-        if constexpr (kSl) view_dir_object = glm::normalize(view_dir_object);
-        glm::vec4 light_object[kMaxPerPixelLights];
-        for (std::int32_t i = 0; kSl && i < scene.light_count; ++i) {
-            const glm::vec4& pe = eye_lights[i].position;
-            light_object[i] = inv_mv * pe;
-            if (pe.w == 0.0f) light_object[i] = glm::vec4(glm::normalize(glm::vec3(light_object[i])), 0.0f);
+        VertexStage vs;
+        vs.scene = &scene;
+        vs.mesh = &mesh;
+        vs.eye_lights = eye_lights;
+        vs.key = k;
+        vs.lay = lay;
+        vs.stride = 4u + static_cast<std::size_t>(lay.count);
+        vs.mv = scene.camera.view * o.model;
+        vs.mvp = scene.camera.projection * vs.mv;
+        if constexpr (VertexStage::kPv || VertexStage::kEyeFrame)
+            vs.nm = glm::transpose(glm::inverse(glm::mat3(vs.mv)));
+        if constexpr (VertexStage::kPv) {
+            if (k.path == Path::per_vertex) {
+                st = prepare_per_vertex(scene, mat, &pv_lighting);
+                if (st != Status::ok) return st;
+                vs.gl = &pv_lighting;
+            }
         }
-        const std::size_t stride = 4u + static_cast<std::size_t>(lay.count);
-        for (std::uint32_t v = 0; v < mesh.vertex_count; ++v) {
-            float* out = vbuf + stride * v;
-            float* var = out + 4;
-            const glm::vec3 p = mesh.position(v);
-            const glm::vec4 clip = mvp * glm::vec4(p, 1.0f);
-            for (int c = 0; c < 4; ++c) out[c] = clip[c];
-            const glm::vec3 p_eye = glm::vec3(mv * glm::vec4(p, 1.0f));
-            const glm::vec3 n_obj = mesh.normal(v);
-            if (lay.uv >= 0) {
-                const glm::vec2 t = mesh.uvs ? mesh.uv(v) : glm::vec2(0.0f);
-                var[lay.uv] = t.x;
-                var[lay.uv + 1] = t.y;
+        if constexpr (VertexStage::kSl) {
+            const glm::mat4 inv_mv = glm::inverse(vs.mv);
+            vs.eye_object = glm::vec3(inv_mv * glm::vec4(0, 0, 0, 1));
+            vs.view_dir_object = glm::normalize(glm::mat3(inv_mv) * glm::vec3(0, 0, 1));
+            for (std::int32_t i = 0; i < scene.light_count; ++i) {
+                const glm::vec4& pe = eye_lights[i].position;
+                vs.light_object[i] = inv_mv * pe;
+                if (pe.w == 0.0f) vs.light_object[i] = glm::vec4(glm::normalize(glm::vec3(vs.light_object[i])), 0.0f);
             }
-            if constexpr (kPv) if (k.path == Path::per_vertex) {
-                glm::vec3 n = nm * n_obj;
-                const float nl = glm::length(n);
-                n = nl > 0.0f ? n / nl : glm::vec3(0.0f);
-                const glm::vec3 view = scene.local_viewer ? glm::normalize(-p_eye) : glm::vec3(0, 0, 1);
-                glm::vec3 pri = base_col, sec(0.0f);
-                for (std::int32_t i = 0; i < scene.light_count; ++i) {
-                    const KernelLight& kl = u.light[i];
-                    const EyeLight& el = eye_lights[i];
-                    const glm::vec3 l = el.position.w != 0.0f ? glm::normalize(glm::vec3(el.position) - p_eye)
-                                                              : glm::vec3(el.position);
-                    const float a = att_spot(scene.lights[i], el, p_eye);
-                    const float ndl = glm::dot(n, l);
-                    const float d = ndl > 0.0f ? ndl : 0.0f;
-                    for (int c = 0; c < 3; ++c) pri[c] += a * (kl.ambient[c] + d * kl.diffuse[c]);
-                    if (detail::feature_compiled(kFeatSpecular) && ndl > 0.0f && (k.features & kFeatSpecular)) {
-                        const glm::vec3 h = glm::normalize(l + view);
-                        const float ndh = glm::dot(n, h);
-                        const float s = mat.shininess == 0.0f ? 1.0f : std::pow(ndh > 0.0f ? ndh : 0.0f, mat.shininess);
-                        for (int c = 0; c < 3; ++c) sec[c] += a * s * kl.specular[c];
-                    }
-                }
-                for (int c = 0; c < 3; ++c) {
-                    var[lay.primary + c] = pri[c] < 0 ? 0 : (pri[c] > 1 ? 1 : pri[c]);
-                    var[lay.secondary + c] = sec[c] < 0 ? 0 : (sec[c] > 1 ? 1 : sec[c]);
-                }
-                continue;
-            }
-            glm::vec3 t_obj(1, 0, 0), b_obj(0, 1, 0);
-            if (mesh.tangents != nullptr) {
-                const glm::vec4 t4 = mesh.tangent(v);
-                t_obj = glm::vec3(t4);
-                b_obj = t4.w * glm::cross(n_obj, t_obj);
-            }
-            if constexpr (kSl) if (k.path == Path::surface_local) {
-                // GeForce2 set-up: object-space L and V, moved into the tangent frame by its
-                // transpose. Under a non-uniform model scale the object-space angles are not
-                // the eye-space ones: the error this path is known for (tests measure it).
-                const auto to_tangent = [&](const glm::vec3& d) {
-                    return glm::vec3(glm::dot(t_obj, d), glm::dot(b_obj, d), glm::dot(n_obj, d));
-                };
-                const glm::vec3 v_obj = scene.local_viewer ? glm::normalize(eye_object - p) : view_dir_object;
-                const glm::vec3 vt = to_tangent(v_obj);
-                for (int c = 0; c < 3; ++c) var[lay.view + c] = vt[c];
-                for (std::int32_t i = 0; i < scene.light_count; ++i) {
-                    const glm::vec4& lo = light_object[i];
-                    const glm::vec3 l_obj = lo.w != 0.0f ? glm::normalize(glm::vec3(lo) / lo.w - p) : glm::vec3(lo);
-                    const glm::vec3 lt = to_tangent(l_obj);
-                    for (int c = 0; c < 3; ++c) var[lay.light[i] + c] = lt[c];
-                    if (lay.atten[i] >= 0) var[lay.atten[i]] = att_spot(scene.lights[i], eye_lights[i], p_eye);
-                }
-                continue;
-            }
-            // texel matrix and reference: T, B, N through the normal matrix (correct for any
-            // invertible modelview), scaled together so that the geometric normal is unit.
-            if constexpr (!kEyeFrame) continue;
-            const glm::vec3 n_e = nm * n_obj;
-            const float len = glm::length(n_e);
-            const float s = len > 0.0f ? 1.0f / len : 1.0f;
-            const glm::vec3 t_e = nm * t_obj * s, b_e = nm * b_obj * s, nn_e = n_e * s;
-            for (int c = 0; c < 3; ++c) {
-                if (lay.position >= 0) var[lay.position + c] = p_eye[c];
-                var[lay.frame + c] = t_e[c];
-                var[lay.frame + 3 + c] = b_e[c];
-                var[lay.frame + 6 + c] = nn_e[c];
-            }
-            for (std::int32_t i = 0; i < scene.light_count; ++i)
-                if (lay.atten[i] >= 0) var[lay.atten[i]] = att_spot(scene.lights[i], eye_lights[i], p_eye);
         }
 
         raster::DrawCall call;
@@ -509,22 +586,41 @@ Status render(const Scene& scene, const RenderOptions& opt, const ColorView& col
         call.state.cull = raster::CullMode::back;
         call.state.depth_func = raster::DepthFunc::less;
         call.vertices.positions = vbuf;
-        call.vertices.position_stride_bytes = static_cast<std::int32_t>(stride * sizeof(float));
-        call.vertices.vertex_count = static_cast<std::int32_t>(mesh.vertex_count);
+        call.vertices.position_stride_bytes = static_cast<std::int32_t>(vs.stride * sizeof(float));
         call.vertices.varyings = vbuf + 4;
-        call.vertices.varying_stride_bytes = static_cast<std::int32_t>(stride * sizeof(float));
+        call.vertices.varying_stride_bytes = static_cast<std::int32_t>(vs.stride * sizeof(float));
         call.vertices.varying_count = lay.count;
-        call.indices.indices = mesh.indices;
-        call.indices.type = mesh.index_type == IndexType::u16 ? raster::IndexType::u16 : raster::IndexType::u32;
-        call.indices.count = static_cast<std::int32_t>(mesh.index_count);
         call.color = color;
         call.depth = depth;
         const VariantCode code = encode(k);
         detail::DrawFn fn = nullptr;
         for (std::size_t e = 0; e < table.count; ++e)
             if (table.entries[e].code == code) fn = table.entries[e].draw;
-        st = fn(rast, call, u);
-        if (st != Status::ok) return st;
+        if (mesh.vertex_count <= wl.vertex_slots) {
+            for (std::uint32_t v = 0; v < mesh.vertex_count; ++v) vs.run(v, vbuf + vs.stride * v);
+            call.vertices.vertex_count = static_cast<std::int32_t>(mesh.vertex_count);
+            call.indices.indices = mesh.indices;
+            call.indices.type = mesh.index_type == IndexType::u16 ? raster::IndexType::u16 : raster::IndexType::u32;
+            call.indices.count = static_cast<std::int32_t>(mesh.index_count);
+            st = fn(rast, call, u);
+            if (st != Status::ok) return st;
+            continue;
+        }
+        // Fewer vertex slots than the mesh has vertices: lighting_detail::next_chunk's chunks,
+        // each lit into the slots and drawn; the bytes are those of the whole-mesh draw.
+        lighting_detail::TriangleChunk chunk;
+        call.indices.indices = chunk.indices;
+        call.indices.type = raster::IndexType::u16;
+        const std::uint32_t triangles = mesh.index_count / 3u;
+        std::uint32_t t = 0;
+        while (t < triangles) {
+            if (!lighting_detail::next_chunk(mesh, wl.vertex_slots, &t, &chunk)) return Status::buffer_too_small;
+            for (std::uint32_t sl = 0; sl < chunk.slots; ++sl) vs.run(chunk.vertex_of_slot[sl], vbuf + vs.stride * sl);
+            call.vertices.vertex_count = static_cast<std::int32_t>(chunk.slots);
+            call.indices.count = static_cast<std::int32_t>(3u * chunk.triangles);
+            st = fn(rast, call, u);
+            if (st != Status::ok) return st;
+        }
     }
     return Status::ok;
 }

@@ -93,7 +93,17 @@ struct RenderOptions {
     ThreadPool* pool = nullptr;              // pixlit/platform/threads.h; null: this thread only
     std::int32_t frame_width = 0;            // 0: the colour view is the whole frame
     std::int32_t frame_height = 0;
+    // Workspace for small targets; both change only the memory, never the bytes drawn.
+    // triangles_per_flush: triangles the raster bins before it renders them; 0: 2048
+    // (1..kMaxTrianglesPerFlush). vertex_slots: vertices lit at a time; 0: the largest mesh's
+    // vertex count; fewer (at least 3): a mesh with more vertices is lit and drawn in chunks
+    // of at most 32 triangles, a vertex shared by two chunks lit twice.
+    std::int32_t triangles_per_flush = 0;
+    std::uint32_t vertex_slots = 0;
 };
+
+inline constexpr std::int32_t kDefaultTrianglesPerFlush = 2048;
+inline constexpr std::int32_t kMaxTrianglesPerFlush = 1 << 20;
 
 // The key render() would use for object `o` (for variant_compiled() and messages).
 VariantKey variant_for(const Scene& scene, const SceneObject& o, const RenderOptions& opt) noexcept;
@@ -103,7 +113,8 @@ std::size_t render_workspace_bytes(const Scene& scene, const RenderOptions& opt,
                                    std::int32_t width, std::int32_t height) noexcept;
 
 // Draws every object. The caller clears colour and depth. Errors, before anything is drawn:
-// null_pointer, invalid_size (object/light counts), too_many_lights, invalid_value (a spot
+// null_pointer, invalid_size (object/light counts), too_many_lights, invalid_value
+// (triangles_per_flush or vertex_slots out of range, a spot
 // cutoff/exponent or shininess outside GL's range, a texture that is not RGBA8 with a
 // stride multiple of 4 -> unsupported_format), non_finite, buffer_too_small (workspace),
 // variant_not_compiled (missing_key, if not null, receives the key), the mesh's validate()
