@@ -35,7 +35,9 @@ float g_uvs[2 * kMaxVertices];
 float g_tangents[4 * kMaxVertices];
 std::uint16_t g_indices[kMaxIndices];
 std::uint32_t g_normal_map[kMapSize * kMapSize];
-constexpr std::size_t kWorkspaceBytes = 2 * 1024 * 1024;   // checked against render_workspace_bytes()
+// RenderOptions::vertex_slots, triangles_per_flush and cube_size bound it (the defaults need
+// about 0.8 MB for this strip: whole-mesh lighting, 2048-triangle flushes, a 64-texel cube).
+constexpr std::size_t kWorkspaceBytes = 16 * 1024;   // checked against render_workspace_bytes()
 alignas(16) unsigned char g_workspace[kWorkspaceBytes];
 std::uint16_t g_centre = 0;
 }  // namespace
@@ -106,6 +108,12 @@ int main() {
     options.isa = pixlit::Isa::scalar;
     options.frame_width = kWidth;
     options.frame_height = kHeight;
+    // Memory over speed, as a small target would choose: 48 vertices lit at a time, flushes
+    // of 16 triangles, and a 16-texel normalisation cube map (4.6 KB; the default 64 is 72 KB)
+    // for the rungs that use one.
+    options.vertex_slots = 48;
+    options.triangles_per_flush = 16;
+    options.cube_size = 16;
     const std::size_t workspace = pl::render_workspace_bytes(scene, options, kWidth, kStripRows);
     footprint::report("workspace_bytes_needed", workspace);
     if (workspace == 0 || workspace > kWorkspaceBytes) return 4;
