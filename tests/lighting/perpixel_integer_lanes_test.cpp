@@ -6,12 +6,14 @@
 
 #include <cmath>
 #include <cstdint>
+#include <string>
 #include <vector>
 
 #include "../../lighting/src/perpixel/integer_rungs.h"
 #include "perpixel_test_util.h"
 #include "pixlit/lighting/combiners.h"
 #include "pixlit/lighting/cube_map.h"
+#include "pixlit/lighting/perpixel.h"
 #include "pixlit/platform/cpu.h"
 
 namespace pl = pixlit::lighting;
@@ -25,20 +27,25 @@ struct Backend {
     pixlit::Isa isa;
     void (*program)(const pl::detail::RcHookCase&, std::uint32_t*) noexcept;
     void (*cube)(const std::uint8_t*, std::int32_t, bool, const float*, std::int32_t, std::uint8_t*) noexcept;
+    void (*trilinear)(const pl::KernelMips&, const float*, std::int32_t, std::int32_t*, float*) noexcept;
 };
 
 std::vector<Backend> backends() {
     std::vector<Backend> b;
     b.push_back({"scalar", pixlit::Isa::scalar, &pl::k_scalar::pp_kernel::rc_program_hook,
-                 &pl::k_scalar::pp_kernel::cube_lookup_hook});
+                 &pl::k_scalar::pp_kernel::cube_lookup_hook,
+                 &pl::k_scalar::pp_kernel::trilinear_hook});
 #if PIXLIT_ENABLE_SSE2
-    b.push_back({"sse2", pixlit::Isa::sse2, &pl::k_sse2::pp_kernel::rc_program_hook, &pl::k_sse2::pp_kernel::cube_lookup_hook});
+    b.push_back({"sse2", pixlit::Isa::sse2, &pl::k_sse2::pp_kernel::rc_program_hook, &pl::k_sse2::pp_kernel::cube_lookup_hook,
+                 &pl::k_sse2::pp_kernel::trilinear_hook});
 #endif
 #if PIXLIT_ENABLE_AVX2
-    b.push_back({"avx2", pixlit::Isa::avx2, &pl::k_avx2::pp_kernel::rc_program_hook, &pl::k_avx2::pp_kernel::cube_lookup_hook});
+    b.push_back({"avx2", pixlit::Isa::avx2, &pl::k_avx2::pp_kernel::rc_program_hook, &pl::k_avx2::pp_kernel::cube_lookup_hook,
+                 &pl::k_avx2::pp_kernel::trilinear_hook});
 #endif
 #if PIXLIT_ENABLE_NEON
-    b.push_back({"neon", pixlit::Isa::neon, &pl::k_neon::pp_kernel::rc_program_hook, &pl::k_neon::pp_kernel::cube_lookup_hook});
+    b.push_back({"neon", pixlit::Isa::neon, &pl::k_neon::pp_kernel::rc_program_hook, &pl::k_neon::pp_kernel::cube_lookup_hook,
+                 &pl::k_neon::pp_kernel::trilinear_hook});
 #endif
     std::vector<Backend> usable;
     for (const Backend& x : b)
@@ -263,5 +270,67 @@ TEST_CASE("perpixel integer: the lane cube-map lookup equals cube_map.h (nearest
                 CHECK(bad == 0);
             }
         }
+    }
+}
+
+TEST_CASE("perpixel integer: trilinear bytes are within kTrilinearBytesMaxError of the float trilinear") {
+    // A 64x32 chain down to 1x1 with independent random texels on every level: the largest
+    // contrast between neighbours and between levels that 8-bit texels allow.
+    const std::vector<Backend> be = backends();
+    pixlit_test::Rng rng(0x7E1F);
+    std::vector<std::vector<std::uint32_t>> texels;
+    pl::KernelMips m;
+    std::int32_t w = 64, h = 32;
+    for (m.count = 0; m.count < pl::kKernelMaxMipLevels; ++m.count) {
+        texels.emplace_back(static_cast<std::size_t>(w) * static_cast<std::size_t>(h));
+        for (std::uint32_t& t : texels.back()) t = static_cast<std::uint32_t>(rng.next());
+        pl::KernelTexture& lt = m.level[m.count];
+        lt.texels = texels.back().data();
+        lt.width = w;
+        lt.height = h;
+        lt.stride_texels = w;
+        if (w == 1 && h == 1) {
+            ++m.count;
+            break;
+        }
+        w = w > 1 ? w / 2 : 1;
+        h = h > 1 ? h / 2 : 1;
+    }
+    REQUIRE(m.count == 7);
+    // Pixels: uv anywhere (wrapping), lod from -2 (magnified) to 8 (past the last level) in
+    // random directions, plus zero, infinite and NaN derivatives.
+    const std::int32_t n = static_cast<std::int32_t>(40000u / pixlit_test::kScaleDiv) + 4;
+    std::vector<float> uvd;
+    for (std::int32_t i = 0; i < n - 4; ++i) {
+        const double lod = rng.range(-2.0, 8.0), a = rng.range(0.0, 6.283185307179586);
+        const double rho = std::exp2(lod), ry = rho * rng.range(0.0, 1.0), b = rng.range(0.0, 6.283185307179586);
+        const double v[6] = {rng.range(-2.0, 3.0), rng.range(-2.0, 3.0), rho * std::cos(a) / 64.0,
+                             rho * std::sin(a) / 32.0, ry * std::cos(b) / 64.0, ry * std::sin(b) / 32.0};
+        for (double x : v) uvd.push_back(static_cast<float>(x));
+    }
+    const float inf = INFINITY, nan = NAN;
+    const float extremes[4][6] = {{0.3f, 0.6f, 0, 0, 0, 0}, {0.3f, 0.6f, inf, 0, 0, 0},
+                                  {0.3f, 0.6f, nan, nan, 0, 0}, {0.3f, 0.6f, 1e30f, 1e30f, 1e30f, 1e30f}};
+    for (const auto& e : extremes)
+        for (float x : e) uvd.push_back(x);
+    std::vector<std::int32_t> first_bytes;
+    for (const Backend& b : be) {
+        CAPTURE(b.name);
+        std::vector<std::int32_t> bytes(static_cast<std::size_t>(n) * 4u);
+        std::vector<float> floats(bytes.size());
+        b.trilinear(m, uvd.data(), n, bytes.data(), floats.data());
+        double max_err = 0, sum = 0;
+        for (std::size_t i = 0; i < bytes.size(); ++i) {
+            REQUIRE(bytes[i] >= 0);
+            REQUIRE(bytes[i] <= 255);
+            const double d = std::fabs(static_cast<double>(bytes[i]) - static_cast<double>(floats[i]));
+            max_err = d > max_err ? d : max_err;
+            sum += d;
+        }
+        MESSAGE(std::string(b.name) << ": trilinear bytes vs float: max " << max_err << ", mean " << sum / static_cast<double>(bytes.size()));
+        CHECK(max_err < static_cast<double>(pl::detail::kTrilinearBytesMaxError));
+        // The fixed-point result is the same on every ISA.
+        if (first_bytes.empty()) first_bytes = bytes;
+        else CHECK(bytes == first_bytes);
     }
 }

@@ -6,7 +6,9 @@
 //
 // The hooks run the lane code of one ISA on plain arrays so that
 // tests/lighting/perpixel_integer_lanes_test.cpp can compare it, pixel for pixel, with the
-// scalar models in combiners.h and cube_map.h on every compiled ISA. They are defined in
+// scalar models in combiners.h and cube_map.h on every compiled ISA. trilinear_hook runs
+// fetch_bytes_mip and fetch_float_mip of one ISA on pixels given as uvd[pixel][6] = (u, v,
+// du/dx, dv/dx, du/dy, dv/dy): bytes[pixel][4] and floats[pixel][4] (0..255). They are defined in
 // kernel_combiners.inl, i.e. once in each kernel_<isa>.cpp, in that ISA's namespace.
 #ifndef PIXLIT_LIGHTING_SRC_PERPIXEL_INTEGER_RUNGS_H
 #define PIXLIT_LIGHTING_SRC_PERPIXEL_INTEGER_RUNGS_H
@@ -19,9 +21,15 @@
 
 namespace pixlit {
 namespace lighting {
+struct KernelMips;
 namespace detail {
 
 inline constexpr int kRcHookMaxLights = 2;
+
+// fetch_bytes_mip (kernel_combiners.inl, the integer rungs' trilinear) against
+// fetch_float_mip (the float rungs'): max per-channel difference in 8-bit units, exclusive
+// (derivation next to fetch_bytes_mip; perpixel_integer_lanes_test measures it).
+inline constexpr float kTrilinearBytesMaxError = 4.0f;
 
 // One batch of pixels through the surface-local combiner program (all values Rc9 ints).
 struct RcHookCase {
@@ -47,6 +55,8 @@ struct RcHookCase {
     void rc_program_hook(const ::pixlit::lighting::detail::RcHookCase& c, std::uint32_t* rgba) noexcept; \
     void cube_lookup_hook(const std::uint8_t* texels, std::int32_t face_size, bool bilinear,  \
                           const float* xyz, std::int32_t count, std::uint8_t* rgb) noexcept;   \
+    void trilinear_hook(const ::pixlit::lighting::KernelMips& m, const float* uvd, std::int32_t count, \
+                        std::int32_t* bytes, float* floats) noexcept;                          \
     }
 namespace k_scalar {
 PIXLIT_PP_INT_HOOKS

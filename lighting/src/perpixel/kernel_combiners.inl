@@ -105,7 +105,7 @@ inline RcLightConst rc_light_const(const std::int32_t amb[3], const std::int32_t
 // One light into (primary | secondary) `acc`: lh = (L | H) renormalised, n = (N | N),
 // ss = self-shadow factor (both halves), att = attenuation (I32 lanes, 0..255) or null.
 template <bool kSpecular, bool kSelfShadow>
-inline void rc_light(const P n[3], const P lh[3], P ss, const I* att, const RcLightConst& k,
+PIXLIT_PP_HOT void rc_light(const P n[3], const P lh[3], P ss, const I* att, const RcLightConst& k,
                      std::int32_t exponent, P acc[3]) {
     const P d = p_dot3(n, lh);   // (N.L | N.H)
     const P du = p_clamp_u(d);
@@ -162,6 +162,121 @@ inline void rc_newton_lh(const I l0[3], const I v0[3], P lh[3]) {
     for (int c = 0; c < 3; ++c) lh[c] = blend_lo(lv[c], h[c]);
 }
 
+// ---- per-draw constants ------------------------------------------------------------------
+
+// What the program computes identically for every pixel of a draw, computed once per draw
+// (CombinerShader, from draw_variant) by the same lane functions on splat inputs, so the
+// bits are those of the per-pixel evaluation: the reachable exponent, each light's paired
+// colours, and on the texel-matrix path (L | H) of a directional light with an infinite
+// viewer (L and V are uniforms there; the renormalisation of L, V and (L + V) / 2 by cube
+// lookups or Newton steps is the same for every pixel).
+struct RcDraw {
+    std::int32_t exponent = 1;
+    bool constant_lh[pl::kMaxPerPixelLights] = {false, false, false};
+    RcLightConst k[pl::kMaxPerPixelLights];
+    P lh[pl::kMaxPerPixelLights][3];
+};
+
+template <pl::VariantCode Code>
+inline RcDraw rc_prepare(const pl::KernelUniforms& uu) {
+    constexpr pl::VariantKey K = pl::decode(Code);
+    constexpr bool kTm = K.path == pl::Path::texel_matrix;
+    constexpr bool kLocalViewer = (K.features & pl::kFeatLocalViewer) != 0;
+    RcDraw d;
+    d.exponent = pl::rc::reachable_exponent(uu.rc_exponent, uu.budget);
+    for (int i = 0; i < K.light_count; ++i) {
+        const pl::KernelLight& lt = uu.light[i];
+        d.k[i] = rc_light_const(lt.rc_ambient, lt.rc_diffuse, lt.rc_specular);
+        for (int c = 0; c < 3; ++c) d.lh[i][c] = ps(0);
+        const bool positional = ((K.positional_mask >> i) & 1) != 0;
+        if (!kTm || positional || kLocalViewer) continue;
+        d.constant_lh[i] = true;
+        const V3 l{splat(lt.position_eye[0]), splat(lt.position_eye[1]), splat(lt.position_eye[2])};
+        const V3 view{splat(0.0f), splat(0.0f), splat(1.0f)};
+        if constexpr (K.rung == pl::Rung::register_combiners) {
+            I lb[3], hb[3];
+            cube_bytes(uu, l, lb);
+            cube_bytes(uu, add(l, view), hb);
+            for (int c = 0; c < 3; ++c) d.lh[i][c] = pair(lb[c] + lb[c] - splat_i(255), hb[c] + hb[c] - splat_i(255));
+        } else {
+            const I l0[3] = {to_rc(l.x), to_rc(l.y), to_rc(l.z)};
+            const I v0[3] = {to_rc(view.x), to_rc(view.y), to_rc(view.z)};
+            rc_newton_lh(l0, v0, d.lh[i]);
+        }
+    }
+    return d;
+}
+
+// ---- trilinear bytes --------------------------------------------------------------------
+
+// Trilinear in bytes: the two levels fetch_float_mip selects (same lod, same level choice,
+// lanes independent of their neighbours), each by fetch_bytes' bilinear (8-bit weights, one
+// rounding), blended by an 8-bit weight w = trunc(256 frac) with one rounding:
+// (lo (256 - w) + hi w + 128) >> 8 (<= 65280 + 128: the sum fits an I32 lane, and would fit
+// an unsigned 16-bit one).
+// Error bound against fetch_float_mip (float bilinear per level, float blend): a level's
+// byte bilinear is within 255/256 per truncated weight (two) + 0.5 rounding < 2.5 of the
+// float bilinear; the blend is convex (keeps that), its weight truncation adds < 255/256 and
+// its rounding 0.5: < 4 per channel (integer_rungs.h kTrilinearBytesMaxError;
+// perpixel_integer_lanes_test measures it on seeded uv and derivatives on every ISA). Valid
+// for every lod: where lod <= 0 or there is one level it is fetch_bytes' bilinear on level 0
+// (the same bytes).
+
+inline void fetch_bytes_mip(const pl::KernelMips& m, const Block& in, std::int32_t uv_slot, F u, F v, I rgba[4]) {
+    const F rho2 = mip_rho2(m.level[0], in, uv_slot);
+    const M minify = (rho2 > splat(1.0f)) & (rho2 <= splat(3.40282347e38f));
+    const std::uint32_t live = simd::movemask(minify) & in.mask;
+    if (live == 0 || m.count <= 1) {
+        fetch_bytes(m.level[0], pl::TexFilter::bilinear, u, v, rgba);
+        return;
+    }
+    const std::int32_t top = m.count - 1;
+    F lod = splat(0.5f) * log2_lanes(simd::select(minify, rho2, splat(1.0f)));
+    lod = simd::min(lod, splat(static_cast<float>(top)));
+    const F fl = simd::floor(lod);
+    const I w = simd::trunc_i32((lod - fl) * splat(256.0f));   // 0..255; 0 on the last level
+    const I d = simd::trunc_i32(fl);
+    alignas(32) std::int32_t dl[kN];
+    simd::store(dl, d);
+    std::int32_t dmin = top, dmax = 0;
+    for (std::size_t i = 0; i < static_cast<std::size_t>(kN); ++i) {
+        if (((in.mask >> i) & 1u) == 0) continue;
+        dmin = dl[i] < dmin ? dl[i] : dmin;
+        dmax = dl[i] > dmax ? dl[i] : dmax;
+    }
+    if (dmin > dmax) dmin = dmax;
+    const std::int32_t last = dmax + 1 < top ? dmax + 1 : top;
+    I lo[4], hi[4];
+    for (int c = 0; c < 4; ++c) lo[c] = hi[c] = splat_i(0);
+    for (std::int32_t level = dmin; level <= last; ++level) {
+        I smp[4];
+        fetch_bytes(m.level[static_cast<std::size_t>(level)], pl::TexFilter::bilinear, u, v, smp);
+        const M is_lo = d == splat_i(level), is_hi = (d + splat_i(1)) == splat_i(level);
+        for (int c = 0; c < 4; ++c) {
+            lo[c] = simd::select(is_lo, smp[c], lo[c]);
+            hi[c] = simd::select(is_hi, smp[c], hi[c]);
+        }
+    }
+    const I iw = splat_i(256) - w;
+    for (int c = 0; c < 4; ++c)
+        rgba[c] = simd::srl<8>(simd::mullo(lo[c], iw) + simd::mullo(hi[c], w) + splat_i(128));
+}
+
+// The filtered texture for the program: trilinear only in the derivative kernel (Deriv),
+// otherwise fetch_bytes (trilinear without derivatives reads bilinearly).
+template <bool Deriv>
+inline void rc_fetch(const pl::KernelUniforms& uu, const pl::KernelTexture& t, const pl::KernelMips& m,
+                     const Block& in, I rgba[4]) {
+    const F tu = load_v(in, uu.layout.uv), tv = load_v(in, uu.layout.uv + 1);
+    if constexpr (Deriv) {
+        if (uu.filter == pl::TexFilter::trilinear) {
+            fetch_bytes_mip(m, in, uu.layout.uv, tu, tv, rgba);
+            return;
+        }
+    }
+    fetch_bytes(t, uu.filter, tu, tv, rgba);
+}
+
 // ---- texel-matrix path at the integer rungs (GeForce3 style) ------------------------------
 
 // RowRc9: the interpolated eye-space rows T, B, N (float varyings) in Rc9 units after division
@@ -189,8 +304,8 @@ inline void to_row_rc9(const V3& r, F k, I out[3]) {
 // - register_combiners: the normalization cube map looked up with n_eye (exact int -> float),
 //   whose length does not matter (cube_map.h states the angular error per face size).
 // The geometric normal (self-shadowing) goes through the same steps in the other half.
-template <pl::VariantCode Code>
-inline void shade_combiners_tm(const pl::KernelUniforms& uu, const Block& in, Out& out) {
+template <pl::VariantCode Code, bool Deriv>
+inline void shade_combiners_tm(const pl::KernelUniforms& uu, const RcDraw& dc, const Block& in, Out& out) {
 constexpr pl::VariantKey K = pl::decode(Code);
 constexpr auto has = [](std::uint16_t f) { return (K.features & f) != 0; };
 constexpr auto positional = [](int i) { return ((K.positional_mask >> i) & 1) != 0; };
@@ -198,7 +313,9 @@ constexpr bool kCube = K.rung == pl::Rung::register_combiners;
     const V3 t_row = load_v3(in, uu.layout.frame);
     const V3 b_row = load_v3(in, uu.layout.frame + 3);
     const V3 n_row = load_v3(in, uu.layout.frame + 6);
-    const V3 p_eye = load_v3(in, uu.layout.position);
+    constexpr bool kNeedsPosition = K.positional_mask != 0 || has(pl::kFeatLocalViewer);
+    V3 p_eye{splat(0.0f), splat(0.0f), splat(0.0f)};
+    if constexpr (kNeedsPosition) p_eye = load_v3(in, uu.layout.position);
     I nr[3];
     P ng[3];   // (n_eye | n_geometric)
     if constexpr (has(pl::kFeatNormalMap)) {
@@ -212,7 +329,7 @@ constexpr bool kCube = K.rung == pl::Rung::register_combiners;
         to_row_rc9(b_row, k, br);
         to_row_rc9(n_row, k, nr);
         I m[4];
-        fetch_bytes(uu.normal_map, uu.filter, load_v(in, uu.layout.uv), load_v(in, uu.layout.uv + 1), m);
+        rc_fetch<Deriv>(uu, uu.normal_map, uu.normal_map_mips, in, m);
         P mm[3];
         for (int c = 0; c < 3; ++c) {
             const I e = m[c] + m[c] - splat_i(255);
@@ -248,7 +365,6 @@ constexpr bool kCube = K.rung == pl::Rung::register_combiners;
     [[maybe_unused]] const I v0[3] = {to_rc(view.x), to_rc(view.y), to_rc(view.z)};
 
     P acc[3] = {pair(uu.rc_base[0], 0), pair(uu.rc_base[1], 0), pair(uu.rc_base[2], 0)};
-    const std::int32_t e = pl::rc::reachable_exponent(uu.rc_exponent, uu.budget);
     for (int i = 0; i < K.light_count; ++i) {
         const pl::KernelLight& lt = uu.light[i];
         // L per pixel in float (unit), converted once; attenuation likewise.
@@ -284,7 +400,9 @@ constexpr bool kCube = K.rung == pl::Rung::register_combiners;
             l = {splat(lt.position_eye[0]), splat(lt.position_eye[1]), splat(lt.position_eye[2])};
         }
         P lh[3];
-        if constexpr (kCube) {
+        if (dc.constant_lh[i]) {
+            for (int c = 0; c < 3; ++c) lh[c] = dc.lh[i][c];
+        } else if constexpr (kCube) {
             I lb[3], hb[3];
             cube_bytes(uu, l, lb);
             cube_bytes(uu, add(l, view), hb);
@@ -300,13 +418,12 @@ constexpr bool kCube = K.rung == pl::Rung::register_combiners;
             for (int c = 0; c < 3; ++c) ll[c] = dup_lo(lh[c]);
             ss = dup_lo(p_clamp_u(simd::sll<3>(simd::swap_halves(p_dot3(nh, ll)))));
         }
-        const I att = to_rc_u(att_f);
-        const RcLightConst k = rc_light_const(lt.rc_ambient, lt.rc_diffuse, lt.rc_specular);
-        rc_light<has(pl::kFeatSpecular), has(pl::kFeatSelfShadow)>(n, lh, ss, has_att ? &att : nullptr, k, e, acc);
+        const I att = has_att ? to_rc_u(att_f) : splat_i(255);
+        rc_light<has(pl::kFeatSpecular), has(pl::kFeatSelfShadow)>(n, lh, ss, has_att ? &att : nullptr, dc.k[i],
+                                                                   dc.exponent, acc);
     }
     I tex[4] = {splat_i(0), splat_i(0), splat_i(0), splat_i(0)};
-    if constexpr (has(pl::kFeatBaseTexture))
-        fetch_bytes(uu.base_texture, uu.filter, load_v(in, uu.layout.uv), load_v(in, uu.layout.uv + 1), tex);
+    if constexpr (has(pl::kFeatBaseTexture)) rc_fetch<Deriv>(uu, uu.base_texture, uu.base_texture_mips, in, tex);
     const I packed = rc_finish<has(pl::kFeatBaseTexture), has(pl::kFeatSeparateSpecular)>(acc, uu.rc_alpha, tex);
     simd::store(reinterpret_cast<std::int32_t*>(out.rgba8), packed);
 }
@@ -316,19 +433,19 @@ constexpr bool kCube = K.rung == pl::Rung::register_combiners;
 // (expand_normal), L and H renormalised by the combiner Newton step or the cube map,
 // dot3, self-shadowing by x8 scale and clamp, specular by repeated squaring, final
 // combiner for the decal and the colour sum. Integers only after the varyings.
-template <pl::VariantCode Code>
-inline void shade_combiners(const pl::KernelUniforms& uu, const Block& in, Out& out) {
+template <pl::VariantCode Code, bool Deriv>
+inline void shade_combiners(const pl::KernelUniforms& uu, const RcDraw& dc, const Block& in, Out& out) {
 constexpr pl::VariantKey K = pl::decode(Code);
 constexpr auto has = [](std::uint16_t f) { return (K.features & f) != 0; };
 constexpr auto positional = [](int i) { return ((K.positional_mask >> i) & 1) != 0; };
     if constexpr (K.path == pl::Path::texel_matrix) {
-        shade_combiners_tm<Code>(uu, in, out);
+        shade_combiners_tm<Code, Deriv>(uu, dc, in, out);
         return;
     }
     P n[3];
     if constexpr (has(pl::kFeatNormalMap)) {
         I b[4];
-        fetch_bytes(uu.normal_map, uu.filter, load_v(in, uu.layout.uv), load_v(in, uu.layout.uv + 1), b);
+        rc_fetch<Deriv>(uu, uu.normal_map, uu.normal_map_mips, in, b);
         for (int c = 0; c < 3; ++c) {
             const I e = b[c] + b[c] - splat_i(255);
             n[c] = pair(e, e);
@@ -346,9 +463,7 @@ constexpr auto positional = [](int i) { return ((K.positional_mask >> i) & 1) !=
         v0[2] = to_rc(view_f.z);
     }
     P acc[3] = {pair(uu.rc_base[0], 0), pair(uu.rc_base[1], 0), pair(uu.rc_base[2], 0)};
-    const std::int32_t e = pl::rc::reachable_exponent(uu.rc_exponent, uu.budget);
     for (int i = 0; i < K.light_count; ++i) {
-        const pl::KernelLight& lt = uu.light[i];
         const V3 l_f = load_v3(in, uu.layout.light[i]);
         P lh[3];
         if constexpr (K.rung == pl::Rung::register_combiners) {
@@ -365,15 +480,34 @@ constexpr auto positional = [](int i) { return ((K.positional_mask >> i) & 1) !=
         I att = splat_i(255);
         const bool has_att = positional(i) && uu.layout.atten[i] >= 0;
         if (has_att) att = to_rc_u(load_v(in, uu.layout.atten[i]));
-        const RcLightConst k = rc_light_const(lt.rc_ambient, lt.rc_diffuse, lt.rc_specular);
-        rc_light<has(pl::kFeatSpecular), has(pl::kFeatSelfShadow)>(n, lh, ss, has_att ? &att : nullptr, k, e, acc);
+        rc_light<has(pl::kFeatSpecular), has(pl::kFeatSelfShadow)>(n, lh, ss, has_att ? &att : nullptr, dc.k[i],
+                                                                   dc.exponent, acc);
     }
     I tex[4] = {splat_i(0), splat_i(0), splat_i(0), splat_i(0)};
-    if constexpr (has(pl::kFeatBaseTexture))
-        fetch_bytes(uu.base_texture, uu.filter, load_v(in, uu.layout.uv), load_v(in, uu.layout.uv + 1), tex);
+    if constexpr (has(pl::kFeatBaseTexture)) rc_fetch<Deriv>(uu, uu.base_texture, uu.base_texture_mips, in, tex);
     const I packed = rc_finish<has(pl::kFeatBaseTexture), has(pl::kFeatSeparateSpecular)>(acc, uu.rc_alpha, tex);
     simd::store(reinterpret_cast<std::int32_t*>(out.rgba8), packed);
 }
+
+// PerPixelShader's entry (kernel_body.inl): the per-draw constants per block. draw_variant
+// (kernel_tu.inl) draws the integer rungs with CombinerShader instead, which computes them once.
+template <pl::VariantCode Code>
+inline void shade_combiners(const pl::KernelUniforms& uu, const Block& in, Out& out) {
+    shade_combiners<Code, false>(uu, rc_prepare<Code>(uu), in, out);
+}
+
+// The raster's shader for the integer rungs: the uniforms and the per-draw constants.
+// Deriv: the trilinear kernel (uv derivatives from the raster, fetch_bytes_mip).
+template <pl::VariantCode Code, bool Deriv>
+struct CombinerShader {
+    static constexpr pl::VariantKey K = pl::decode(Code);
+    static constexpr bool kWantsDerivatives = Deriv;
+    static constexpr std::int32_t kDerivativeVaryings = pl::uv_slot(K.path) + 2;
+    static constexpr pr::ColorOutput kOutput = pr::ColorOutput::rgba8;
+    const pl::KernelUniforms* u;
+    RcDraw dc;
+    void shade(const Block& in, Out& out) const { shade_combiners<Code, Deriv>(*u, dc, in, out); }
+};
 
 // ---- test hooks (integer_rungs.h): this ISA's lane code on plain arrays -------------------
 
@@ -468,5 +602,41 @@ void cube_lookup_hook(const std::uint8_t* texels, std::int32_t face_size, bool b
         for (int i = 0; i < kN && first + i < count; ++i)
             for (int k = 0; k < 3; ++k)
                 rgb[static_cast<std::size_t>(first + i) * 3u + static_cast<std::size_t>(k)] = static_cast<std::uint8_t>(o[k][i]);
+    }
+}
+
+void trilinear_hook(const pl::KernelMips& m, const float* uvd, std::int32_t count, std::int32_t* bytes,
+                    float* floats) noexcept {
+    for (std::int32_t first = 0; first < count; first += kN) {
+        Block in;
+        in.mask = 0;
+        for (int i = 0; i < kN; ++i) {
+            const std::int32_t p = first + i < count ? first + i : count - 1;
+            if (first + i < count) in.mask |= 1u << i;
+            const float* q = uvd + static_cast<std::size_t>(p) * 6u;
+            const std::size_t li = static_cast<std::size_t>(i);
+            in.v[0][li] = q[0];
+            in.v[1][li] = q[1];
+            in.dvdx[0][li] = q[2];
+            in.dvdx[1][li] = q[3];
+            in.dvdy[0][li] = q[4];
+            in.dvdy[1][li] = q[5];
+        }
+        I b[4];
+        F f[4];
+        fetch_bytes_mip(m, in, 0, load_v(in, 0), load_v(in, 1), b);
+        fetch_float_mip<4>(m, in, 0, load_v(in, 0), load_v(in, 1), f);
+        alignas(32) std::int32_t ob[4][kN];
+        alignas(32) float of[4][kN];
+        for (int k = 0; k < 4; ++k) {
+            simd::store(ob[k], b[k]);
+            simd::store(of[k], f[k]);
+        }
+        for (int i = 0; i < kN && first + i < count; ++i)
+            for (int k = 0; k < 4; ++k) {
+                const std::size_t o = static_cast<std::size_t>(first + i) * 4u + static_cast<std::size_t>(k);
+                bytes[o] = ob[k][i];
+                floats[o] = of[k][i];
+            }
     }
 }

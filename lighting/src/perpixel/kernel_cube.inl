@@ -10,10 +10,21 @@
 // one byte early (so that the last texel of the map never reads past it); the texel at
 // offset 0 is read from offset 0 and shifted into place.
 
-// Byte offsets of texel (i, j) of `face` (I32 lanes), n = face size.
+// Forced inline where the compiler would call: cube_bytes and the combiner light stage are
+// large and called from several places, and as calls their lane arrays go through memory.
+#ifndef PIXLIT_PP_HOT
+#if defined(__GNUC__)
+#define PIXLIT_PP_HOT inline __attribute__((always_inline))
+#else
+#define PIXLIT_PP_HOT inline
+#endif
+#endif
+
+// Byte offset of row j of `face` (I32 lanes), n = face size: 3 ((face n + j) n); texel i of
+// the row is 3 i further (exact integers: the same offsets as cube_map.h's addressing).
+inline I cube_row_offset(I face_n, I j, std::int32_t n) { return simd::mullo(face_n + j, splat_i(3 * n)); }
 inline I cube_texel_offset(I face, I i, I j, std::int32_t n) {
-    const I idx = simd::mullo(simd::mullo(face, splat_i(n)) + j, splat_i(n)) + i;
-    return idx + idx + idx;
+    return cube_row_offset(simd::mullo(face, splat_i(n)), j, n) + (i + i + i);
 }
 // The texel at byte offset `off`, channel c in bits [8 (c + 1), 8 (c + 2)).
 inline I cube_texel_word(const std::uint8_t* texels, I off) {
@@ -92,7 +103,7 @@ inline void cube_lookup_lane(const pl::KernelUniforms& u, float rx, float ry, fl
 }
 
 // Cube-map renormalisation: bytes per lane (0..255), as I32 lanes.
-inline void cube_bytes(const pl::KernelUniforms& u, const V3& v, I out[3]) {
+PIXLIT_PP_HOT void cube_bytes(const pl::KernelUniforms& u, const V3& v, I out[3]) {
     if constexpr (simd::kIsa == ::pixlit::Isa::scalar) {
         alignas(32) float x[kN], y[kN], z[kN];
         alignas(32) std::int32_t b[3][kN];
@@ -144,10 +155,13 @@ inline void cube_bytes(const pl::KernelUniforms& u, const V3& v, I out[3]) {
     const I i0r = simd::sra<8>(uu), j0r = simd::sra<8>(vv);
     const I wu = uu & splat_i(255), wv = vv & splat_i(255);
     const I i0 = cl(i0r), i1 = cl(i0r + splat_i(1)), j0 = cl(j0r), j1 = cl(j0r + splat_i(1));
-    const I t00 = cube_texel_word(u.cube_texels, cube_texel_offset(face, i0, j0, n));
-    const I t10 = cube_texel_word(u.cube_texels, cube_texel_offset(face, i1, j0, n));
-    const I t01 = cube_texel_word(u.cube_texels, cube_texel_offset(face, i0, j1, n));
-    const I t11 = cube_texel_word(u.cube_texels, cube_texel_offset(face, i1, j1, n));
+    const I face_n = simd::mullo(face, splat_i(n));
+    const I r0 = cube_row_offset(face_n, j0, n), r1 = cube_row_offset(face_n, j1, n);
+    const I c0 = i0 + i0 + i0, c1 = i1 + i1 + i1;
+    const I t00 = cube_texel_word(u.cube_texels, r0 + c0);
+    const I t10 = cube_texel_word(u.cube_texels, r0 + c1);
+    const I t01 = cube_texel_word(u.cube_texels, r1 + c0);
+    const I t11 = cube_texel_word(u.cube_texels, r1 + c1);
     const I iwu = splat_i(256) - wu, iwv = splat_i(256) - wv;
     const I w00 = simd::mullo(iwu, iwv), w10 = simd::mullo(wu, iwv);
     const I w01 = simd::mullo(iwu, wv), w11 = simd::mullo(wu, wv);

@@ -5,7 +5,7 @@
 namespace pp_tables {
 
 // The uniforms are copied so that the shader's per-draw constants (prepare()) live next to
-// them; trilinear draws of textured float variants take the kernel that receives uv
+// them; trilinear draws of textured variants with mipmaps take the kernel that receives uv
 // derivatives (the others do not pay for the raster's derivative work).
 template <::pixlit::lighting::VariantCode C>
 ::pixlit::Status draw_variant(::pixlit::raster::Rasterizer& r, const ::pixlit::raster::DrawCall& call,
@@ -15,10 +15,20 @@ template <::pixlit::lighting::VariantCode C>
     pl::KernelUniforms local = u;
     Plain::prepare(local);
     constexpr bool kTextured = (Plain::K.features & (pl::kFeatNormalMap | pl::kFeatBaseTexture)) != 0;
-    if constexpr (kTextured && !Plain::kInt) {
-        const bool mipped = (Plain::has(pl::kFeatNormalMap) && local.normal_map_mips.count > 1) ||
-                            (Plain::has(pl::kFeatBaseTexture) && local.base_texture_mips.count > 1);
-        if (local.filter == pl::TexFilter::trilinear && mipped) {
+    const bool mipped = (Plain::has(pl::kFeatNormalMap) && local.normal_map_mips.count > 1) ||
+                        (Plain::has(pl::kFeatBaseTexture) && local.base_texture_mips.count > 1);
+    const bool trilinear = kTextured && local.filter == pl::TexFilter::trilinear && mipped;
+    if constexpr (Plain::kInt) {
+        // The integer rungs: their own shader with the per-draw constants of the combiner
+        // program (kernel_combiners.inl); trilinear draws take its derivative kernel.
+        if (trilinear) {
+            const pp_kernel::CombinerShader<C, true> shader{&local, pp_kernel::rc_prepare<C>(local)};
+            return r.draw(call, tile_kernel(shader));
+        }
+        const pp_kernel::CombinerShader<C, false> shader{&local, pp_kernel::rc_prepare<C>(local)};
+        return r.draw(call, tile_kernel(shader));
+    } else if constexpr (kTextured) {
+        if (trilinear) {
             const pp_kernel::PerPixelShader<C, true> shader{&local};
             return r.draw(call, tile_kernel(shader));
         }
