@@ -4,7 +4,6 @@
 
 #include <cmath>
 #include <cstring>
-#include <type_traits>
 
 #include "../common/triangle_chunks.h"
 #include "kernel_isa.h"
@@ -159,6 +158,23 @@ __attribute__((noinline)) Status prepare_per_vertex(const Scene& scene, const Sc
     if (st != Status::ok) return st;
     return gl::prepare_eye(g, out);
 }
+
+// Only a build with the per-vertex path carries the prepared GL state (about 1.5 KB of stack).
+template <bool kCompiled>
+struct PerVertexLighting {
+    const gl::PreparedLighting<float>* prepare(const Scene&, const SceneMaterial&, Status* st) {
+        *st = Status::ok;
+        return nullptr;
+    }
+};
+template <>
+struct PerVertexLighting<true> {
+    gl::PreparedLighting<float> p;
+    const gl::PreparedLighting<float>* prepare(const Scene& scene, const SceneMaterial& m, Status* st) {
+        *st = prepare_per_vertex(scene, m, &p);
+        return &p;
+    }
+};
 
 // One object's vertex stage (setup code, GLM allowed): clip position and the path's varyings
 // of mesh vertex v into out[0..stride).
@@ -499,8 +515,7 @@ Status render(const Scene& scene, const RenderOptions& opt, const ColorView& col
     EyeLight eye_lights[kMaxPerPixelLights];
     for (std::int32_t i = 0; i < scene.light_count; ++i) eye_lights[i] = to_eye(scene.lights[i], scene.camera.view);
 
-    // Only a build with the per-vertex path carries the prepared GL state (about 1.5 KB).
-    std::conditional_t<VertexStage::kPv, gl::PreparedLighting<float>, char> pv_lighting{};
+    PerVertexLighting<VertexStage::kPv> pv_lighting;
     for (std::int32_t oi = 0; oi < scene.object_count; ++oi) {
         const SceneObject& o = scene.objects[oi];
         const Mesh& mesh = *o.mesh;
@@ -563,12 +578,9 @@ Status render(const Scene& scene, const RenderOptions& opt, const ColorView& col
         vs.mvp = scene.camera.projection * vs.mv;
         if constexpr (VertexStage::kPv || VertexStage::kEyeFrame)
             vs.nm = glm::transpose(glm::inverse(glm::mat3(vs.mv)));
-        if constexpr (VertexStage::kPv) {
-            if (k.path == Path::per_vertex) {
-                st = prepare_per_vertex(scene, mat, &pv_lighting);
-                if (st != Status::ok) return st;
-                vs.gl = &pv_lighting;
-            }
+        if (k.path == Path::per_vertex) {
+            vs.gl = pv_lighting.prepare(scene, mat, &st);
+            if (st != Status::ok) return st;
         }
         if constexpr (VertexStage::kSl) {
             const glm::mat4 inv_mv = glm::inverse(vs.mv);
