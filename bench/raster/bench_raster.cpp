@@ -7,10 +7,12 @@
 // depth buffers (the bandwidth limit) and fill rates as a fraction of it. The buffers are
 // 64-byte aligned, as frame buffers normally are (an unaligned buffer splits every other
 // 32-byte vector across two cache lines).
-// Usage: pixlit-bench-raster [--json] [--quick]
+// Usage: pixlit-bench-raster [--json] [--quick] [--isa scalar|sse2|avx2|neon] [--test small|fill|vary16]
+//        [--threads N]   (the filters are for profilers: callgrind, perf record)
 #include <algorithm>
 #include <cstdint>
 #include <cstdio>
+#include <cstdlib>
 #include <cstring>
 #include <vector>
 
@@ -136,10 +138,17 @@ struct Row {
 
 int main(int argc, char** argv) {
     bool json = false, quick = false;
+    const char* only_isa = nullptr;
+    const char* only_test = nullptr;
+    int only_threads = 0;
     for (int i = 1; i < argc; ++i) {
         if (std::strcmp(argv[i], "--json") == 0) json = true;
         if (std::strcmp(argv[i], "--quick") == 0) quick = true;
+        if (std::strcmp(argv[i], "--isa") == 0 && i + 1 < argc) only_isa = argv[++i];
+        if (std::strcmp(argv[i], "--test") == 0 && i + 1 < argc) only_test = argv[++i];
+        if (std::strcmp(argv[i], "--threads") == 0 && i + 1 < argc) only_threads = std::atoi(argv[++i]);
     }
+    const auto want = [&](const char* test) { return only_test == nullptr || std::strcmp(only_test, test) == 0; };
     const int reps = quick ? 2 : 10;
     const std::size_t npix = static_cast<std::size_t>(kW) * kH;
     std::vector<std::uint32_t> color_store(npix + 16);
@@ -175,11 +184,13 @@ int main(int argc, char** argv) {
     std::vector<Row> rows;
     for (Isa isa : {Isa::scalar, Isa::sse2, Isa::avx2, Isa::neon}) {
         if (!isa_supported(isa)) continue;
+        if (only_isa != nullptr && std::strcmp(only_isa, isa_name(isa)) != 0) continue;
         for (int threads = 1; threads <= 2; ++threads) {
+            if (only_threads != 0 && threads != only_threads) continue;
             if (rast.set_threads(threads) != Status::ok) continue;
             // Small triangles, depth less against a cleared buffer each frame.
             double best = 1e30, best_cpu = 1e30;
-            for (int r = 0; r < reps; ++r) {
+            for (int r = 0; r < (want("small") ? reps : 0); ++r) {
                 std::fill(depth, depth + npix, 1.0f);
                 const double t0 = now_seconds(), c0 = cpu_seconds();
                 if (pr::draw_flat(rast, make_call(small, cv, &dv, pr::DepthFunc::less), u, isa) != Status::ok) return 1;
@@ -187,10 +198,10 @@ int main(int argc, char** argv) {
                 best_cpu = std::min(best_cpu, cpu_seconds() - c0);
             }
             const double ntri = static_cast<double>(small.idx.size() / 3);
-            rows.push_back({"small_tri_mtri_s", isa, threads, ntri / best * 1e-6, 0.0, ntri / best_cpu * 1e-6, 0.0});
+            if (want("small")) rows.push_back({"small_tri_mtri_s", isa, threads, ntri / best * 1e-6, 0.0, ntri / best_cpu * 1e-6, 0.0});
             best = 1e30;
             best_cpu = 1e30;
-            for (int r = 0; r < reps; ++r) {
+            for (int r = 0; r < (want("fill") ? reps : 0); ++r) {
                 const double t0 = now_seconds(), c0 = cpu_seconds();
                 if (pr::draw_flat(rast, make_call(fill, cv, &dv, pr::DepthFunc::lequal), u, isa) != Status::ok) return 1;
                 best = std::min(best, now_seconds() - t0);
@@ -198,10 +209,10 @@ int main(int argc, char** argv) {
             }
             const double mpix = static_cast<double>(kW) * kH / best * 1e-6;
             const double mpix_core = static_cast<double>(kW) * kH / best_cpu * 1e-6;
-            rows.push_back({"fill_mpix_s", isa, threads, mpix, mpix / memset_mpix, mpix_core, mpix_core / memset_core});
+            if (want("fill")) rows.push_back({"fill_mpix_s", isa, threads, mpix, mpix / memset_mpix, mpix_core, mpix_core / memset_core});
             best = 1e30;
             best_cpu = 1e30;
-            for (int r = 0; r < reps; ++r) {
+            for (int r = 0; r < (want("vary16") ? reps : 0); ++r) {
                 std::fill(depth, depth + npix, 1.0f);
                 pr::DrawCall call = make_call(vary, cv, &dv, pr::DepthFunc::lequal);
                 call.vertices.varyings = vary_values.data();
@@ -214,7 +225,7 @@ int main(int argc, char** argv) {
             }
             const double vpix = static_cast<double>(kW) * kH / best * 1e-6;
             const double vpix_core = static_cast<double>(kW) * kH / best_cpu * 1e-6;
-            rows.push_back({"vary16_mpix_s", isa, threads, vpix, vpix / memset_mpix, vpix_core, vpix_core / memset_core});
+            if (want("vary16")) rows.push_back({"vary16_mpix_s", isa, threads, vpix, vpix / memset_mpix, vpix_core, vpix_core / memset_core});
         }
     }
     (void)rast.set_threads(1);

@@ -2,9 +2,17 @@
 #include "pixlit/raster/traverse.inl"
 #include "pixlit/raster/shaders.inl"
 
+// FlatShader declaring its colour uniform (traverse.inl, UniformColor): the raster paints
+// it during the depth pass into 32-bit views, with the bytes of FlatShader::shade().
+struct FlatPaintShader : FlatShader {
+    using FlatShader::FlatShader;
+    static constexpr bool kUniformColor = true;
+    std::uint32_t uniform_rgba8() const { return packed; }
+};
+
 ::pixlit::Status draw_flat(::pixlit::raster::Rasterizer& r, const ::pixlit::raster::DrawCall& c,
                            const ::pixlit::raster::FlatUniforms& u) noexcept {
-    const FlatShader s(u);
+    const FlatPaintShader s(u);
     return r.draw(c, tile_kernel(s));
 }
 

@@ -79,6 +79,11 @@ inline simd::M32 depth_compare(pr::DepthFunc f, T frag, T stored) {
     return simd::mask_false();
 }
 
+#if defined(__POPCNT__)
+inline constexpr bool kFastPopcount = true;
+#else
+inline constexpr bool kFastPopcount = false;
+#endif
 // Bit count of a lane mask without a libgcc call on ISAs without popcnt.
 inline std::uint64_t count_bits(std::uint32_t m) {
 #if defined(__POPCNT__)
@@ -289,6 +294,32 @@ enum class DepthKind : int { none, d16, d32, f32 };
 inline constexpr std::int32_t kChunkFloats = PIXLIT_BARE_METAL ? pr::kTileSize : 1024;
 static_assert(kChunkFloats >= pr::kTileSize, "a chunk holds at least one tile row");
 
+// Small per-block lambdas of the row loops must be inlined (a call per block doubles the
+// cost of small triangles).
+#ifndef PIXLIT_RASTER_LAMBDA_INLINE
+#if defined(__GNUC__)
+#define PIXLIT_RASTER_LAMBDA_INLINE __attribute__((always_inline))
+#else
+#define PIXLIT_RASTER_LAMBDA_INLINE
+#endif
+#endif
+
+#ifndef PIXLIT_RASTER_PREFETCH_ROWS
+#define PIXLIT_RASTER_PREFETCH_ROWS 4
+#endif
+inline constexpr std::int32_t kPrefetchRows = PIXLIT_RASTER_PREFETCH_ROWS;
+inline constexpr std::int32_t kPrefetchMinRows = 8;
+#ifndef PIXLIT_RASTER_PREFETCH_TILE_TRIANGLES
+#define PIXLIT_RASTER_PREFETCH_TILE_TRIANGLES 8
+#endif
+// Tiles with at least this many triangles are prefetched whole before traversal.
+inline constexpr std::int32_t kPrefetchTileTriangles = PIXLIT_RASTER_PREFETCH_TILE_TRIANGLES;
+#ifndef PIXLIT_RASTER_PREFETCH_RECORDS
+#define PIXLIT_RASTER_PREFETCH_RECORDS 2
+#endif
+// Records are fetched this many bin entries ahead.
+inline constexpr std::int32_t kPrefetchRecords = PIXLIT_RASTER_PREFETCH_RECORDS;
+
 // Pass-1 inputs for the rows of a triangle inside a tile (chunk by chunk).
 struct RowBlocks {
     std::int32_t bx_begin = 0;   // frame x of block 0 (aligned to kN within the tile)
@@ -315,6 +346,11 @@ struct RowBlocks {
     const std::uint8_t* depth_pf = nullptr;   // depth bytes of (rx0, py), or null
     std::ptrdiff_t color_stride = 0, color_bytes = 0, depth_bytes = 0;
     std::int32_t pf_end = 0;
+    // Paint passes only (uniform-colour shaders into 32-bit colour): the colour bytes of
+    // (bx_begin, py) (advanced per call), the packed colour as stored, lanes painted so far.
+    std::uint8_t* color = nullptr;
+    std::uint32_t paint = 0;
+    std::uint64_t painted = 0;
 };
 
 // Per chunk, block (row r, block b) at index r * nb + b; z lanes at (r * nb + b) * kN.
@@ -341,16 +377,20 @@ inline simd::M32 depth_compare_fixed(pr::DepthFunc f, T frag, T stored) {
 // otherwise only lanes [lo, hi) are touched. Returns the passing lanes.
 template <DepthKind DK, int F, bool Full>
 inline std::uint32_t depth_block(std::uint8_t* lane0, simd::M32 cover, std::uint32_t mask, simd::F32 z,
-                                 bool write, int lo, int hi, pr::DepthFunc func) {
-    constexpr std::uint32_t kAll = (1u << kN) - 1u;
+                                 bool write, int lo, int hi, pr::DepthFunc func, simd::M32& pass_out) {
+    // Full blocks lie inside the job rectangle (written by this thread only): they are
+    // blended and stored whatever the mask, so that no branch depends on the data (random
+    // pass patterns, e.g. over an earlier scene's depth, would mispredict every block).
+    pass_out = cover;   // the Full paths below narrow it to the passing lanes
     if constexpr (DK == DepthKind::d16) {
         std::uint16_t* d = reinterpret_cast<std::uint16_t*>(lane0);
         const simd::I32 q = depth_to_d16(z);
         if constexpr (Full) {
             const simd::I32 old = simd::load_u16(d);
             const simd::M32 pass = cover & depth_compare_fixed<F>(func, q, old);
+            pass_out = pass;
             mask = simd::movemask(pass);
-            if (write && mask != 0) simd::store_u16(d, mask == kAll ? q : simd::select(pass, q, old));
+            if (write) simd::store_u16(d, simd::select(pass, q, old));
         } else {
             alignas(32) std::int32_t old[kN] = {};
             for (int i = lo; i < hi; ++i) old[i] = d[i];
@@ -369,9 +409,9 @@ inline std::uint32_t depth_block(std::uint8_t* lane0, simd::M32 cover, std::uint
             const simd::I32 bias = simd::set1_i32(static_cast<std::int32_t>(0x80000000u));
             const simd::I32 old = simd::load_i32(reinterpret_cast<const std::int32_t*>(d)) ^ bias;
             const simd::M32 pass = cover & depth_compare_fixed<F>(func, q, old);
+            pass_out = pass;
             mask = simd::movemask(pass);
-            if (write && mask != 0)
-                simd::store(reinterpret_cast<std::int32_t*>(d), (mask == kAll ? q : simd::select(pass, q, old)) ^ bias);
+            if (write) simd::store(reinterpret_cast<std::int32_t*>(d), simd::select(pass, q, old) ^ bias);
         } else {
             alignas(32) std::int32_t old[kN] = {};
             for (int i = lo; i < hi; ++i) old[i] = static_cast<std::int32_t>(d[i] ^ 0x80000000u);
@@ -388,8 +428,9 @@ inline std::uint32_t depth_block(std::uint8_t* lane0, simd::M32 cover, std::uint
         if constexpr (Full) {
             const simd::F32 old = simd::load_f32(d);
             const simd::M32 pass = cover & depth_compare_fixed<F>(func, z, old);
+            pass_out = pass;
             mask = simd::movemask(pass);
-            if (write && mask != 0) simd::store(d, mask == kAll ? z : simd::select(pass, z, old));
+            if (write) simd::store(d, simd::select(pass, z, old));
         } else {
             alignas(32) float old[kN] = {};
             for (int i = lo; i < hi; ++i) old[i] = d[i];
@@ -417,7 +458,11 @@ inline std::uint32_t depth_block(std::uint8_t* lane0, simd::M32 cover, std::uint
 // depth test. Edges: false when every edge is trivially accepted over the box (no edge test
 // at all); true tests three edges, the trivially accepted ones replaced by a constant
 // positive value (one code path for 1..3 live edges; the values stay in registers).
-template <DepthKind DK, int F, bool Edges>
+// Paint: the shader's colour is one constant (Shader::kUniformColor) and the view is 32-bit
+// RGBA/BGRA: the passing lanes get r.paint right here (a masked whole-vector store inside
+// the job rectangle, per lane outside it) and nothing goes to `out` or to a pass 2: the
+// bytes are those of pass 2 (which would store the same constant in the same lanes).
+template <DepthKind DK, int F, bool Edges, bool Paint = false>
 inline std::uint64_t depth_rows(RowBlocks& r, RowMasks& out) {
     constexpr std::ptrdiff_t kDepthBytes = DK == DepthKind::d16 ? 2 : 4;
     const simd::I32 lane_i = simd::iota_i32(0);
@@ -455,7 +500,12 @@ inline std::uint64_t depth_rows(RowBlocks& r, RowMasks& out) {
     const float* const zx = r.zx;
     const float zt = r.zt, zdy = r.zdy;
     const simd::F32 zmin = simd::set1_f32(r.zmin), zmax = simd::set1_f32(r.zmax);
+    // Only blocks 0 and nb - 1 can reach outside [rx0, rx1): their range masks, once.
     const simd::I32 range_lo = simd::set1_i32(rx0 - 1), range_hi = simd::set1_i32(rx1);
+    const simd::I32 x_first = simd::set1_i32(bx_begin) + lane_i;
+    const simd::I32 x_last = simd::set1_i32(bx_begin + (nb - 1) * kN) + lane_i;
+    const simd::M32 range_first = (x_first > range_lo) & (x_first < range_hi);
+    const simd::M32 range_last = (x_last > range_lo) & (x_last < range_hi);
     std::uint8_t* depth = r.depth;
     const std::ptrdiff_t depth_stride = r.depth_stride;
     const bool depth_write = r.depth_write;
@@ -468,6 +518,31 @@ inline std::uint64_t depth_rows(RowBlocks& r, RowMasks& out) {
     std::uint32_t* const out_pass = out.pass;
     float* const out_z = out.z;
     constexpr std::uint32_t kAll = (1u << kN) - 1u;
+    std::uint8_t* color = r.color;
+    const std::uint32_t paint = r.paint;
+    const simd::I32 paint_v = simd::set1_i32(static_cast<std::int32_t>(paint));
+    std::uint64_t painted = 0;
+    // Paint: passing lanes of block b get the colour (pass: the passing lanes as a vector,
+    // valid when the block is inside the job rectangle).
+    const auto paint_block = [&](std::int32_t b, std::uint32_t mask, simd::M32 pass, bool full) PIXLIT_RASTER_LAMBDA_INLINE {
+        std::uint8_t* c = color + static_cast<std::ptrdiff_t>(b) * kN * 4;
+        if (full) {
+            // No branch on the mask (see depth_block); the load costs no extra traffic (the
+            // store fetches the line anyway).
+            simd::store_bytes(c, simd::select(pass, paint_v, simd::load_bytes(c)));
+        } else {
+            for (int i = 0; i < kN; ++i) {
+                if (((mask >> i) & 1u) == 0) continue;
+                std::uint8_t* d = c + i * 4;
+                d[0] = static_cast<std::uint8_t>(paint);
+                d[1] = static_cast<std::uint8_t>(paint >> 8);
+                d[2] = static_cast<std::uint8_t>(paint >> 16);
+                d[3] = static_cast<std::uint8_t>(paint >> 24);
+            }
+        }
+        painted += count_bits(mask);
+    };
+    (void)paint_block;
     // Blocks [f0, f1) are inside both the box and the job rectangle: no range mask, whole
     // vectors; the blocks before and after take the general path.
     std::int32_t f0 = inner_b0 > full_b0 ? inner_b0 : full_b0;
@@ -480,11 +555,11 @@ inline std::uint64_t depth_rows(RowBlocks& r, RowMasks& out) {
 #if defined(__GNUC__)
         // Tile rows are a stride apart, which hardware prefetchers follow poorly: fetch the
         // colour and depth bytes of the row two ahead.
-        if (py + 2 < pf_end) {
-            const std::uint8_t* cp = color_pf + 2 * color_stride;
+        if (py + kPrefetchRows < pf_end) {
+            const std::uint8_t* cp = color_pf + kPrefetchRows * color_stride;
             for (std::ptrdiff_t o = 0; o < color_bytes; o += 64) __builtin_prefetch(cp + o, 1);
             if (depth_pf != nullptr) {
-                const std::uint8_t* dp = depth_pf + 2 * depth_stride;
+                const std::uint8_t* dp = depth_pf + kPrefetchRows * depth_stride;
                 for (std::ptrdiff_t o = 0; o < depth_bytes; o += 64) __builtin_prefetch(dp + o, 1);
             }
         }
@@ -497,41 +572,44 @@ inline std::uint64_t depth_rows(RowBlocks& r, RowMasks& out) {
         std::uint32_t* const pas = out_pass + row * nb;
         float* const zo = out_z + row * nb * kN;
 
-        const auto general = [&](std::int32_t b) {
+        const auto general = [&](std::int32_t b) PIXLIT_RASTER_LAMBDA_INLINE {
             const std::int32_t bx = bx_begin + b * kN;
             simd::M32 cover = simd::mask_true();
-            if (b < inner_b0 || b >= inner_b1) {
-                const simd::I32 x = simd::set1_i32(bx) + lane_i;
-                cover = (x > range_lo) & (x < range_hi);
-            }
+            if (b < inner_b0 || b >= inner_b1) cover = b == 0 ? range_first : range_last;
             if constexpr (Edges) {
-                cover = cover & (e0 > minus1) & (e1 > minus1) & (e2 > minus1);   // e >= 0
+                cover = cover & ((e0 | e1 | e2) > minus1);   // every e >= 0: no sign bit in the OR
                 e0 = e0 + s0;
                 e1 = e1 + s1;
                 e2 = e2 + s2;
             }
             std::uint32_t mask = simd::movemask(cover);
-            cov[b] = mask;
+            if constexpr (!Paint) cov[b] = mask;
             if (mask == 0) {
-                pas[b] = 0;
+                if constexpr (!Paint) pas[b] = 0;
                 return;
             }
             simd::F32 z = zrow + simd::load_f32(zx + b * kN);
             z = simd::max(simd::min(z, zmax), zmin);
-            simd::store(zo + b * kN, z);
+            if constexpr (!Paint) simd::store(zo + b * kN, z);
+            const bool full = b >= full_b0 && b < full_b1;
+            simd::M32 pass = cover;
             if constexpr (DK != DepthKind::none) {
                 const std::uint32_t before = mask;
                 std::uint8_t* lane0 = depth + b * kN * kDepthBytes;
-                if (b >= full_b0 && b < full_b1) {
-                    mask = depth_block<DK, F, true>(lane0, cover, mask, z, depth_write, 0, kN, func);
+                if (full) {
+                    mask = depth_block<DK, F, true>(lane0, cover, mask, z, depth_write, 0, kN, func, pass);
                 } else {
                     const int lo = rx0 > bx ? rx0 - bx : 0;   // lanes [lo, hi) are in the view
                     const int hi = rx1 - bx < kN ? rx1 - bx : kN;
-                    mask = depth_block<DK, F, false>(lane0, cover, mask, z, depth_write, lo, hi, func);
+                    mask = depth_block<DK, F, false>(lane0, cover, mask, z, depth_write, lo, hi, func, pass);
                 }
-                if (before != mask) failed += count_bits(before & ~mask);
+                if (kFastPopcount || before != mask) failed += count_bits(before & ~mask);
             }
-            pas[b] = mask;
+            if constexpr (Paint) {
+                if (mask != 0) paint_block(b, mask, pass, full);
+            } else {
+                pas[b] = mask;
+            }
         };
         std::int32_t b = 0;
         for (; b < f0; ++b) general(b);
@@ -539,27 +617,35 @@ inline std::uint64_t depth_rows(RowBlocks& r, RowMasks& out) {
             simd::M32 cover = simd::mask_true();
             std::uint32_t mask = kAll;
             if constexpr (Edges) {
-                cover = (e0 > minus1) & (e1 > minus1) & (e2 > minus1);   // e >= 0
+                cover = (e0 | e1 | e2) > minus1;   // every e >= 0: no sign bit in the OR
                 e0 = e0 + s0;
                 e1 = e1 + s1;
                 e2 = e2 + s2;
                 mask = simd::movemask(cover);
                 if (mask == 0) {
-                    cov[b] = 0;
-                    pas[b] = 0;
+                    if constexpr (!Paint) {
+                        cov[b] = 0;
+                        pas[b] = 0;
+                    }
                     continue;
                 }
             }
-            cov[b] = mask;
+            if constexpr (!Paint) cov[b] = mask;
             simd::F32 z = zrow + simd::load_f32(zx + b * kN);
             z = simd::max(simd::min(z, zmax), zmin);
-            simd::store(zo + b * kN, z);
+            if constexpr (!Paint) simd::store(zo + b * kN, z);
+            simd::M32 pass = cover;
             if constexpr (DK != DepthKind::none) {
                 const std::uint32_t before = mask;
-                mask = depth_block<DK, F, true>(depth + b * kN * kDepthBytes, cover, mask, z, depth_write, 0, kN, func);
-                if (before != mask) failed += count_bits(before & ~mask);
+                mask = depth_block<DK, F, true>(depth + b * kN * kDepthBytes, cover, mask, z, depth_write, 0, kN, func,
+                                                pass);
+                if (kFastPopcount || before != mask) failed += count_bits(before & ~mask);
             }
-            pas[b] = mask;
+            if constexpr (Paint) {
+                paint_block(b, mask, pass, true);
+            } else {
+                pas[b] = mask;
+            }
         }
         for (; b < nb; ++b) general(b);
         if constexpr (Edges) {
@@ -568,12 +654,15 @@ inline std::uint64_t depth_rows(RowBlocks& r, RowMasks& out) {
             r2 = r2 + t2;
         }
         depth += depth_stride;
+        if constexpr (Paint) color += color_stride;
     }
     // Hand the state of the next row to the next chunk.
     r.erow[0] = r0;
     r.erow[1] = r1;
     r.erow[2] = r2;
     r.depth = depth;
+    r.color = color;
+    r.painted += painted;
     r.color_pf = color_pf;
     r.depth_pf = depth_pf;
     r.py = py0 + rows;
@@ -587,41 +676,57 @@ struct DepthRowsFns {
     DepthRowsFn fn[2];
 };
 
-template <DepthKind DK, int F>
+template <DepthKind DK, int F, bool Paint>
 inline DepthRowsFns depth_rows_fns() {
 #if PIXLIT_RASTER_SPECIALIZE
-    return DepthRowsFns{{&depth_rows<DK, F, false>, &depth_rows<DK, F, true>}};
+    return DepthRowsFns{{&depth_rows<DK, F, false, Paint>, &depth_rows<DK, F, true, Paint>}};
 #else
     // One copy: the edge-testing pass also serves triangles with no live edge.
-    return DepthRowsFns{{&depth_rows<DK, F, true>, &depth_rows<DK, F, true>}};
+    return DepthRowsFns{{&depth_rows<DK, F, true, Paint>, &depth_rows<DK, F, true, Paint>}};
 #endif
 }
 
-template <DepthKind DK>
+template <DepthKind DK, bool Paint>
 inline DepthRowsFns depth_rows_for(pr::DepthFunc f) {
 #if !PIXLIT_RASTER_SPECIALIZE
     (void)f;
 #else
     switch (f) {
-        case pr::DepthFunc::less: return depth_rows_fns<DK, static_cast<int>(pr::DepthFunc::less)>();
-        case pr::DepthFunc::lequal: return depth_rows_fns<DK, static_cast<int>(pr::DepthFunc::lequal)>();
+        case pr::DepthFunc::less: return depth_rows_fns<DK, static_cast<int>(pr::DepthFunc::less), Paint>();
+        case pr::DepthFunc::lequal: return depth_rows_fns<DK, static_cast<int>(pr::DepthFunc::lequal), Paint>();
         default: break;
     }
 #endif
-    return depth_rows_fns<DK, kDynamicFunc>();
+    return depth_rows_fns<DK, kDynamicFunc, Paint>();
 }
 
 // The pass-1 functions of a job (chosen once per tile: no format or function switch in
 // any loop).
+template <bool Paint = false>
 inline DepthRowsFns depth_rows_for(const pr::TileJob& job) {
-    if (!job.has_depth) return depth_rows_fns<DepthKind::none, kDynamicFunc>();
+    if (!job.has_depth) return depth_rows_fns<DepthKind::none, kDynamicFunc, Paint>();
     switch (job.depth.format) {
-        case ::pixlit::DepthFormat::d16: return depth_rows_for<DepthKind::d16>(job.depth_func);
-        case ::pixlit::DepthFormat::d32: return depth_rows_for<DepthKind::d32>(job.depth_func);
-        case ::pixlit::DepthFormat::f32: return depth_rows_for<DepthKind::f32>(job.depth_func);
+        case ::pixlit::DepthFormat::d16: return depth_rows_for<DepthKind::d16, Paint>(job.depth_func);
+        case ::pixlit::DepthFormat::d32: return depth_rows_for<DepthKind::d32, Paint>(job.depth_func);
+        case ::pixlit::DepthFormat::f32: return depth_rows_for<DepthKind::f32, Paint>(job.depth_func);
     }
-    return depth_rows_fns<DepthKind::none, kDynamicFunc>();
+    return depth_rows_fns<DepthKind::none, kDynamicFunc, Paint>();
 }
+
+// Shaders whose every covered lane gets one colour may say so (an optional, additive part of
+// the seam; shaders without it are unaffected):
+//     static constexpr bool kUniformColor = true;
+//     std::uint32_t uniform_rgba8() const;   // the colour as ColorBlock::rgba8 would hold it
+// They must then not depend on their inputs at all (the traversal may skip shade() and the
+// interpolation and store the colour itself, in the same lanes, with the same bytes).
+template <class Shader, class = void>
+struct UniformColor {
+    static constexpr bool value = false;
+};
+template <class Shader>
+struct UniformColor<Shader, decltype(void(Shader::kUniformColor))> {
+    static constexpr bool value = Shader::kUniformColor;
+};
 
 // Products dx * fl(o) of one plane for the tile x offsets o in [o_begin, o_end) (block
 // aligned), stored at out[o - o_begin]: the same float product eval_plane forms per block.
@@ -756,8 +861,26 @@ void rasterize_tile(const Shader& shader, const pr::TileJob& job, pr::RasterStat
 
     std::uint64_t shaded = 0, depth_failed = 0;
     const simd::I32 lane_i = simd::iota_i32(0);
-    const std::int32_t nvary = job.varying_count;
-    const DepthRowsFns depth_fns = depth_rows_for(job);
+#if defined(__BYTE_ORDER__) && __BYTE_ORDER__ == __ORDER_BIG_ENDIAN__
+    constexpr bool kCanPaint = false;   // the paint passes store lanes as they sit in memory
+#else
+    constexpr bool kCanPaint = UniformColor<Shader>::value;
+#endif
+    bool paint = false;
+    std::uint32_t paint_color = 0;
+    if constexpr (kCanPaint) {
+        if (job.color.format == ::pixlit::PixelFormat::rgba8888 || job.color.format == ::pixlit::PixelFormat::bgra8888) {
+            paint = true;
+            paint_color = shader.uniform_rgba8();
+            if (job.color.format == ::pixlit::PixelFormat::bgra8888)
+                paint_color = (paint_color & 0xFF00FF00u) | ((paint_color & 0xFFu) << 16) | ((paint_color >> 16) & 0xFFu);
+        }
+    }
+    // A painting kernel reads no varying.
+    const std::int32_t nvary = paint ? 0 : job.varying_count;
+    DepthRowsFns depth_fns;
+    if constexpr (kCanPaint) depth_fns = paint ? depth_rows_for<true>(job) : depth_rows_for<false>(job);
+    else depth_fns = depth_rows_for<false>(job);
     const std::ptrdiff_t cbpp = ::pixlit::bytes_per_pixel(job.color.format);
     const std::ptrdiff_t dbpp = job.has_depth ? ::pixlit::bytes_per_depth(job.depth.format) : 0;
 
@@ -775,6 +898,8 @@ void rasterize_tile(const Shader& shader, const pr::TileJob& job, pr::RasterStat
     rb.zx = zx;
     rb.color_stride = job.color.stride_bytes;
     rb.depth_stride = job.has_depth ? job.depth.stride_bytes : 0;
+    rb.paint = paint_color;
+    rb.painted = 0;
     ShadeRows sr;
     sr.tile_y = job.tile_y;
     sr.color_stride = job.color.stride_bytes;
@@ -784,13 +909,38 @@ void rasterize_tile(const Shader& shader, const pr::TileJob& job, pr::RasterStat
     sr.vx = vx;
     sr.fixed_count = job.fixed_count;
 
+#if defined(__GNUC__)
+    // Many (small) triangles in a tile touch its colour and depth lines in random order, each
+    // first touch a miss that the row prefetch of small boxes cannot hide: fetch the whole
+    // job rectangle up front (32 KiB at most for 32-bit colour and depth; a few hundred
+    // instructions against thousands per tile).
+    if (job.triangle_count >= kPrefetchTileTriangles) {
+        const std::ptrdiff_t cbytes = static_cast<std::ptrdiff_t>(job.x1 - job.x0) * cbpp;
+        const std::ptrdiff_t dbytes = static_cast<std::ptrdiff_t>(job.x1 - job.x0) * dbpp;
+        const std::uint8_t* crow = job.color.row(job.y0 - job.color.origin_y) +
+                                   static_cast<std::ptrdiff_t>(job.x0 - job.color.origin_x) * cbpp;
+        const std::uint8_t* drow = job.has_depth ? job.depth.row(job.y0 - job.depth.origin_y) +
+                                                       static_cast<std::ptrdiff_t>(job.x0 - job.depth.origin_x) * dbpp
+                                                 : nullptr;
+        for (std::int32_t y = job.y0; y < job.y1; ++y) {
+            for (std::ptrdiff_t o = 0; o < cbytes; o += 64) __builtin_prefetch(crow + o, 1);
+            __builtin_prefetch(crow + cbytes - 1, 1);
+            crow += job.color.stride_bytes;
+            if (drow != nullptr) {
+                for (std::ptrdiff_t o = 0; o < dbytes; o += 64) __builtin_prefetch(drow + o, 1);
+                __builtin_prefetch(drow + dbytes - 1, 1);
+                drow += job.depth.stride_bytes;
+            }
+        }
+    }
+#endif
     for (std::int32_t ti = 0; ti < job.triangle_count; ++ti) {
         const auto* tri = reinterpret_cast<const pr::TriangleRecord*>(
             job.records + static_cast<std::size_t>(job.triangles[ti]) * static_cast<std::size_t>(job.record_stride));
 #if defined(__GNUC__)
         // Records are visited in bin order, scattered over the arena: fetch ahead.
-        if (ti + 2 < job.triangle_count) {
-            const std::uint8_t* next = job.records + static_cast<std::size_t>(job.triangles[ti + 2]) *
+        if (ti + kPrefetchRecords < job.triangle_count) {
+            const std::uint8_t* next = job.records + static_cast<std::size_t>(job.triangles[ti + kPrefetchRecords]) *
                                                          static_cast<std::size_t>(job.record_stride);
             __builtin_prefetch(next);
             __builtin_prefetch(next + 64);
@@ -867,9 +1017,12 @@ void rasterize_tile(const Shader& shader, const pr::TileJob& job, pr::RasterStat
 
         const std::int32_t vy0 = ry0 - job.color.origin_y;   // view row of the first row
         rb.py = ry0;
-        rb.pf_end = ry1;
+        // Row prefetch pays for tall boxes (a tile's first touch); a small triangle's rows
+        // are mostly cached already (its tile was touched by earlier triangles).
+        rb.pf_end = ry1 - ry0 > kPrefetchMinRows ? ry1 : ry0;
         rb.color_pf = job.color.row(vy0) + static_cast<std::ptrdiff_t>(rx0 - job.color.origin_x) * cbpp;
         rb.color_bytes = static_cast<std::ptrdiff_t>(rx1 - rx0) * cbpp;
+        rb.color = job.color.row(vy0) + static_cast<std::ptrdiff_t>(bx_begin - job.color.origin_x) * cbpp;
         rb.depth = nullptr;
         rb.depth_pf = nullptr;
         rb.depth_bytes = 0;
@@ -892,15 +1045,17 @@ void rasterize_tile(const Shader& shader, const pr::TileJob& job, pr::RasterStat
         sr.tri = tri;
         sr.fixed = reinterpret_cast<const std::int32_t*>(planes + 1 + nvary);
 
-        const std::int32_t chunk_rows = kChunkFloats / (nb * kN);
+        // Painting keeps nothing per chunk: all rows in one call.
+        const std::int32_t chunk_rows = paint ? ry1 - ry0 : kChunkFloats / (nb * kN);
         for (std::int32_t py = ry0; py < ry1; py += chunk_rows) {
             const std::int32_t rows = ry1 - py < chunk_rows ? ry1 - py : chunk_rows;
             rb.rows = rows;
             sr.rows = rows;
             depth_failed += depth_pass(rb, rm);
-            shaded += shade_rows(shader, sr, rm, fb, cb);
+            if (!paint) shaded += shade_rows(shader, sr, rm, fb, cb);
         }
     }
+    shaded += rb.painted;
     PIXLIT_RASTER_STAT(stats, pixels_shaded, shaded);
     PIXLIT_RASTER_STAT(stats, pixels_depth_failed, depth_failed);
     (void)stats;
