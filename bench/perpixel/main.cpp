@@ -311,16 +311,35 @@ int main(int argc, char** argv) {
             }
         }
     }
+    // The summary compares the two quad-dir scenes; a scene that was filtered out (or whose
+    // texel_matrix/float_exact variant is not compiled) has no figure: n/a, JSON null.
+    const auto fig = [](double v, char* buf, std::size_t n) {
+        if (v > 0.0) std::snprintf(buf, n, "%.2f", v);
+        else std::snprintf(buf, n, "null");
+        return buf;
+    };
+    char full_s[32], diff_s[32];
+    fig(best_mpix[0], full_s, sizeof full_s);
+    fig(best_mpix[1], diff_s, sizeof diff_s);
     char tail[320];
     std::snprintf(tail, sizeof tail,
                   "],\"diffuse_only_vs_full\":{\"scene\":\"quad-dir\",\"filter\":\"%s\",\"path\":\"texel_matrix\","
-                  "\"rung\":\"float_exact\",\"full_mpix_per_s\":%.2f,\"diffuse_only_mpix_per_s\":%.2f}}",
-                  filter_label(filters[0]), best_mpix[0], best_mpix[1]);
+                  "\"rung\":\"float_exact\",\"full_mpix_per_s\":%s,\"diffuse_only_mpix_per_s\":%s}}",
+                  filter_label(filters[0]), full_s, diff_s);
     js += tail;
-    if (json) std::printf("%s\n", js.c_str());
-    else
-        std::printf("\nquad-dir texel_matrix float_exact, %s, best kernel, 1 thread (CPU time): full %.1f Mpx/s, "
-                    "diffuse-only %.1f Mpx/s\n",
-                    filter_label(filters[0]), best_mpix[0], best_mpix[1]);
+    if (json) {
+        std::printf("%s\n", js.c_str());
+    } else if (best_mpix[0] > 0.0 || best_mpix[1] > 0.0) {
+        const auto txt = [](double v, char* buf, std::size_t n) {
+            if (v > 0.0) std::snprintf(buf, n, "%.1f Mpx/s", v);
+            else std::snprintf(buf, n, "n/a");
+            return buf;
+        };
+        txt(best_mpix[0], full_s, sizeof full_s);
+        txt(best_mpix[1], diff_s, sizeof diff_s);
+        std::printf("\nquad-dir texel_matrix float_exact, %s, best kernel, 1 thread (CPU time): full %s, "
+                    "diffuse-only %s\n",
+                    filter_label(filters[0]), full_s, diff_s);
+    }
     return 0;
 }

@@ -62,6 +62,14 @@ inline V3 normalize_float(const V3& v) {
     else return scale(v, splat(1.0f) / simd::sqrt(len2));
 }
 
+// 1 / |v| of normalize_float (the factor it scales by).
+template <pl::Rung R>
+inline F inv_length(const V3& v) {
+    const F len2 = simd::max(dot(v, v), splat(kMinLength2));
+    if constexpr (R == pl::Rung::float_fast) return rsqrt_fast1(len2);
+    else return splat(1.0f) / simd::sqrt(len2);
+}
+
 #include "kernel_cube.inl"
 
 template <pl::Rung R>
@@ -120,7 +128,7 @@ inline F pow_lanes(F x, float e) {
 // an operand's error, so the result's relative error is <= (n - 1) u (1 + n u), i.e.
 // <= 7.6e-6 for n = 128, 1.4e-6 for n = 24; results below 2^-126 may flush to 0 (absolute
 // error <= 2^-126). Measured by perpixel_kernels_test against double.
-inline F pow_int_lanes(F x, std::int32_t n) {
+PIXLIT_SIMD_INLINE F pow_int_lanes(F x, std::int32_t n) {
     F r = splat(1.0f);
     bool have = false;
     F b = x;
@@ -145,7 +153,7 @@ inline std::int32_t integer_exponent(float e) {
 }
 
 // pow for the exponents of a draw: the integer path when prepare() found one.
-inline F pow_uniform(F x, float e, std::int32_t n) { return n > 0 ? pow_int_lanes(x, n) : pow_lanes(x, e); }
+PIXLIT_SIMD_INLINE F pow_uniform(F x, float e, std::int32_t n) { return n > 0 ? pow_int_lanes(x, n) : pow_lanes(x, e); }
 
 // ---- textures ------------------------------------------------------------------------------
 
@@ -175,6 +183,47 @@ inline void wrap_bilinear(F u, std::int32_t size, I& i0, I& i1, F& frac) {
     i1 = simd::select(i1 >= splat_i(size), i1 - splat_i(size), i1);
 }
 
+// The four bilinear taps (texels at rows r0/r1, columns x0/x1): four lane gathers. The AVX2
+// overload below reads the same texels with fewer gathers; the texel values, and so every
+// byte downstream, are the same on every ISA.
+template <class IV>
+inline void gather_taps(const std::int32_t* base, IV r0, IV r1, IV x0, IV x1, IV& t00, IV& t10, IV& t01, IV& t11) {
+    t00 = simd::gather_i32(base, r0 + x0);
+    t10 = simd::gather_i32(base, r0 + x1);
+    t01 = simd::gather_i32(base, r1 + x0);
+    t11 = simd::gather_i32(base, r1 + x1);
+}
+#if defined(PIXLIT_PLATFORM_SIMD_AVX2_H)
+// AVX2: where every lane's x1 is x0 + 1 (all but the wrapping column; then width >= 2 and
+// both texels lie in one row), one 64-bit gather fetches a lane's (x0, x1) pair, halving the
+// gathered elements (perf: the 8-wide 32-bit gathers were about half of bilinear_float's
+// time). Other blocks take the four 32-bit gathers.
+inline void gather_taps(const std::int32_t* base, ::pixlit::simd::avx2::I32 r0, ::pixlit::simd::avx2::I32 r1,
+                        ::pixlit::simd::avx2::I32 x0, ::pixlit::simd::avx2::I32 x1, ::pixlit::simd::avx2::I32& t00,
+                        ::pixlit::simd::avx2::I32& t10, ::pixlit::simd::avx2::I32& t01,
+                        ::pixlit::simd::avx2::I32& t11) {
+    const __m256i next = _mm256_cmpeq_epi32(x1.v, _mm256_add_epi32(x0.v, _mm256_set1_epi32(1)));
+    if (_mm256_movemask_epi8(next) != -1) {
+        gather_taps<::pixlit::simd::avx2::I32>(base, r0, r1, x0, x1, t00, t10, t01, t11);
+        return;
+    }
+    const auto* b = reinterpret_cast<const long long*>(base);
+    const __m256i i0 = _mm256_add_epi32(r0.v, x0.v), i1 = _mm256_add_epi32(r1.v, x0.v);
+    // Lanes 0-3 and 4-7 of each row: qword k holds (texel x0, texel x1) of lane k.
+    const __m256 a = _mm256_castsi256_ps(_mm256_i32gather_epi64(b, _mm256_castsi256_si128(i0), 4));
+    const __m256 bb = _mm256_castsi256_ps(_mm256_i32gather_epi64(b, _mm256_extracti128_si256(i0, 1), 4));
+    const __m256 c = _mm256_castsi256_ps(_mm256_i32gather_epi64(b, _mm256_castsi256_si128(i1), 4));
+    const __m256 d = _mm256_castsi256_ps(_mm256_i32gather_epi64(b, _mm256_extracti128_si256(i1, 1), 4));
+    // Even dwords are the x0 texels, odd ones the x1 texels; shuffle_ps leaves the lanes in
+    // order 0 1 4 5 2 3 6 7, which the qword permute (0 2 1 3) restores.
+    constexpr int kOrder = _MM_SHUFFLE(3, 1, 2, 0);
+    t00.v = _mm256_permute4x64_epi64(_mm256_castps_si256(_mm256_shuffle_ps(a, bb, _MM_SHUFFLE(2, 0, 2, 0))), kOrder);
+    t10.v = _mm256_permute4x64_epi64(_mm256_castps_si256(_mm256_shuffle_ps(a, bb, _MM_SHUFFLE(3, 1, 3, 1))), kOrder);
+    t01.v = _mm256_permute4x64_epi64(_mm256_castps_si256(_mm256_shuffle_ps(c, d, _MM_SHUFFLE(2, 0, 2, 0))), kOrder);
+    t11.v = _mm256_permute4x64_epi64(_mm256_castps_si256(_mm256_shuffle_ps(c, d, _MM_SHUFFLE(3, 1, 3, 1))), kOrder);
+}
+#endif
+
 // The first NC channels (RGBA order) in [0, 255] as floats, from one level.
 template <int NC>
 inline void nearest_float(const pl::KernelTexture& t, F u, F v, F* out) {
@@ -190,14 +239,20 @@ inline void bilinear_float(const pl::KernelTexture& t, F u, F v, F* out) {
     wrap_bilinear(u, t.width, x0, x1, fx);
     wrap_bilinear(v, t.height, y0, y1, fy);
     const I r0 = simd::mullo(y0, splat_i(t.stride_texels)), r1 = simd::mullo(y1, splat_i(t.stride_texels));
-    const I t00 = simd::gather_i32(base, r0 + x0), t10 = simd::gather_i32(base, r0 + x1);
-    const I t01 = simd::gather_i32(base, r1 + x0), t11 = simd::gather_i32(base, r1 + x1);
+    I t00, t10, t01, t11;
+    gather_taps(base, r0, r1, x0, x1, t00, t10, t01, t11);
+    // Weights first (they are ready long before the gathered texels), then one product per
+    // tap and two adds: 3 dependent operations after the texels instead of the 6 of two
+    // nested lerps. The weights (1 - fx)(1 - fy) etc. carry <= 1.5 ulp each (fx, fy and
+    // 1 - fx are exact or one rounding): the filtered value moves by < 3e-5 of a channel step
+    // against the exact bilinear (255 * 4 * 2^-23 * 1.5 + the sum's 2 roundings).
+    const F one = splat(1.0f);
+    const F gx = one - fx, gy = one - fy;
+    const F w00 = gx * gy, w10 = fx * gy, w01 = gx * fy, w11 = fx * fy;
     for (int c = 0; c < NC; ++c) {
         const F a = simd::to_f32(channel(t00, c)), b = simd::to_f32(channel(t10, c));
         const F cc = simd::to_f32(channel(t01, c)), d = simd::to_f32(channel(t11, c));
-        const F top = a + (b - a) * fx;
-        const F bot = cc + (d - cc) * fx;
-        out[c] = top + (bot - top) * fy;
+        out[c] = (a * w00 + b * w10) + (cc * w01 + d * w11);
     }
 }
 
@@ -289,8 +344,8 @@ inline void fetch_bytes(const pl::KernelTexture& t, pl::TexFilter filter, F u, F
     const I w00 = simd::mullo(iwx, iwy), w10 = simd::mullo(wx, iwy);
     const I w01 = simd::mullo(iwx, wy), w11 = simd::mullo(wx, wy);
     const I r0 = simd::mullo(y0, splat_i(t.stride_texels)), r1 = simd::mullo(y1, splat_i(t.stride_texels));
-    const I t00 = simd::gather_i32(base, r0 + x0), t10 = simd::gather_i32(base, r0 + x1);
-    const I t01 = simd::gather_i32(base, r1 + x0), t11 = simd::gather_i32(base, r1 + x1);
+    I t00, t10, t01, t11;
+    gather_taps(base, r0, r1, x0, x1, t00, t10, t01, t11);
     for (int c = 0; c < 4; ++c) {
         const I s = simd::mullo(channel(t00, c), w00) + simd::mullo(channel(t10, c), w10) +
                     simd::mullo(channel(t01, c), w01) + simd::mullo(channel(t11, c), w11);
@@ -402,6 +457,8 @@ struct PerPixelShader {
 
     void shade_float(const Block& in, Out& out) const {
         constexpr bool kTm = K.path == pl::Path::texel_matrix;
+        constexpr bool kDeferN = (K.rung == pl::Rung::float_exact || K.rung == pl::Rung::float_fast) &&
+                                 (kTm || has(pl::kFeatNormalMap));
         const pl::KernelUniforms& uu = *u;
         // Normal, geometric normal (self-shadowing), view vector, in the path's space.
         V3 n, n_geom, view;
@@ -411,6 +468,11 @@ struct PerPixelShader {
         F n_row_len2 = splat(0.0f);
         bool have_n_geom = !kTm;
         V3 p_eye{splat(0.0f), splat(0.0f), splat(0.0f)};
+        // The float rungs keep n unnormalised and scale its dot products by n_inv = 1 / |n|:
+        // the square root and divide then run beside the dot products instead of before them
+        // (the kernel is bound by this dependency chain, not by its operation count). Against
+        // dot(n / |n|, l) this is one rounding moved: <= 2 ulp of the product.
+        F n_inv = splat(1.0f);
         if constexpr (kTm) {
             const V3 t_row = load_v3(in, uu.layout.frame);
             const V3 b_row = load_v3(in, uu.layout.frame + 3);
@@ -420,17 +482,25 @@ struct PerPixelShader {
             n_geom = n_row;
             have_n_geom = K.rung == pl::Rung::none;
             if constexpr (has(pl::kFeatNormalMap)) {
+                // n = T (2 tx - 255) / 255 + B (..) + N (..) as (T' tx0 + B' tx1) + (N' tx2 - S),
+                // T' = T 2/255, S = T + B + N: T', B', N' and S are formed while the texels
+                // are fetched, leaving 3 dependent operations after them (6 in the decode-
+                // then-transform form). Terms are <= 2 |row|: 4 more roundings of <= 2^-23
+                // |row| each, < 1e-6 relative on a normal of length ~1 (0.0003 of an 8-bit
+                // step even after the specular exponent's amplification by 128).
+                const F k2 = splat(2.0f / 255.0f);
+                const V3 tp = scale(t_row, k2), bp = scale(b_row, k2), np = scale(n_row, k2);
+                const V3 sum = add(add(t_row, b_row), n_row);
                 F tx[3];
                 fetch<3>(uu, uu.normal_map, uu.normal_map_mips, in, tx);
-                const F k = splat(1.0f / 255.0f);
-                const F nx = (tx[0] + tx[0] - splat(255.0f)) * k;
-                const F ny = (tx[1] + tx[1] - splat(255.0f)) * k;
-                const F nz = (tx[2] + tx[2] - splat(255.0f)) * k;
-                n = add(add(scale(t_row, nx), scale(b_row, ny)), scale(n_row, nz));
+                n = {(tp.x * tx[0] + bp.x * tx[1]) + (np.x * tx[2] - sum.x),
+                     (tp.y * tx[0] + bp.y * tx[1]) + (np.y * tx[2] - sum.y),
+                     (tp.z * tx[0] + bp.z * tx[1]) + (np.z * tx[2] - sum.z)};
             } else {
                 n = n_row;
             }
-            n = renorm<K.rung>(uu, n);
+            if constexpr (kDeferN) n_inv = inv_length<K.rung>(n);
+            else n = renorm<K.rung>(uu, n);
             if constexpr (has(pl::kFeatLocalViewer))
                 view = normalize_float<pl::Rung::float_exact>({-p_eye.x, -p_eye.y, -p_eye.z});
             else
@@ -445,8 +515,7 @@ struct PerPixelShader {
                      (tx[2] + tx[2] - splat(255.0f)) * k};
                 // The map's normals are unit up to 8-bit rounding and filtering: the exact
                 // rungs renormalise them, the hardware rungs use them as fetched.
-                if constexpr (K.rung == pl::Rung::float_exact || K.rung == pl::Rung::float_fast)
-                    n = normalize_float<K.rung>(n);
+                if constexpr (kDeferN) n_inv = inv_length<K.rung>(n);
             } else {
                 n = n_geom;
             }
@@ -493,7 +562,7 @@ struct PerPixelShader {
                 l = renorm<K.rung>(uu, load_v3(in, uu.layout.light[i]));
                 if (positional(i) && uu.layout.atten[i] >= 0) att = load_v(in, uu.layout.atten[i]);
             }
-            const F ndl = dot(n, l);
+            const F ndl = kDeferN ? dot(n, l) * n_inv : dot(n, l);
             F lit = simd::max(ndl, splat(0.0f));
             F ss = splat(1.0f);
             if constexpr (has(pl::kFeatSelfShadow)) {
@@ -530,7 +599,7 @@ struct PerPixelShader {
                 V3 h;
                 if (constant_half(i)) h = {splat(uu.half_eye[i][0]), splat(uu.half_eye[i][1]), splat(uu.half_eye[i][2])};
                 else h = half_vector(uu, l, view);
-                const F ndh = simd::max(dot(n, h), splat(0.0f));
+                const F ndh = simd::max(kDeferN ? dot(n, h) * n_inv : dot(n, h), splat(0.0f));
                 F sp = pow_uniform(ndh, uu.shininess, uu.shininess_int);
                 sp = simd::select(ndl > splat(0.0f), sp * ss * att, splat(0.0f));
                 for (int c = 0; c < 3; ++c) sec[c] = sec[c] + sp * splat(lt.specular[c]);
