@@ -1032,18 +1032,20 @@ void rasterize_tile(const Shader& shader, const pr::TileJob& job, pr::RasterStat
             rb.depth_pf = drow + static_cast<std::ptrdiff_t>(rx0 - job.depth.origin_x) * dbpp;
             rb.depth_bytes = static_cast<std::ptrdiff_t>(rx1 - rx0) * dbpp;
         }
-        sr.bx_begin = bx_begin;
-        sr.nb = nb;
-        sr.full_b0 = rb.full_b0;
-        sr.full_b1 = rb.full_b1;
-        sr.py = ry0;
-        sr.crow = job.color.row(vy0);
-        sr.vx_begin = bx_begin - job.color.origin_x;
-        sr.qp = &qp;
-        sr.vp = vp;
-        sr.w_min = tri->w_min;
-        sr.tri = tri;
-        sr.fixed = reinterpret_cast<const std::int32_t*>(planes + 1 + nvary);
+        if (!paint) {
+            sr.bx_begin = bx_begin;
+            sr.nb = nb;
+            sr.full_b0 = rb.full_b0;
+            sr.full_b1 = rb.full_b1;
+            sr.py = ry0;
+            sr.crow = job.color.row(vy0);
+            sr.vx_begin = bx_begin - job.color.origin_x;
+            sr.qp = &qp;
+            sr.vp = vp;
+            sr.w_min = tri->w_min;
+            sr.tri = tri;
+            sr.fixed = reinterpret_cast<const std::int32_t*>(planes + 1 + nvary);
+        }
 
         // Painting keeps nothing per chunk: all rows in one call.
         const std::int32_t chunk_rows = paint ? ry1 - ry0 : kChunkFloats / (nb * kN);
