@@ -15,6 +15,7 @@
 #include "perpixel_render_util.h"
 #include "pixlit/core/mesh_gen.h"
 #include "pixlit/lighting/render.h"
+#include "pixlit/lighting/sampling.h"
 
 namespace pl = pixlit::lighting;
 using namespace pixlit_test::pp;
@@ -61,6 +62,48 @@ TEST_CASE("perpixel integer: texel matrix at the integer rungs on quad-dir is wi
             CHECK(e.max_diff <= kQuadDirBound[ri][fi]);
             CHECK(e.rmse < 3.0);
         }
+    }
+}
+
+// Trilinear (fetch_bytes_mip): at 128x96 the quad-dir quad minifies (lod about 2.7; 4.1 at
+// the bare-metal 48x32), so the
+// levels and the blend matter. [rung: newton, register combiners]: measured max 19 and 21,
+// rmse 2.80 and 3.00 at 128x96 (bound with margin; the bare-metal size is not measured yet,
+// hence the wide margin). Level 0 read bilinearly (what the integer rungs did before) is far
+// off (max 134, rmse 38.8): the test also requires the error to be below half of that.
+constexpr int kTrilinearBound[2] = {30, 30};
+
+TEST_CASE("perpixel integer: trilinear at the integer rungs follows the trilinear reference") {
+    demo::OwnedScene s;
+    demo::build_quad_scene(s, demo::QuadScene::dir, kW, kH);
+    const pixlit::TextureView nm = s.objects[0].normal_map;
+    std::vector<std::uint32_t> memory(pixlit::mip_chain_bytes(nm.width, nm.height, nm.format) / 4u + 1u, 0u);
+    pixlit::MipChain chain;
+    REQUIRE(pixlit::build_mip_chain(nm, memory.data(), memory.size() * 4u, pixlit::MipContent::normal_map, &chain) ==
+            pixlit::Status::ok);
+    s.objects[0].normal_map_mips = &chain;
+    pl::RenderOptions ref_opt;
+    ref_opt.path = pl::Path::reference;
+    ref_opt.filter = pl::TexFilter::trilinear;
+    Image ref;
+    if (!render_checked(s.scene, ref_opt, &ref)) return;
+    for (int ri = 0; ri < 2; ++ri) {
+        pl::RenderOptions o = ref_opt;
+        o.path = pl::Path::texel_matrix;
+        o.rung = kRungs[ri];
+        Image img;
+        if (!render_checked(s.scene, o, &img)) continue;
+        const Err e = compare(img, ref);
+        // The same draw through level 0 only (bilinear) against the same reference.
+        o.filter = pl::TexFilter::bilinear;
+        Image lvl0;
+        REQUIRE(render_checked(s.scene, o, &lvl0));
+        const Err e0 = compare(lvl0, ref);
+        MESSAGE((std::string("trilinear ") + pl::rung_name(kRungs[ri])) << ": texel matrix max " << e.max_diff << " rmse "
+                << e.rmse << "; level 0 bilinear max " << e0.max_diff << " rmse " << e0.rmse);
+        CHECK(e.max_diff <= kTrilinearBound[ri]);
+        CHECK(e.rmse < 5.0);
+        CHECK(e.rmse * 2.0 < e0.rmse);
     }
 }
 

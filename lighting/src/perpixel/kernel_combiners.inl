@@ -195,8 +195,8 @@ inline RcDraw rc_prepare(const pl::KernelUniforms& uu) {
         const V3 view{splat(0.0f), splat(0.0f), splat(1.0f)};
         if constexpr (K.rung == pl::Rung::register_combiners) {
             I lb[3], hb[3];
-            cube_bytes(uu, l, lb);
-            cube_bytes(uu, add(l, view), hb);
+            cube_bytes_hot(uu, l, lb);
+            cube_bytes_hot(uu, add(l, view), hb);
             for (int c = 0; c < 3; ++c) d.lh[i][c] = pair(lb[c] + lb[c] - splat_i(255), hb[c] + hb[c] - splat_i(255));
         } else {
             const I l0[3] = {to_rc(l.x), to_rc(l.y), to_rc(l.z)};
@@ -348,7 +348,7 @@ constexpr bool kCube = K.rung == pl::Rung::register_combiners;
     P nh[3];   // renormalised (n_eye | n_geometric)
     if constexpr (kCube) {
         I b[3];
-        cube_bytes(uu, V3{simd::to_f32(simd::widen_lo(ng[0])), simd::to_f32(simd::widen_lo(ng[1])),
+        cube_bytes_hot(uu, V3{simd::to_f32(simd::widen_lo(ng[0])), simd::to_f32(simd::widen_lo(ng[1])),
                           simd::to_f32(simd::widen_lo(ng[2]))}, b);
         for (int c = 0; c < 3; ++c) nh[c] = blend_lo(pair(b[c] + b[c] - splat_i(255), splat_i(0)), ng[c]);
     } else {
@@ -404,8 +404,8 @@ constexpr bool kCube = K.rung == pl::Rung::register_combiners;
             for (int c = 0; c < 3; ++c) lh[c] = dc.lh[i][c];
         } else if constexpr (kCube) {
             I lb[3], hb[3];
-            cube_bytes(uu, l, lb);
-            cube_bytes(uu, add(l, view), hb);
+            cube_bytes_hot(uu, l, lb);
+            cube_bytes_hot(uu, add(l, view), hb);
             for (int c = 0; c < 3; ++c) lh[c] = pair(lb[c] + lb[c] - splat_i(255), hb[c] + hb[c] - splat_i(255));
         } else {
             const I l0[3] = {to_rc(l.x), to_rc(l.y), to_rc(l.z)};
@@ -468,8 +468,8 @@ constexpr auto positional = [](int i) { return ((K.positional_mask >> i) & 1) !=
         P lh[3];
         if constexpr (K.rung == pl::Rung::register_combiners) {
             I lb[3], hb[3];
-            cube_bytes(uu, l_f, lb);
-            cube_bytes(uu, add(l_f, view_f), hb);
+            cube_bytes_hot(uu, l_f, lb);
+            cube_bytes_hot(uu, add(l_f, view_f), hb);
             for (int c = 0; c < 3; ++c) lh[c] = pair(lb[c] + lb[c] - splat_i(255), hb[c] + hb[c] - splat_i(255));
         } else {
             const I l0[3] = {to_rc(l_f.x), to_rc(l_f.y), to_rc(l_f.z)};

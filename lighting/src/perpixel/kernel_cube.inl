@@ -103,7 +103,9 @@ inline void cube_lookup_lane(const pl::KernelUniforms& u, float rx, float ry, fl
 }
 
 // Cube-map renormalisation: bytes per lane (0..255), as I32 lanes.
-PIXLIT_PP_HOT void cube_bytes(const pl::KernelUniforms& u, const V3& v, I out[3]) {
+// cube_bytes_hot is forced inline (the integer rungs' call sites); cube_bytes, the float
+// cube_map rung's, is left to the compiler (forced there, the float rung ran about 6% slower).
+PIXLIT_PP_HOT void cube_bytes_hot(const pl::KernelUniforms& u, const V3& v, I out[3]) {
     if constexpr (simd::kIsa == ::pixlit::Isa::scalar) {
         alignas(32) float x[kN], y[kN], z[kN];
         alignas(32) std::int32_t b[3][kN];
@@ -163,14 +165,30 @@ PIXLIT_PP_HOT void cube_bytes(const pl::KernelUniforms& u, const V3& v, I out[3]
     const I t01 = cube_texel_word(u.cube_texels, r1 + c0);
     const I t11 = cube_texel_word(u.cube_texels, r1 + c1);
     const I iwu = splat_i(256) - wu, iwv = splat_i(256) - wv;
-    const I w00 = simd::mullo(iwu, iwv), w10 = simd::mullo(wu, iwv);
-    const I w01 = simd::mullo(iwu, wv), w11 = simd::mullo(wu, wv);
-    for (int c = 0; c < 3; ++c) {
-        const I sum = simd::mullo(cube_channel(t00, c), w00) + simd::mullo(cube_channel(t10, c), w10) +
-                      simd::mullo(cube_channel(t01, c), w01) + simd::mullo(cube_channel(t11, c), w11);
-        out[c] = simd::sra<16>(sum + splat_i(32768));
-    }
+    // cube_map.h's four-tap sum p00 (256-wu)(256-wv) + p10 wu (256-wv) + p01 (256-wu) wv +
+    // p11 wu wv, regrouped exactly as top (256 - wv) + bot wv with top, bot the horizontal
+    // blends. Those are <= 255 * 256 = 65280 < 2^16, so they are formed two channels per I32
+    // lane in its 16-bit halves by I16 mullo (exact: the products are below 2^16; the weight
+    // sits in both halves, so the halves' memory order does not matter): (R | B) of a row, and
+    // (G of row 0 | G of row 1). The vertical step is in I32: sum <= 255 * 65536.
+    const I m_rb = splat_i(0x00FF00FF), lo16 = splat_i(0xFFFF);
+    const auto rb = [&](I w) { return simd::srl<8>(w) & m_rb; };
+    const auto g = [&](I w) { return simd::srl<16>(w) & splat_i(255); };
+    const simd::I16 wu2 = simd::as_i16(wu | simd::sll<16>(wu)), iwu2 = simd::as_i16(iwu | simd::sll<16>(iwu));
+    const auto hblend = [&](I a, I b) {
+        return simd::as_i32(simd::mullo(simd::as_i16(a), iwu2) + simd::mullo(simd::as_i16(b), wu2));
+    };
+    const I rb_top = hblend(rb(t00), rb(t10)), rb_bot = hblend(rb(t01), rb(t11));
+    const I g_tb = hblend(g(t00) | simd::sll<16>(g(t01)), g(t10) | simd::sll<16>(g(t11)));
+    const auto vblend = [&](I top, I bot) {
+        return simd::sra<16>(simd::mullo(top, iwv) + simd::mullo(bot, wv) + splat_i(32768));
+    };
+    out[0] = vblend(rb_top & lo16, rb_bot & lo16);
+    out[1] = vblend(g_tb & lo16, simd::srl<16>(g_tb));
+    out[2] = vblend(simd::srl<16>(rb_top), simd::srl<16>(rb_bot));
 }
+
+inline void cube_bytes(const pl::KernelUniforms& u, const V3& v, I out[3]) { cube_bytes_hot(u, v, out); }
 
 inline V3 normalize_cube(const pl::KernelUniforms& u, const V3& v) {
     I b[3];
