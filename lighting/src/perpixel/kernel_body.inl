@@ -226,13 +226,13 @@ inline void gather_taps(const std::int32_t* base, ::pixlit::simd::avx2::I32 r0, 
 
 // The first NC channels (RGBA order) in [0, 255] as floats, from one level.
 template <int NC>
-inline void nearest_float(const pl::KernelTexture& t, F u, F v, F* out) {
+PIXLIT_SIMD_INLINE void nearest_float(const pl::KernelTexture& t, F u, F v, F* out) {
     const I idx = simd::mullo(wrap_nearest(v, t.height), splat_i(t.stride_texels)) + wrap_nearest(u, t.width);
     const I tx = simd::gather_i32(texel_base(t), idx);
     for (int c = 0; c < NC; ++c) out[c] = simd::to_f32(channel(tx, c));
 }
 template <int NC>
-inline void bilinear_float(const pl::KernelTexture& t, F u, F v, F* out) {
+PIXLIT_SIMD_INLINE void bilinear_float(const pl::KernelTexture& t, F u, F v, F* out) {
     const std::int32_t* base = texel_base(t);
     I x0, x1, y0, y1;
     F fx, fy;
@@ -285,7 +285,13 @@ inline F mip_rho2(const pl::KernelTexture& t, const Block& in, std::int32_t uv_s
 // each lane keeps its two, so a lane's value never depends on its neighbours (same bytes
 // for any lane count).
 template <int NC>
-inline void fetch_float_mip(const pl::KernelMips& m, const Block& in, std::int32_t uv_slot, F u, F v, F* out) {
+void fetch_float_blend(const pl::KernelMips& m, const Block& in, F rho2, M minify, F u, F v, F* out);
+
+// The magnifying case (every covered lane reads level 0) is inlined into the shader, so its
+// filtered texels stay in registers; blocks that minify take the out-of-line blend.
+template <int NC>
+PIXLIT_SIMD_INLINE void fetch_float_mip(const pl::KernelMips& m, const Block& in, std::int32_t uv_slot, F u, F v,
+                                        F* out) {
     const F rho2 = mip_rho2(m.level[0], in, uv_slot);
     const M minify = (rho2 > splat(1.0f)) & (rho2 <= splat(3.40282347e38f));
     const std::uint32_t live = simd::movemask(minify) & in.mask;
@@ -293,6 +299,11 @@ inline void fetch_float_mip(const pl::KernelMips& m, const Block& in, std::int32
         bilinear_float<NC>(m.level[0], u, v, out);
         return;
     }
+    fetch_float_blend<NC>(m, in, rho2, minify, u, v, out);
+}
+
+template <int NC>
+void fetch_float_blend(const pl::KernelMips& m, const Block& in, F rho2, M minify, F u, F v, F* out) {
     const std::int32_t top = m.count - 1;
     F lod = splat(0.5f) * log2_lanes(simd::select(minify, rho2, splat(1.0f)));
     lod = simd::min(lod, splat(static_cast<float>(top)));
