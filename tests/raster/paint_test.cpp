@@ -91,11 +91,12 @@ struct Frame {
         cv.origin_x = dv.origin_x = ox;
         cv.origin_y = dv.origin_y = oy;
     }
-    std::vector<std::uint8_t> bytes(const GuardedBuffer& b) const {
-        const std::uint8_t* p = b.data();
-        return std::vector<std::uint8_t>(p, p + b.span_bytes());
-    }
 };
+
+// Same bytes (pixels and row padding) in two buffers of one shape.
+bool same_bytes(const GuardedBuffer& a, const GuardedBuffer& b) {
+    return a.span_bytes() == b.span_bytes() && std::memcmp(a.data(), b.data(), a.span_bytes()) == 0;
+}
 
 }  // namespace
 
@@ -121,11 +122,15 @@ TEST_CASE("raster: painting uniform-colour shaders gives the bytes of the shade 
         std::int32_t w, h, ox, oy;
         Rect vp;
     };
+#if PIXLIT_BARE_METAL
+    // Emulated Cortex-M (small heap): one small straddling case.
+    const Case cases[] = {{77, 45, 13, 5, Rect{-7, 3, 96, 48}}};
+#else
     const Case cases[] = {{141, 90, 13, 5, Rect{-7, 3, 160, 96}},
                           {203, 117, 0, 0, Rect{0, 0, 203, 117}},
                           {203, 37, 0, 45, Rect{0, 0, 203, 117}}};
-    // Emulated Cortex-M: the straddling case only.
-    const int ncases = PIXLIT_BARE_METAL ? 1 : 3;
+#endif
+    const int ncases = static_cast<int>(sizeof(cases) / sizeof(cases[0]));
     int compared = 0;
     for (int ki = 0; ki < ncases; ++ki)
         for (PixelFormat cf : formats)
@@ -145,13 +150,12 @@ TEST_CASE("raster: painting uniform-colour shaders gives the bytes of the shade 
                             const pr::DrawCall rc = make_call(m, ref.cv, with_depth ? &ref.dv : nullptr, st);
                             ref_r.r.reset_stats();
                             REQUIRE(paint_test_scalar::draw_shaded(ref_r.r, rc, packed) == Status::ok);
-                            const std::vector<std::uint8_t> ref_color = ref.bytes(ref.color);
-                            const std::vector<std::uint8_t> ref_depth = ref.bytes(ref.depth);
                             // Something is drawn in every configuration (the comparison is
                             // not between two untouched buffers).
                             CHECK(ref.color.count_pixel_bytes_equal(0x5A) <
                                   static_cast<std::size_t>(k.w) * static_cast<std::size_t>(k.h) *
                                       static_cast<std::size_t>(bytes_per_pixel(cf)));
+                            REQUIRE(ref.color.check_guards().ok());
                             for (Isa isa : isas)
                                 for (int threads = 1; threads <= (PIXLIT_HAVE_THREADS ? 2 : 1); ++threads) {
                                     REQUIRE(r.r.set_threads(threads) == Status::ok);
@@ -163,8 +167,8 @@ TEST_CASE("raster: painting uniform-colour shaders gives the bytes of the shade 
                                                 << static_cast<int>(cf) << " depth " << static_cast<int>(df)
                                                 << " func " << static_cast<int>(f) << " depth " << with_depth
                                                 << " write " << write << " case " << k.w << "x" << k.h);
-                                    CHECK(out.bytes(out.color) == ref_color);
-                                    CHECK(out.bytes(out.depth) == ref_depth);
+                                    CHECK(same_bytes(out.color, ref.color));
+                                    CHECK(same_bytes(out.depth, ref.depth));
                                     CHECK(out.color.check_guards().ok());
                                     CHECK(out.depth.check_guards().ok());
                                     CHECK(r.r.stats().pixels_shaded == ref_r.r.stats().pixels_shaded);

@@ -18,6 +18,16 @@
 //    dxf/dyf the per-pixel gradients rounded to float, i/j the pixel offset in the tile.
 //    The same IEEE operations in the same order in every kernel: identical bits.
 
+// Small helpers that must be inlined whatever GCC's unit-growth budget says (a TU with many
+// instantiations made GCC call to_u8 out of line per block: scalar float shading 2x slower).
+#ifndef PIXLIT_RASTER_INLINE
+#if defined(__GNUC__)
+#define PIXLIT_RASTER_INLINE inline __attribute__((always_inline))
+#else
+#define PIXLIT_RASTER_INLINE inline
+#endif
+#endif
+
 namespace raster_traverse {
 
 namespace pr = ::pixlit::raster;
@@ -42,7 +52,7 @@ inline TilePlane tile_plane(const pr::PlaneSetup& p, const pr::TriangleRecord& t
 }
 
 // Lane i of the block at tile offset (i0, j): (t + dy * j) + dx * (i0 + i).
-inline simd::F32 eval_plane(const TilePlane& p, simd::F32 fi, float fj) {
+PIXLIT_RASTER_INLINE simd::F32 eval_plane(const TilePlane& p, simd::F32 fi, float fj) {
     const float row = p.t + p.dy * fj;
     return simd::set1_f32(row) + simd::set1_f32(p.dx) * fi;
 }
@@ -55,11 +65,11 @@ inline std::int32_t wrap_i32(std::int64_t v) {
 // the float product, error <= 0.5 LSB + float error of z). d32: z * 2^32 rounded to nearest
 // in float, saturated to 2^32 - 128 (float keeps 24 significant bits: error <= 2^-24 z
 // relative, stated in docs/raster.md). Both are monotonic in z.
-inline simd::I32 depth_to_d16(simd::F32 z) {
+PIXLIT_RASTER_INLINE simd::I32 depth_to_d16(simd::F32 z) {
     return simd::trunc_i32(z * simd::set1_f32(65535.0f) + simd::set1_f32(0.5f));
 }
 // Returns the d32 value with its top bit flipped (so that signed lane compares order it).
-inline simd::I32 depth_to_d32_biased(simd::F32 z) {
+PIXLIT_RASTER_INLINE simd::I32 depth_to_d32_biased(simd::F32 z) {
     const simd::F32 s = z * simd::set1_f32(4294967296.0f) - simd::set1_f32(2147483648.0f);
     return simd::round_i32(simd::min(s, simd::set1_f32(2147483520.0f)));
 }
@@ -85,7 +95,7 @@ inline constexpr bool kFastPopcount = true;
 inline constexpr bool kFastPopcount = false;
 #endif
 // Bit count of a lane mask without a libgcc call on ISAs without popcnt.
-inline std::uint64_t count_bits(std::uint32_t m) {
+PIXLIT_RASTER_INLINE std::uint64_t count_bits(std::uint32_t m) {
 #if defined(__POPCNT__)
     return static_cast<std::uint64_t>(__builtin_popcount(m));   // one instruction (avx2 TUs)
 #else
@@ -102,13 +112,13 @@ inline float clamp_unit(float x) { return x < 0.0f ? 0.0f : (x > 1.0f ? 1.0f : x
 // trunc(fl(fl(c * 255) + 0.5)). This equals core's round(c * 255) (computed in double)
 // except where c * 255 lies within 2^-16 of a half-integer (float rounding of the product),
 // where it may be 1 higher; identical on every ISA.
-inline simd::I32 to_u8(simd::F32 c) {
+PIXLIT_RASTER_INLINE simd::I32 to_u8(simd::F32 c) {
     const simd::F32 cl = simd::min(simd::max(c, simd::set1_f32(0.0f)), simd::set1_f32(1.0f));
     return simd::trunc_i32(cl * simd::set1_f32(255.0f) + simd::set1_f32(0.5f));
 }
 
 template <class Shader>
-inline void pack_rgba8(const pr::ColorBlock<kN>& c, std::uint32_t* out) {
+PIXLIT_RASTER_INLINE void pack_rgba8(const pr::ColorBlock<kN>& c, std::uint32_t* out) {
     if constexpr (Shader::kOutput == pr::ColorOutput::rgba8) {
         for (int i = 0; i < kN; ++i) out[i] = c.rgba8[i];
     } else {
@@ -366,7 +376,7 @@ struct RowMasks {
 inline constexpr int kDynamicFunc = -1;
 
 template <int F, class T>
-inline simd::M32 depth_compare_fixed(pr::DepthFunc f, T frag, T stored) {
+PIXLIT_RASTER_INLINE simd::M32 depth_compare_fixed(pr::DepthFunc f, T frag, T stored) {
     if constexpr (F == static_cast<int>(pr::DepthFunc::less)) return frag < stored;
     else if constexpr (F == static_cast<int>(pr::DepthFunc::lequal)) return frag <= stored;
     else return depth_compare(f, frag, stored);
