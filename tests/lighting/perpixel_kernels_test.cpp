@@ -121,6 +121,49 @@ TEST_CASE("trilinear: float_exact within 1 LSB of the double reference, and the 
     }
 }
 
+// The float kernels reorder their arithmetic for a shorter dependency chain (n scaled by
+// 1 / |n| after its dot products, the texel-matrix decode folded into the transform,
+// bilinear as four weighted taps): each step states an error far below an 8-bit step
+// (< 1e-6 relative, < 3e-5 of a step), so against the double reference only values within
+// that distance of a rounding boundary may move, by one step. The check is on the share of
+// such pixels (RMSE^2 bounds it), every filter, both paths, every ISA this CPU runs: a
+// wrong weight, tap or term would move most pixels.
+TEST_CASE("float_exact: the reordered float arithmetic stays within 1 LSB, on almost no pixels") {
+    for (demo::QuadScene kind : {demo::QuadScene::dir, demo::QuadScene::spot}) {
+        MippedQuad q(kind);
+        for (pl::TexFilter f : {pl::TexFilter::nearest, pl::TexFilter::bilinear, pl::TexFilter::trilinear}) {
+            pl::RenderOptions ro = trilinear(pl::Path::reference);
+            ro.filter = f;
+            Image ref;
+            if (!pixlit_test::pp::render_checked(q.s.scene, ro, &ref)) continue;
+            for (pl::Path path : {pl::Path::texel_matrix, pl::Path::surface_local}) {
+                // Surface-local interpolates att x spot per vertex: only quad-dir is exact there.
+                if (path == pl::Path::surface_local && kind == demo::QuadScene::spot) continue;
+                for (pixlit::Isa isa : {pixlit::Isa::scalar, pixlit::Isa::sse2, pixlit::Isa::avx2, pixlit::Isa::neon}) {
+                    if (!pixlit::isa_supported(isa)) continue;
+                    pl::RenderOptions o = trilinear(path);
+                    o.filter = f;
+                    o.isa = isa;
+                    Image img;
+                    if (!pixlit_test::pp::render_checked(q.s.scene, o, &img)) continue;
+                    const auto e = compare(img, ref);
+                    if (isa == pixlit::Isa::scalar)
+                        MESSAGE("float_exact scene " << static_cast<int>(kind) << " filter " << static_cast<int>(f)
+                                                     << " path " << static_cast<int>(path) << ": max " << e.max_diff
+                                                     << " rmse " << e.rmse);
+                    CAPTURE(static_cast<int>(kind));
+                    CAPTURE(static_cast<int>(f));
+                    CAPTURE(static_cast<int>(path));
+                    CAPTURE(static_cast<int>(isa));
+                    CHECK(e.max_diff <= 1);
+                    // rmse^2 = share of channels one step off: at most 1 in 400.
+                    CHECK(e.rmse * e.rmse <= 1.0 / 400.0);
+                }
+            }
+        }
+    }
+}
+
 TEST_CASE("trilinear: the same bytes on every ISA this CPU runs and on 1 or 2 threads") {
     for (demo::QuadScene kind : {demo::QuadScene::dir, demo::QuadScene::spot}) {
         MippedQuad q(kind);
