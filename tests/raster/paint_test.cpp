@@ -93,9 +93,16 @@ struct Frame {
     }
 };
 
-// Same bytes (pixels and row padding) in two buffers of one shape.
+// Same pixel bytes in two buffers of one shape (row padding holds guard bytes, which the
+// guard checks cover).
 bool same_bytes(const GuardedBuffer& a, const GuardedBuffer& b) {
-    return a.span_bytes() == b.span_bytes() && std::memcmp(a.data(), b.data(), a.span_bytes()) == 0;
+    if (a.width() != b.width() || a.height() != b.height() || a.elem_bytes() != b.elem_bytes()) return false;
+    const std::size_t row = static_cast<std::size_t>(a.width()) * static_cast<std::size_t>(a.elem_bytes());
+    for (std::int32_t y = 0; y < a.height(); ++y)
+        if (std::memcmp(a.data() + static_cast<std::ptrdiff_t>(y) * a.stride_bytes(),
+                        b.data() + static_cast<std::ptrdiff_t>(y) * b.stride_bytes(), row) != 0)
+            return false;
+    return true;
 }
 
 }  // namespace
