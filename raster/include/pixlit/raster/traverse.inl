@@ -134,8 +134,15 @@ PIXLIT_RASTER_INLINE void pack_rgba8(const pr::ColorBlock<kN>& c, std::uint32_t*
 // Writes lanes [lo, hi) that are set in mask; p points at lane 0's pixel (may be outside the
 // view for lanes outside [lo, hi): never dereferenced there).
 template <class Shader>
-inline void write_color_row(::pixlit::PixelFormat format, std::uint8_t* row, std::int32_t vx0,
-                            std::uint32_t mask, bool full, const pr::ColorBlock<kN>& c) {
+void write_color_row_lanes(::pixlit::PixelFormat format, std::uint8_t* row, std::int32_t vx0,
+                           std::uint32_t mask, const pr::ColorBlock<kN>& c);
+
+// The whole-vector path is forced inline at the call site and the per-lane formats stay out
+// of line: as one function, GCC stopped inlining it into the row loop once the kernels'
+// translation units grew, and the call per block cost the float shaders 7-10 %.
+template <class Shader>
+PIXLIT_RASTER_INLINE void write_color_row(::pixlit::PixelFormat format, std::uint8_t* row, std::int32_t vx0,
+                                          std::uint32_t mask, bool full, const pr::ColorBlock<kN>& c) {
     // The whole-vector path stores packed 32-bit lanes as they sit in memory, which is the
     // RGBA8888 byte order only on little-endian hosts; big-endian hosts take the per-byte path.
 #if defined(__BYTE_ORDER__) && __BYTE_ORDER__ == __ORDER_BIG_ENDIAN__
@@ -163,6 +170,12 @@ inline void write_color_row(::pixlit::PixelFormat format, std::uint8_t* row, std
         simd::store_bytes(d, v);
         return;
     }
+    write_color_row_lanes<Shader>(format, row, vx0, mask, c);
+}
+
+template <class Shader>
+void write_color_row_lanes(::pixlit::PixelFormat format, std::uint8_t* row, std::int32_t vx0,
+                           std::uint32_t mask, const pr::ColorBlock<kN>& c) {
     switch (format) {
         case ::pixlit::PixelFormat::rgba8888:
         case ::pixlit::PixelFormat::bgra8888: {
