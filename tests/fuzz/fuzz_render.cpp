@@ -167,8 +167,12 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     const DepthView depth = dbuf.depth_view(DepthFormat::f32);
     const bool use_depth = in.u8() % 4u != 0;
 
-    const std::size_t need = render_workspace_bytes(scene, opt, w, h);
     const std::uint8_t wb = in.u8();
+    // Read last, so that older corpus inputs keep their meaning (and the defaults, 0).
+    const std::uint8_t mb = in.u8();
+    if (mb & 1u) opt.vertex_slots = static_cast<std::uint32_t>(mb >> 2);   // 1 and 2: invalid_value
+    if (mb & 2u) opt.triangles_per_flush = in.range(-2, 40);
+    const std::size_t need = render_workspace_bytes(scene, opt, w, h);
     std::size_t give = need;
     if (wb % 8u == 0) give = need > 0 ? need - 1u - (need - 1u) % 16u : 0;   // too small
     if (need == 0) give = 4096;
