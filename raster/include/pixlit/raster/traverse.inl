@@ -18,6 +18,10 @@
 //    dxf/dyf the per-pixel gradients rounded to float, i/j the pixel offset in the tile.
 //    The same IEEE operations in the same order in every kernel: identical bits.
 
+#ifndef PIXLIT_RASTER_SPECIALIZE
+#error "include pixlit/raster/raster.h (which brings pixlit/config.h) before traverse.inl"
+#endif
+
 // Small helpers that must be inlined whatever GCC's unit-growth budget says (a TU with many
 // instantiations made GCC call to_u8 out of line per block: scalar float shading 2x slower).
 #ifndef PIXLIT_RASTER_INLINE
@@ -318,9 +322,10 @@ inline constexpr std::int32_t kChunkFloats = PIXLIT_BARE_METAL ? pr::kTileSize :
 static_assert(kChunkFloats >= pr::kTileSize, "a chunk holds at least one tile row");
 
 // Small per-block lambdas of the row loops must be inlined (a call per block doubles the
-// cost of small triangles).
+// cost of small triangles). Not forced where PIXLIT_RASTER_SPECIALIZE is 0 (bare-metal
+// default), which trades that speed for code size as the rest of that option does.
 #ifndef PIXLIT_RASTER_LAMBDA_INLINE
-#if defined(__GNUC__)
+#if defined(__GNUC__) && PIXLIT_RASTER_SPECIALIZE
 #define PIXLIT_RASTER_LAMBDA_INLINE __attribute__((always_inline))
 #else
 #define PIXLIT_RASTER_LAMBDA_INLINE
@@ -887,7 +892,9 @@ void rasterize_tile(const Shader& shader, const pr::TileJob& job, pr::RasterStat
 #if defined(__BYTE_ORDER__) && __BYTE_ORDER__ == __ORDER_BIG_ENDIAN__
     constexpr bool kCanPaint = false;   // the paint passes store lanes as they sit in memory
 #else
-    constexpr bool kCanPaint = UniformColor<Shader>::value;
+    // The paint passes are extra depth-pass instantiations: only where the build asks for
+    // speed over size (PIXLIT_RASTER_SPECIALIZE). Same bytes either way (paint_test).
+    constexpr bool kCanPaint = PIXLIT_RASTER_SPECIALIZE && UniformColor<Shader>::value;
 #endif
     bool paint = false;
     std::uint32_t paint_color = 0;
