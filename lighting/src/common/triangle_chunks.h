@@ -12,6 +12,8 @@
 #include <cstdint>
 
 #include "pixlit/core/mesh.h"
+#include "pixlit/core/status.h"
+#include "pixlit/raster/raster.h"
 
 namespace pixlit::lighting_detail {
 
@@ -66,6 +68,27 @@ inline bool next_chunk(const Mesh& mesh, std::uint32_t slots_max, std::uint32_t*
     }
     *next_triangle = t;
     return c->triangles > 0;
+}
+
+// The chunked draw of a mesh: per chunk, light(mesh vertex, slot) for each slot, then
+// draw(call) with call's vertex count and u16 indices set to the chunk's. Stops at the first
+// status that is not ok; buffer_too_small if a triangle needs more than slots_max slots.
+template <class Light, class Draw>
+Status draw_in_chunks(const Mesh& mesh, std::uint32_t slots_max, raster::DrawCall call, Light light, Draw draw) {
+    TriangleChunk chunk;
+    call.indices.indices = chunk.indices;
+    call.indices.type = raster::IndexType::u16;
+    const std::uint32_t triangles = mesh.index_count / 3u;
+    std::uint32_t t = 0;
+    while (t < triangles) {
+        if (!next_chunk(mesh, slots_max, &t, &chunk)) return Status::buffer_too_small;
+        for (std::uint32_t s = 0; s < chunk.slots; ++s) light(chunk.vertex_of_slot[s], s);
+        call.vertices.vertex_count = static_cast<std::int32_t>(chunk.slots);
+        call.indices.count = static_cast<std::int32_t>(3u * chunk.triangles);
+        const Status st = draw(static_cast<const raster::DrawCall&>(call));
+        if (st != Status::ok) return st;
+    }
+    return Status::ok;
 }
 
 }  // namespace pixlit::lighting_detail

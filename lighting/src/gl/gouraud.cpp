@@ -39,29 +39,20 @@ __attribute__((noinline)) Status render_chunked(raster::Rasterizer& r, const Mes
                                                 raster::DrawCall call, const GouraudUniforms& u,
                                                 Isa isa) noexcept {
     detail::VertexStagePlan plan;
-    Status st = detail::plan_vertex_stage(mesh, transforms, lighting, options, scratch->capacity, 3u, &plan);
+    const Status st = detail::plan_vertex_stage(mesh, transforms, lighting, options, scratch->capacity, 3u, &plan);
     if (st != Status::ok) return st;
     scratch->varying_count = plan.nv;
     scratch->space_used = plan.used;
     call.vertices.varying_count = plan.nv;
     call.vertices.varying_stride_bytes = 4 * plan.nv;
-    lighting_detail::TriangleChunk chunk;
-    call.indices.indices = chunk.indices;
-    call.indices.type = raster::IndexType::u16;
-    const std::uint32_t triangles = mesh.index_count / 3u;   // >= 1: validate(mesh) passed
-    std::uint32_t t = 0;
-    while (t < triangles) {
-        if (!lighting_detail::next_chunk(mesh, scratch->capacity, &t, &chunk))
-            return Status::buffer_too_small;   // unreachable with capacity >= 3
-        for (std::uint32_t s = 0; s < chunk.slots; ++s)
-            detail::light_vertex_at(plan, mesh, chunk.vertex_of_slot[s], scratch->clip + 4u * s,
+    // >= 3 slots (render_gouraud's test): every triangle fits a chunk.
+    return lighting_detail::draw_in_chunks(
+        mesh, scratch->capacity, call,
+        [&](std::uint32_t v, std::uint32_t s) {
+            detail::light_vertex_at(plan, mesh, v, scratch->clip + 4u * s,
                                     scratch->varyings + static_cast<std::size_t>(plan.nv) * s);
-        call.vertices.vertex_count = static_cast<std::int32_t>(chunk.slots);
-        call.indices.count = static_cast<std::int32_t>(3u * chunk.triangles);
-        st = draw_gouraud(r, call, u, isa);
-        if (st != Status::ok) return st;
-    }
-    return Status::ok;
+        },
+        [&](const raster::DrawCall& c) { return draw_gouraud(r, c, u, isa); });
 }
 
 }  // namespace

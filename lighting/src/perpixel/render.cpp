@@ -352,8 +352,6 @@ struct WorkspaceLayout {
     std::size_t total = 0;
 };
 
-VariantKey variant_for_object(const Scene& scene, const SceneObject& o, const RenderOptions& opt);
-
 // Inputs already validated (render_workspace_bytes and render check them first).
 WorkspaceLayout workspace_layout(const Scene& scene, const RenderOptions& opt, std::int32_t w,
                                  std::int32_t h) {
@@ -367,7 +365,7 @@ WorkspaceLayout workspace_layout(const Scene& scene, const RenderOptions& opt, s
         const SceneObject& o = scene.objects[i];
         if (o.mesh == nullptr) continue;
         if (o.mesh->vertex_count > vertices) vertices = o.mesh->vertex_count;
-        const std::int32_t n = layout_for(variant_for_object(scene, o, opt)).count;
+        const std::int32_t n = layout_for(variant_for(scene, o, opt)).count;
         if (n > varyings) varyings = n;
     }
     if (varyings > raster::kMaxVaryings) varyings = raster::kMaxVaryings;   // render() rejects it
@@ -390,11 +388,6 @@ Status check_memory_options(const RenderOptions& opt) {
 }  // namespace
 
 VariantKey variant_for(const Scene& scene, const SceneObject& o, const RenderOptions& opt) noexcept {
-    return variant_for_object(scene, o, opt);
-}
-
-namespace {
-VariantKey variant_for_object(const Scene& scene, const SceneObject& o, const RenderOptions& opt) {
     VariantKey k;
     k.path = opt.path;
     k.rung = opt.rung;
@@ -420,7 +413,6 @@ VariantKey variant_for_object(const Scene& scene, const SceneObject& o, const Re
     k.features = f;
     return canonical(k);
 }
-}  // namespace
 
 std::size_t render_workspace_bytes(const Scene& scene, const RenderOptions& opt, std::int32_t width,
                                    std::int32_t height) noexcept {
@@ -618,21 +610,13 @@ Status render(const Scene& scene, const RenderOptions& opt, const ColorView& col
             if (st != Status::ok) return st;
             continue;
         }
-        // Fewer vertex slots than the mesh has vertices: lighting_detail::next_chunk's chunks,
-        // each lit into the slots and drawn; the bytes are those of the whole-mesh draw.
-        lighting_detail::TriangleChunk chunk;
-        call.indices.indices = chunk.indices;
-        call.indices.type = raster::IndexType::u16;
-        const std::uint32_t triangles = mesh.index_count / 3u;
-        std::uint32_t t = 0;
-        while (t < triangles) {
-            if (!lighting_detail::next_chunk(mesh, wl.vertex_slots, &t, &chunk)) return Status::buffer_too_small;
-            for (std::uint32_t sl = 0; sl < chunk.slots; ++sl) vs.run(chunk.vertex_of_slot[sl], vbuf + vs.stride * sl);
-            call.vertices.vertex_count = static_cast<std::int32_t>(chunk.slots);
-            call.indices.count = static_cast<std::int32_t>(3u * chunk.triangles);
-            st = fn(rast, call, u);
-            if (st != Status::ok) return st;
-        }
+        // Fewer vertex slots than the mesh has vertices: lit and drawn in chunks; the bytes
+        // are those of the whole-mesh draw.
+        st = lighting_detail::draw_in_chunks(
+            mesh, wl.vertex_slots, call,
+            [&](std::uint32_t v, std::uint32_t slot) { vs.run(v, vbuf + vs.stride * slot); },
+            [&](const raster::DrawCall& c) { return fn(rast, c, u); });
+        if (st != Status::ok) return st;
     }
     return Status::ok;
 }
