@@ -582,7 +582,7 @@ inline std::uint64_t depth_rows(RowBlocks& r, RowMasks& out) {
         const std::int32_t py = py0 + row;
 #if defined(__GNUC__)
         // Tile rows are a stride apart, which hardware prefetchers follow poorly: fetch the
-        // colour and depth bytes of the row two ahead.
+        // colour and depth bytes of the row kPrefetchRows ahead.
         if (py + kPrefetchRows < pf_end) {
             const std::uint8_t* cp = color_pf + kPrefetchRows * color_stride;
             for (std::ptrdiff_t o = 0; o < color_bytes; o += 64) __builtin_prefetch(cp + o, 1);
