@@ -384,6 +384,7 @@ bool setup_triangle(const SetupContext& ctx, const WindowVertex* wv[3], const Cl
     rec->ref_x = p[0]->X;
     rec->ref_y = p[0]->Y;
     rec->front_facing = front;
+    rec->small = max_X - min_X <= kSmallExtent && max_Y - min_Y <= kSmallExtent;
 
     // Edge k from p[k] to p[k+1]: E = A X + B Y + C, A = Yi - Yj, B = Xj - Xi, positive inside.
     // Top-left rule (y down): the edge owns its pixels iff A > 0 (left) or A == 0 && B > 0

@@ -98,6 +98,18 @@ static_assert(kGuardBandPixels >= 2 * kMaxViewDimension + kMaxViewDimension / 2,
               "the guard band must contain every viewport with margin");
 static_assert(kMaxViewDimension >= 4096, "the raster must support 4096 x 4096 viewports");
 
+// Small triangles: snapped vertices spanning at most kSmallExtent sub-pixel units (64 pixels)
+// in x and in y. traverse.inl's small-box path tests all three edges in int32 lanes at every
+// lane of the box's rows in the tile, with no range mask and no trivial accept: for a lane
+// centre (X, Y) there (within 64 pixels of the box in x, in its rows in y) and a vertex
+// (Xi, Yi), |X - Xi| <= W + 256 kTileSize and |Y - Yi| <= H (W, H the vertex extents, and
+// |A| <= H, |B| <= W), so the exact edge function |E| <= H (W + 256 kTileSize) + W H, and the
+// reduced value (E / 256) is far from wrapping: the lanes' int32 values are exact there.
+inline constexpr std::int32_t kSmallExtent = std::int32_t{1} << 14;
+static_assert(static_cast<std::int64_t>(kSmallExtent) * (2 * kSmallExtent + kTileSize * kSubpixelOne) <
+                  (std::int64_t{1} << 31),
+              "small-box edge values must be exact in int32 lanes");
+
 inline constexpr int kMaxVaryings = 16;        // float varyings per vertex
 inline constexpr int kMaxFixedVaryings = 8;    // int32 varyings per vertex (integer rungs)
 // A triangle clipped against 7 planes (near, far, w > 0, 4 guard band) has at most 3 + 7 = 10
@@ -264,6 +276,7 @@ struct TriangleRecord {
     std::int32_t fixed_shift = 0;
     float w_min = 1.0f;       // 1/w planes are scaled by this (the smallest vertex w)
     bool front_facing = true;
+    bool small = false;       // vertex extents <= kSmallExtent in x and y
     PlaneSetup z;                                              // window depth
 };
 

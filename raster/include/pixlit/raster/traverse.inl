@@ -363,6 +363,8 @@ struct RowBlocks {
     std::int32_t rows = 0;       // rows in the chunk
     std::int32_t tile_y = 0;
     float zt = 0.0f, zdy = 0.0f;  // z plane at the tile origin and per row
+    float zdx = 0.0f;            // small_rows: z plane per pixel in x
+    std::int32_t o_begin = 0;    // small_rows: tile x offset of block 0
     const float* zx = nullptr;   // dx * (x - tile_x) for the z plane, from x = bx_begin
     float zmin = 0.0f, zmax = 1.0f;
     std::uint8_t* depth = nullptr;       // depth bytes of (bx_begin, py) (advanced per call)
@@ -697,20 +699,109 @@ inline std::uint64_t depth_rows(RowBlocks& r, RowMasks& out) {
     return failed;
 }
 
+// ---- Small boxes ----------------------------------------------------------------------------
+//
+// Pass 1 for a small triangle (TriangleRecord::small) whose box spans at most kSmallBlocks
+// blocks per row, all inside the job rectangle, in one chunk. Same lanes, same operations on
+// the same operands as depth_rows, hence the same bytes, with less around them:
+//  - all three edges are tested in int32 at every lane: exact there (raster.h, kSmallExtent),
+//    and a lane whose centre passes the three exact tests lies in the triangle, hence in the
+//    box (whose columns are clamped only to the region, which contains the job rectangle): no
+//    range mask, no trivial accept or reject, one code path;
+//  - every block is inside the job rectangle: whole-vector depth and colour blends, no branch
+//    on the coverage (as depth_rows' full blocks);
+//  - the z products dx * fl(o + i) are formed here (plane_products' operands and operation).
+// Spans of kSmallSpan pixels: two AVX2 blocks, four 4-lane ones.
+inline constexpr std::int32_t kSmallSpan = 16;
+inline constexpr std::int32_t kSmallBlocks = kSmallSpan / kN;
+static_assert(kSmallBlocks >= 1 && kSmallBlocks * kN <= pr::kTileSize, "a small span fits a tile");
+
+template <DepthKind DK, int F, bool Paint>
+inline std::uint64_t small_rows(RowBlocks& r, RowMasks& out) {
+    constexpr std::ptrdiff_t kDepthBytes = DK == DepthKind::d16 ? 2 : 4;
+    const simd::I32 minus1 = simd::set1_i32(-1);
+    const auto step = [](std::int32_t a) {
+        return simd::set1_i32(static_cast<std::int32_t>(static_cast<std::uint32_t>(a) * static_cast<std::uint32_t>(kN)));
+    };
+    simd::I32 r0 = r.erow[0], r1 = r.erow[1], r2 = r.erow[2];
+    const simd::I32 s0 = step(r.ea[0]), s1 = step(r.ea[1]), s2 = step(r.ea[2]);
+    const simd::I32 t0 = simd::set1_i32(r.eb[0]), t1 = simd::set1_i32(r.eb[1]), t2 = simd::set1_i32(r.eb[2]);
+    const std::int32_t nb = r.nb, rows = r.rows;
+    const float zdy = r.zdy;
+    const simd::F32 zmin = simd::set1_f32(r.zmin), zmax = simd::set1_f32(r.zmax);
+    simd::F32 zx[kSmallBlocks];
+    {
+        const simd::F32 lane_f = simd::iota_f32(0.0f);
+        const simd::F32 d = simd::set1_f32(r.zdx);
+        for (std::int32_t b = 0; b < nb; ++b)
+            zx[b] = d * (simd::set1_f32(static_cast<float>(r.o_begin + b * kN)) + lane_f);
+    }
+    std::uint8_t* depth = r.depth;
+    const std::ptrdiff_t depth_stride = r.depth_stride;
+    const bool depth_write = r.depth_write;
+    const pr::DepthFunc func = r.depth_func;
+    std::uint8_t* color = r.color;
+    const std::ptrdiff_t color_stride = r.color_stride;
+    const simd::I32 paint_v = simd::set1_i32(static_cast<std::int32_t>(r.paint));
+    std::uint32_t* const out_cover = out.cover;
+    std::uint32_t* const out_pass = out.pass;
+    float* const out_z = out.z;
+    std::uint64_t failed = 0, painted = 0;
+    const std::int32_t j0 = r.py - r.tile_y;
+    for (std::int32_t row = 0; row < rows; ++row) {
+        // The row term as depth_rows forms it: zt + zdy * fl(py - tile_y).
+        const simd::F32 zrow = simd::set1_f32(r.zt + zdy * static_cast<float>(j0 + row));
+        simd::I32 e0 = r0, e1 = r1, e2 = r2;
+        for (std::int32_t b = 0; b < nb; ++b) {
+            const simd::M32 cover = (e0 | e1 | e2) > minus1;   // every e >= 0: no sign bit in the OR
+            e0 = e0 + s0;
+            e1 = e1 + s1;
+            e2 = e2 + s2;
+            std::uint32_t mask = simd::movemask(cover);
+            const simd::F32 z = simd::max(simd::min(zrow + zx[b], zmax), zmin);
+            simd::M32 pass = cover;
+            if constexpr (DK != DepthKind::none) {
+                const std::uint32_t before = mask;
+                mask = depth_block<DK, F, true>(depth + b * kN * kDepthBytes, cover, mask, z, depth_write, 0, kN, func,
+                                                pass);
+                if (kFastPopcount || before != mask) failed += count_bits(before & ~mask);
+            }
+            if constexpr (Paint) {
+                std::uint8_t* c = color + static_cast<std::ptrdiff_t>(b) * kN * 4;
+                simd::store_bytes(c, simd::select(pass, paint_v, simd::load_bytes(c)));
+                if (kFastPopcount || mask != 0) painted += count_bits(mask);
+            } else {
+                const std::int32_t m = row * nb + b;
+                out_cover[m] = simd::movemask(cover);
+                out_pass[m] = mask;
+                simd::store(out_z + m * kN, z);
+            }
+        }
+        r0 = r0 + t0;
+        r1 = r1 + t1;
+        r2 = r2 + t2;
+        depth += depth_stride;
+        if constexpr (Paint) color += color_stride;
+    }
+    r.painted += painted;
+    return failed;
+}
+
 using DepthRowsFn = std::uint64_t (*)(RowBlocks&, RowMasks&);
 
-// [0]: no live edge, [1]: 1..3 live edges.
+// [0]: no live edge, [1]: 1..3 live edges; small: small_rows (null: none, bare metal).
 struct DepthRowsFns {
     DepthRowsFn fn[2];
+    DepthRowsFn small;
 };
 
 template <DepthKind DK, int F, bool Paint>
 inline DepthRowsFns depth_rows_fns() {
 #if PIXLIT_RASTER_SPECIALIZE
-    return DepthRowsFns{{&depth_rows<DK, F, false, Paint>, &depth_rows<DK, F, true, Paint>}};
+    return DepthRowsFns{{&depth_rows<DK, F, false, Paint>, &depth_rows<DK, F, true, Paint>}, &small_rows<DK, F, Paint>};
 #else
-    // One copy: the edge-testing pass also serves triangles with no live edge.
-    return DepthRowsFns{{&depth_rows<DK, F, true, Paint>, &depth_rows<DK, F, true, Paint>}};
+    // One copy: the edge-testing pass also serves triangles with no live edge and small ones.
+    return DepthRowsFns{{&depth_rows<DK, F, true, Paint>, &depth_rows<DK, F, true, Paint>}, nullptr};
 #endif
 }
 
@@ -911,6 +1002,7 @@ void rasterize_tile(const Shader& shader, const pr::TileJob& job, pr::RasterStat
     DepthRowsFns depth_fns;
     if constexpr (kCanPaint) depth_fns = paint ? depth_rows_for<true>(job) : depth_rows_for<false>(job);
     else depth_fns = depth_rows_for<false>(job);
+    const DepthRowsFn small_pass = depth_fns.small;
     const std::ptrdiff_t cbpp = ::pixlit::bytes_per_pixel(job.color.format);
     const std::ptrdiff_t dbpp = job.has_depth ? ::pixlit::bytes_per_depth(job.depth.format) : 0;
 
@@ -983,56 +1075,94 @@ void rasterize_tile(const Shader& shader, const pr::TileJob& job, pr::RasterStat
         const std::int32_t ry1 = tri->max_y + 1 < job.y1 ? tri->max_y + 1 : job.y1;
         if (rx0 >= rx1 || ry0 >= ry1) continue;
 
-        // Trivial reject / accept per edge over the rectangle [rx0, rx1) x [ry0, ry1).
-        int live = 0;
-        std::int64_t ec[3];
-        bool rejected = false;
-        for (int k = 0; k < 3; ++k) {
-            const pr::EdgeSetup& e = tri->edge[k];
-            const std::int64_t e00 = e.c + static_cast<std::int64_t>(e.a) * rx0 + static_cast<std::int64_t>(e.b) * ry0;
-            const std::int64_t sx = static_cast<std::int64_t>(e.a) * (rx1 - 1 - rx0);
-            const std::int64_t sy = static_cast<std::int64_t>(e.b) * (ry1 - 1 - ry0);
-            const std::int64_t emin = e00 + (sx < 0 ? sx : 0) + (sy < 0 ? sy : 0);
-            const std::int64_t emax = e00 + (sx > 0 ? sx : 0) + (sy > 0 ? sy : 0);
-            if (emax < 0) {
-                rejected = true;
-                break;
-            }
-            if (emin >= 0) continue;   // trivially accepted over the rectangle
-            rb.ea[live] = e.a;
-            rb.eb[live] = e.b;
-            ec[live] = e.c;
-            ++live;
-        }
-        if (rejected) continue;
-        rb.live = live;
-        const DepthRowsFn depth_pass = depth_fns.fn[live > 0 ? 1 : 0];
-
         // Blocks are aligned to kN inside the tile, so every lane is inside the tile.
         const std::int32_t bx_begin = job.tile_x + ((rx0 - job.tile_x) / kN) * kN;
         const std::int32_t nb = (rx1 - bx_begin + kN - 1) / kN;
         const std::int32_t o_begin = bx_begin - job.tile_x, o_end = o_begin + nb * kN;
-        rb.bx_begin = bx_begin;
-        rb.nb = nb;
-        rb.rx0 = rx0;
-        rb.rx1 = rx1;
-        // Blocks wholly inside [rx0, rx1) need no range compare; blocks wholly inside the
-        // job's rectangle (inside the view and viewport, written by no other thread) may be
-        // loaded and stored as whole vectors.
-        rb.inner_b0 = (rx0 - bx_begin + kN - 1) / kN;
-        rb.inner_b1 = (rx1 - bx_begin) / kN;
-        rb.full_b0 = job.x0 > bx_begin ? (job.x0 - bx_begin + kN - 1) / kN : 0;
-        rb.full_b1 = job.x1 > bx_begin ? (job.x1 - bx_begin) / kN : 0;
-        for (int k = 0; k < live; ++k)
-            rb.erow[k] = simd::set1_i32(wrap_i32(ec[k] + static_cast<std::int64_t>(rb.ea[k]) * bx_begin +
-                                                 static_cast<std::int64_t>(rb.eb[k]) * ry0)) +
-                         simd::mullo(simd::set1_i32(rb.ea[k]), lane_i);
-
+        const std::int32_t vy0 = ry0 - job.color.origin_y;   // view row of the first row
         const pr::PlaneSetup* planes = pr::record_planes(tri);
         const TilePlane zp = tile_plane(tri->z, *tri, job.tile_x, job.tile_y);
-        plane_products(zp.dx, o_begin, o_end, zx);
         rb.zt = zp.t;
         rb.zdy = zp.dy;
+        rb.py = ry0;
+        rb.nb = nb;
+        const bool small = small_pass != nullptr && tri->small && nb <= kSmallBlocks && bx_begin >= job.x0 &&
+                           bx_begin + nb * kN <= job.x1 && (ry1 - ry0) * nb <= kChunkFloats / kN;
+        if (small) {
+            // Edge values of block 0's lanes in row ry0, modulo 2^32 (exact: raster.h).
+            const simd::I32 lanes_x = simd::set1_i32(bx_begin) + lane_i;
+            for (int k = 0; k < 3; ++k) {
+                const pr::EdgeSetup& e = tri->edge[k];
+                rb.ea[k] = e.a;
+                rb.eb[k] = e.b;
+                const std::uint32_t c0 = static_cast<std::uint32_t>(static_cast<std::uint64_t>(e.c)) +
+                                         static_cast<std::uint32_t>(e.b) * static_cast<std::uint32_t>(ry0);
+                rb.erow[k] = simd::set1_i32(static_cast<std::int32_t>(c0)) + simd::mullo(simd::set1_i32(e.a), lanes_x);
+            }
+            rb.zdx = zp.dx;
+            rb.o_begin = o_begin;
+            rb.rows = ry1 - ry0;
+            rb.color = job.color.row(vy0) + static_cast<std::ptrdiff_t>(bx_begin - job.color.origin_x) * cbpp;
+            rb.depth = job.has_depth ? job.depth.row(vy0) + static_cast<std::ptrdiff_t>(bx_begin - job.depth.origin_x) * dbpp
+                                     : nullptr;
+            depth_failed += small_pass(rb, rm);
+            if (paint) continue;
+        } else {
+            // Trivial reject / accept per edge over the rectangle [rx0, rx1) x [ry0, ry1).
+            int live = 0;
+            std::int64_t ec[3];
+            bool rejected = false;
+            for (int k = 0; k < 3; ++k) {
+                const pr::EdgeSetup& e = tri->edge[k];
+                const std::int64_t e00 = e.c + static_cast<std::int64_t>(e.a) * rx0 + static_cast<std::int64_t>(e.b) * ry0;
+                const std::int64_t sx = static_cast<std::int64_t>(e.a) * (rx1 - 1 - rx0);
+                const std::int64_t sy = static_cast<std::int64_t>(e.b) * (ry1 - 1 - ry0);
+                const std::int64_t emin = e00 + (sx < 0 ? sx : 0) + (sy < 0 ? sy : 0);
+                const std::int64_t emax = e00 + (sx > 0 ? sx : 0) + (sy > 0 ? sy : 0);
+                if (emax < 0) {
+                    rejected = true;
+                    break;
+                }
+                if (emin >= 0) continue;   // trivially accepted over the rectangle
+                rb.ea[live] = e.a;
+                rb.eb[live] = e.b;
+                ec[live] = e.c;
+                ++live;
+            }
+            if (rejected) continue;
+            rb.live = live;
+            rb.bx_begin = bx_begin;
+            rb.rx0 = rx0;
+            rb.rx1 = rx1;
+            // Blocks wholly inside [rx0, rx1) need no range compare; blocks wholly inside the
+            // job's rectangle (inside the view and viewport, written by no other thread) may be
+            // loaded and stored as whole vectors.
+            rb.inner_b0 = (rx0 - bx_begin + kN - 1) / kN;
+            rb.inner_b1 = (rx1 - bx_begin) / kN;
+            rb.full_b0 = job.x0 > bx_begin ? (job.x0 - bx_begin + kN - 1) / kN : 0;
+            rb.full_b1 = job.x1 > bx_begin ? (job.x1 - bx_begin) / kN : 0;
+            for (int k = 0; k < live; ++k)
+                rb.erow[k] = simd::set1_i32(wrap_i32(ec[k] + static_cast<std::int64_t>(rb.ea[k]) * bx_begin +
+                                                     static_cast<std::int64_t>(rb.eb[k]) * ry0)) +
+                             simd::mullo(simd::set1_i32(rb.ea[k]), lane_i);
+            plane_products(zp.dx, o_begin, o_end, zx);
+            // Row prefetch pays for tall boxes (a tile's first touch); a small triangle's rows
+            // are mostly cached already (its tile was touched by earlier triangles).
+            rb.pf_end = ry1 - ry0 > kPrefetchMinRows ? ry1 : ry0;
+            rb.color_pf = job.color.row(vy0) + static_cast<std::ptrdiff_t>(rx0 - job.color.origin_x) * cbpp;
+            rb.color_bytes = static_cast<std::ptrdiff_t>(rx1 - rx0) * cbpp;
+            rb.color = job.color.row(vy0) + static_cast<std::ptrdiff_t>(bx_begin - job.color.origin_x) * cbpp;
+            rb.depth = nullptr;
+            rb.depth_pf = nullptr;
+            rb.depth_bytes = 0;
+            if (job.has_depth) {
+                std::uint8_t* drow = job.depth.row(vy0);
+                rb.depth = drow + static_cast<std::ptrdiff_t>(bx_begin - job.depth.origin_x) * dbpp;
+                rb.depth_pf = drow + static_cast<std::ptrdiff_t>(rx0 - job.depth.origin_x) * dbpp;
+                rb.depth_bytes = static_cast<std::ptrdiff_t>(rx1 - rx0) * dbpp;
+            }
+        }
+
         TilePlane qp{0.0f, 0.0f, 0.0f};
         TilePlane vp[pr::kMaxVaryings];
         if (nvary > 0) {
@@ -1045,28 +1175,11 @@ void rasterize_tile(const Shader& shader, const pr::TileJob& job, pr::RasterStat
         }
         fb.front_facing = tri->front_facing;
 
-        const std::int32_t vy0 = ry0 - job.color.origin_y;   // view row of the first row
-        rb.py = ry0;
-        // Row prefetch pays for tall boxes (a tile's first touch); a small triangle's rows
-        // are mostly cached already (its tile was touched by earlier triangles).
-        rb.pf_end = ry1 - ry0 > kPrefetchMinRows ? ry1 : ry0;
-        rb.color_pf = job.color.row(vy0) + static_cast<std::ptrdiff_t>(rx0 - job.color.origin_x) * cbpp;
-        rb.color_bytes = static_cast<std::ptrdiff_t>(rx1 - rx0) * cbpp;
-        rb.color = job.color.row(vy0) + static_cast<std::ptrdiff_t>(bx_begin - job.color.origin_x) * cbpp;
-        rb.depth = nullptr;
-        rb.depth_pf = nullptr;
-        rb.depth_bytes = 0;
-        if (job.has_depth) {
-            std::uint8_t* drow = job.depth.row(vy0);
-            rb.depth = drow + static_cast<std::ptrdiff_t>(bx_begin - job.depth.origin_x) * dbpp;
-            rb.depth_pf = drow + static_cast<std::ptrdiff_t>(rx0 - job.depth.origin_x) * dbpp;
-            rb.depth_bytes = static_cast<std::ptrdiff_t>(rx1 - rx0) * dbpp;
-        }
         if (!paint) {
             sr.bx_begin = bx_begin;
             sr.nb = nb;
-            sr.full_b0 = rb.full_b0;
-            sr.full_b1 = rb.full_b1;
+            sr.full_b0 = small ? 0 : rb.full_b0;
+            sr.full_b1 = small ? nb : rb.full_b1;
             sr.py = ry0;
             sr.crow = job.color.row(vy0);
             sr.vx_begin = bx_begin - job.color.origin_x;
@@ -1076,7 +1189,14 @@ void rasterize_tile(const Shader& shader, const pr::TileJob& job, pr::RasterStat
             sr.tri = tri;
             sr.fixed = reinterpret_cast<const std::int32_t*>(planes + 1 + nvary);
         }
+        if (small) {
+            // Pass 1 ran above over every row (one chunk).
+            sr.rows = ry1 - ry0;
+            shaded += shade_rows(shader, sr, rm, fb, cb);
+            continue;
+        }
 
+        const DepthRowsFn depth_pass = depth_fns.fn[rb.live > 0 ? 1 : 0];
         // Painting keeps nothing per chunk: all rows in one call.
         const std::int32_t chunk_rows = paint ? ry1 - ry0 : kChunkFloats / (nb * kN);
         for (std::int32_t py = ry0; py < ry1; py += chunk_rows) {
