@@ -13,10 +13,12 @@ namespace {
 
 constexpr std::size_t align8(std::size_t n) noexcept { return (n + 7u) & ~std::size_t{7}; }
 
-// floor(a / b) for b > 0.
-constexpr std::int64_t floor_div(std::int64_t a, std::int64_t b) noexcept {
-    return a >= 0 ? a / b : -((-a + b - 1) / b);
-}
+// floor(a / 2^kSubpixelBits): an arithmetic shift (>> of a negative value is arithmetic in
+// C++20 and in every supported compiler; draw() relies on it for tile indices too).
+constexpr std::int64_t floor_subpixel(std::int64_t a) noexcept { return a >> kSubpixelBits; }
+static_assert(floor_subpixel(-1) == -1 && floor_subpixel(-256) == -1 && floor_subpixel(-257) == -2 &&
+                  floor_subpixel(255) == 0,
+              "arithmetic shift");
 
 bool finite(double x) noexcept { return std::isfinite(x); }
 
@@ -365,10 +367,10 @@ bool setup_triangle(const SetupContext& ctx, const WindowVertex* wv[3], const Cl
         if (p[i]->Y > max_Y) max_Y = p[i]->Y;
     }
     // Pixel px has its centre at 256 px + 128: the pixels whose centres lie in the box.
-    std::int64_t px0 = floor_div(min_X - kSubpixelOne / 2 + kSubpixelOne - 1, kSubpixelOne);
-    std::int64_t px1 = floor_div(max_X - kSubpixelOne / 2, kSubpixelOne);
-    std::int64_t py0 = floor_div(min_Y - kSubpixelOne / 2 + kSubpixelOne - 1, kSubpixelOne);
-    std::int64_t py1 = floor_div(max_Y - kSubpixelOne / 2, kSubpixelOne);
+    std::int64_t px0 = floor_subpixel(min_X - kSubpixelOne / 2 + kSubpixelOne - 1);
+    std::int64_t px1 = floor_subpixel(max_X - kSubpixelOne / 2);
+    std::int64_t py0 = floor_subpixel(min_Y - kSubpixelOne / 2 + kSubpixelOne - 1);
+    std::int64_t py1 = floor_subpixel(max_Y - kSubpixelOne / 2);
     if (px0 < ctx.x0) px0 = ctx.x0;
     if (py0 < ctx.y0) py0 = ctx.y0;
     if (px1 > ctx.x1 - 1) px1 = ctx.x1 - 1;
@@ -401,7 +403,7 @@ bool setup_triangle(const SetupContext& ctx, const WindowVertex* wv[3], const Cl
         const std::int64_t Cp = (kSubpixelOne / 2) * (A + B) + C - (owned ? 0 : 1);
         rec->edge[k].a = static_cast<std::int32_t>(A);
         rec->edge[k].b = static_cast<std::int32_t>(B);
-        rec->edge[k].c = floor_div(Cp, kSubpixelOne);
+        rec->edge[k].c = floor_subpixel(Cp);
         // E = E' + bias = 256 e + (C' - 256 q) + bias.
         rec->edge_rem[k] = static_cast<std::int32_t>(Cp - rec->edge[k].c * kSubpixelOne) + (owned ? 0 : 1);
     }
@@ -577,6 +579,78 @@ bool process_triangle(const SetupContext& ctx, std::int32_t t, Emit&& emit) noex
     return true;
 }
 
+// The common case of process_triangle, without its general machinery: a triangle whose three
+// vertices are finite and inside every clip plane, set up from unscaled vertices. Returns -1,
+// having done nothing (no statistic), when the triangle needs process_triangle; else 1, or 0
+// if emit asked to stop. Same snapped vertices, depths, 1/w and varyings as process_triangle,
+// because its power-of-two scale s (fetch) changes no result of an unclipped triangle: every
+// operation on the scaled values is exact scaling of the same operation on unscaled ones
+// (double has the range: inputs are floats, s in [2^-128, 2^150]), so x s / (w s) = x / w,
+// s / (w s) = 1 / w and the signs of the plane distances 0, 1, 3..6 are those of the unscaled
+// distances. Plane 2 (w s >= kMinW) is the one that is not scale invariant: it is taken here
+// only when w >= 2^-99 max(|x|, |y|, |z|, |w|), which gives w s >= 2^-99 > kMinW; other
+// vertices go to the general path. Finite clip-space floats inside the planes give finite
+// window values (|x/w| and |y/w| bounded by the guard band, 1/w <= 2^149, v/w < 2^277), so
+// process_triangle's second finiteness test cannot fail either.
+template <class Emit>
+int process_fast(const SetupContext& ctx, std::int32_t t, Emit&& emit) noexcept {
+    const DrawCall& call = *ctx.call;
+    const IndexInput& ix = call.indices;
+    const VertexInput& vin = call.vertices;
+    const ClipPlanes& g = ctx.guard;
+    ClipVertex cv[3];
+    WindowVertex wv[3];
+    for (int i = 0; i < 3; ++i) {
+        const std::uint32_t index = index_at(ix, 3 * t + i);
+        const float* p = reinterpret_cast<const float*>(reinterpret_cast<const std::uint8_t*>(vin.positions) +
+                                                        static_cast<std::size_t>(index) *
+                                                            static_cast<std::size_t>(vin.position_stride_bytes));
+        const double x = static_cast<double>(p[0]), y = static_cast<double>(p[1]);
+        const double z = static_cast<double>(p[2]), w = static_cast<double>(p[3]);
+        double m = std::fabs(x);
+        if (std::fabs(y) > m) m = std::fabs(y);
+        if (std::fabs(z) > m) m = std::fabs(z);
+        // w > 0 and w the largest magnitude up to 2^99: finite and inside plane 2 as scaled.
+        // (NaN fails every comparison; an infinite x, y or z fails the second one.)
+        if (!(w > 0.0 && w <= 3.4028234663852886e38 && m <= w * 0x1p99)) return -1;
+        const bool inside = z + w >= 0.0 && w - z >= 0.0 && x - g.gx_min * w >= 0.0 && g.gx_max * w - x >= 0.0 &&
+                            y - g.gy_min * w >= 0.0 && g.gy_max * w - y >= 0.0;
+        if (!inside) return -1;
+        ClipVertex& c = cv[i];
+        if (ctx.nv > 0) {
+            const float* a = reinterpret_cast<const float*>(reinterpret_cast<const std::uint8_t*>(vin.varyings) +
+                                                            static_cast<std::size_t>(index) *
+                                                                static_cast<std::size_t>(vin.varying_stride_bytes));
+            bool ok = true;
+            for (std::int32_t k = 0; k < ctx.nv; ++k) {
+                c.v[k] = static_cast<double>(a[k]);
+                ok = ok && finite(c.v[k]);
+            }
+            if (!ok) return -1;
+        }
+        if (ctx.nf > 0) {
+            const std::int32_t* a = reinterpret_cast<const std::int32_t*>(
+                reinterpret_cast<const std::uint8_t*>(vin.fixed_varyings) +
+                static_cast<std::size_t>(index) * static_cast<std::size_t>(vin.fixed_stride_bytes));
+            for (std::int32_t k = 0; k < ctx.nf; ++k) c.f[k] = static_cast<double>(a[k]);
+        }
+        const double rw = 1.0 / w;
+        double nz = z * rw;
+        if (nz < -1.0) nz = -1.0;
+        if (nz > 1.0) nz = 1.0;
+        const double fx = ctx.vp_x + (x * rw + 1.0) * ctx.vp_hw;
+        const double fy = ctx.vp_y + (1.0 - y * rw) * ctx.vp_hh;
+        wv[i].X = snap(fx);
+        wv[i].Y = snap(fy);
+        wv[i].z = ctx.depth_n + (ctx.depth_f - ctx.depth_n) * 0.5 * (nz + 1.0);
+        wv[i].q = rw;
+    }
+    PIXLIT_RASTER_STAT(ctx.stats, triangles_in, 1);
+    const WindowVertex* w3[3] = {&wv[0], &wv[1], &wv[2]};
+    const ClipVertex* c3[3] = {&cv[0], &cv[1], &cv[2]};
+    return emit(w3, c3) ? 1 : 0;
+}
+
 }  // namespace
 
 Status Rasterizer::snapped_triangles(const DrawCall& call, std::int32_t* xy_out,
@@ -592,6 +666,8 @@ Status Rasterizer::snapped_triangles(const DrawCall& call, std::int32_t* xy_out,
                                 12 * kMaxFixedVaryings];
     std::int32_t n = 0;
     for (std::int32_t t = 0; t < call.indices.count / 3; ++t) {
+        // Always the general path (not process_fast): the tests compare what draw() covers
+        // with these vertices, which checks process_fast's snapping against it.
         const bool go = process_triangle(ctx, t, [&](const WindowVertex* w3[3], const ClipVertex* c3[3]) {
             if (!setup_triangle(ctx, w3, c3, rec, true)) return true;
             if (n >= max_triangles) return false;
@@ -735,7 +811,7 @@ void setup_chunk(void* p, int c) noexcept {
         const std::size_t bins0 = ch.bins;
         const RasterStats stats0 = ch.stats;
         bool full = false;
-        process_triangle(ctx, t, [&](const WindowVertex* w3[3], const ClipVertex* c3[3]) {
+        const auto emit = [&](const WindowVertex* w3[3], const ClipVertex* c3[3]) {
             if (ch.records >= ps->slot_cap) {
                 full = true;
                 return false;
@@ -754,7 +830,8 @@ void setup_chunk(void* p, int c) noexcept {
             ch.bins += n;
             ++ch.records;
             return true;
-        });
+        };
+        if (process_fast(ctx, t, emit) < 0) process_triangle(ctx, t, emit);
         if (full) {
             // Undo the part of this input triangle's fan that fitted.
             for (std::uint32_t k = rec0; k < ch.records; ++k) {
@@ -914,7 +991,7 @@ Status Rasterizer::draw(const DrawCall& call, const TileKernel& kernel) noexcept
     if (draw_parallel(b, call, kernel, ctx)) return Status::ok;
 
     for (std::int32_t t = 0; t < call.indices.count / 3; ++t) {
-        process_triangle(ctx, t, [&](const WindowVertex* w3[3], const ClipVertex* c3[3]) {
+        const auto emit = [&](const WindowVertex* w3[3], const ClipVertex* c3[3]) {
             // Worst case this triangle needs a record and one bin per tile.
             if (static_cast<std::size_t>(b.record_count + 1) * b.record_stride +
                     (b.bin_entries + tiles) * sizeof(std::uint32_t) > b.space)
@@ -932,7 +1009,8 @@ Status Rasterizer::draw(const DrawCall& call, const TileKernel& kernel) noexcept
             b.bin_entries += static_cast<std::size_t>(tx1 - tx0 + 1) * static_cast<std::size_t>(ty1 - ty0 + 1);
             ++b.record_count;
             return true;
-        });
+        };
+        if (process_fast(ctx, t, emit) < 0) process_triangle(ctx, t, emit);
     }
     flush(b, call, kernel);
     return Status::ok;
