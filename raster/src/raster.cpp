@@ -12,6 +12,12 @@ namespace pixlit::raster {
 namespace {
 
 constexpr std::size_t align8(std::size_t n) noexcept { return (n + 7u) & ~std::size_t{7}; }
+constexpr std::size_t align_record(std::size_t n) noexcept { return (n + kRecordAlign - 1u) & ~(kRecordAlign - 1u); }
+// The record area starts at the first 64-byte boundary at or after p.
+std::uint8_t* align_records(std::uint8_t* p) noexcept {
+    const std::uintptr_t a = reinterpret_cast<std::uintptr_t>(p);
+    return p + ((kRecordAlign - a % kRecordAlign) % kRecordAlign);
+}
 
 // floor(a / 2^kSubpixelBits): an arithmetic shift (>> of a negative value is arithmetic in
 // C++20 and in every supported compiler; draw() relies on it for tile indices too).
@@ -145,7 +151,7 @@ std::int32_t snap(double v) noexcept {
 }  // namespace
 
 std::size_t record_bytes(std::int32_t varying_count, std::int32_t fixed_count) noexcept {
-    return align8(sizeof(TriangleRecord) +
+    return align_record(sizeof(TriangleRecord) +
                   sizeof(PlaneSetup) * static_cast<std::size_t>(1 + varying_count) +
                   sizeof(std::int32_t) * 3u * static_cast<std::size_t>(fixed_count));
 }
@@ -169,7 +175,7 @@ std::size_t Rasterizer::arena_bytes_for(std::int32_t width, std::int32_t height,
     const std::size_t tiles = static_cast<std::size_t>(width / kTileSize + 2) *
                               static_cast<std::size_t>(height / kTileSize + 2);
     const std::size_t per_tri = record_bytes(varying_count, fixed_count) + 2u * sizeof(std::uint32_t);
-    return 8u + tiles * 2u * sizeof(std::uint32_t) + tiles * sizeof(std::uint32_t) +
+    return 8u + kRecordAlign + tiles * 2u * sizeof(std::uint32_t) + tiles * sizeof(std::uint32_t) +
            record_bytes(varying_count, fixed_count) +
            per_tri * static_cast<std::size_t>(triangles_per_flush);
 }
@@ -379,10 +385,10 @@ bool setup_triangle(const SetupContext& ctx, const WindowVertex* wv[3], const Cl
 
     // Every field is assigned below (no zero fill of the whole record first).
     auto* rec = reinterpret_cast<TriangleRecord*>(rec_bytes);
-    rec->min_x = static_cast<std::int32_t>(px0);
-    rec->max_x = static_cast<std::int32_t>(px1);
-    rec->min_y = static_cast<std::int32_t>(py0);
-    rec->max_y = static_cast<std::int32_t>(py1);
+    rec->min_x = static_cast<std::int16_t>(px0);
+    rec->max_x = static_cast<std::int16_t>(px1);
+    rec->min_y = static_cast<std::int16_t>(py0);
+    rec->max_y = static_cast<std::int16_t>(py1);
     rec->ref_x = p[0]->X;
     rec->ref_y = p[0]->Y;
     rec->front_facing = front;
@@ -401,11 +407,13 @@ bool setup_triangle(const SetupContext& ctx, const WindowVertex* wv[3], const Cl
         const std::int64_t C = -A * pi->X - B * pi->Y;
         const bool owned = A > 0 || (A == 0 && B > 0);
         const std::int64_t Cp = (kSubpixelOne / 2) * (A + B) + C - (owned ? 0 : 1);
-        rec->edge[k].a = static_cast<std::int32_t>(A);
-        rec->edge[k].b = static_cast<std::int32_t>(B);
-        rec->edge[k].c = floor_subpixel(Cp);
+        const std::int64_t q = floor_subpixel(Cp);
+        rec->ea[k] = static_cast<std::int32_t>(A);
+        rec->eb[k] = static_cast<std::int32_t>(B);
+        rec->ec[k] = q;
+        rec->ec_lo[k] = static_cast<std::uint32_t>(static_cast<std::uint64_t>(q));
         // E = E' + bias = 256 e + (C' - 256 q) + bias.
-        rec->edge_rem[k] = static_cast<std::int32_t>(Cp - rec->edge[k].c * kSubpixelOne) + (owned ? 0 : 1);
+        rec->edge_rem[k] = static_cast<std::int32_t>(Cp - q * kSubpixelOne) + (owned ? 0 : 1);
     }
     // Inside the triangle each E_k <= area2 < 2^49; shift so that E * inv_w (Q24) < 2^61.
     {
@@ -430,6 +438,16 @@ bool setup_triangle(const SetupContext& ctx, const WindowVertex* wv[3], const Cl
         return s;
     };
     rec->z = plane(p[0]->z, p[1]->z, p[2]->z);
+    {
+        // traverse.inl's tile_plane for the tile holding (min_x, min_y), operation for operation.
+        const std::int32_t tile_x = (rec->min_x >> kTileShift) * kTileSize;
+        const std::int32_t tile_y = (rec->min_y >> kTileShift) * kTileSize;
+        const double X = static_cast<double>(tile_x * kSubpixelOne + kSubpixelOne / 2 - rec->ref_x);
+        const double Y = static_cast<double>(tile_y * kSubpixelOne + kSubpixelOne / 2 - rec->ref_y);
+        rec->zt = static_cast<float>(rec->z.p0 + rec->z.dx * X + rec->z.dy * Y);
+        rec->zdx = static_cast<float>(rec->z.dx * kSubpixelOne);
+        rec->zdy = static_cast<float>(rec->z.dy * kSubpixelOne);
+    }
     auto* planes = reinterpret_cast<PlaneSetup*>(rec + 1);
     if (ctx.nv == 0 && ctx.nf == 0) {
         // Nothing reads 1/w without varyings (traverse.inl): skip its divisions.
@@ -874,7 +892,9 @@ bool Rasterizer::draw_parallel(Batch& b, const DrawCall& call, const TileKernel&
     const std::int32_t tiles = b.tiles_x * b.tiles_y;
     const std::size_t ut = static_cast<std::size_t>(tiles);
     // Space: per-chunk tile counters, then the record slots, then the bins.
-    const std::size_t counters = align8(static_cast<std::size_t>(chunks) * ut * sizeof(std::uint32_t));
+    // (The record slots start at a 64-byte boundary: `counters` includes the padding.)
+    const std::size_t counters =
+        align_record(static_cast<std::size_t>(chunks) * ut * sizeof(std::uint32_t));
     if (b.space <= counters) return false;
     const std::size_t avail = b.space - counters;
     // Records take the share arena_bytes_for() gives them (a record and two bins a triangle).
@@ -978,13 +998,15 @@ Status Rasterizer::draw(const DrawCall& call, const TileKernel& kernel) noexcept
     b.varying_count = ctx.nv;
     b.fixed_count = ctx.nf;
     b.record_stride = record_bytes(ctx.nv, ctx.nf);
+    // Tile counters, then the records from the next 64-byte boundary.
     const std::size_t counters = align8(tiles * 2u * sizeof(std::uint32_t));
-    if (arena_bytes_ < counters || arena_bytes_ - counters < b.record_stride + tiles * sizeof(std::uint32_t))
+    const std::size_t head = counters + static_cast<std::size_t>(align_records(arena_ + counters) - (arena_ + counters));
+    if (arena_bytes_ < head || arena_bytes_ - head < b.record_stride + tiles * sizeof(std::uint32_t))
         return Status::buffer_too_small;
     b.tile_count = reinterpret_cast<std::uint32_t*>(arena_);
     b.tile_offset = b.tile_count + tiles;
-    b.records = arena_ + counters;
-    b.space = (arena_bytes_ - counters) & ~std::size_t{7};
+    b.records = arena_ + head;
+    b.space = (arena_bytes_ - head) & ~std::size_t{7};
     b.record_count = 0;
     b.bin_entries = 0;
     for (std::size_t i = 0; i < tiles; ++i) b.tile_count[i] = 0;

@@ -263,11 +263,24 @@ struct PlaneSetup {
 };
 
 // The fixed part of a set-up triangle; float_count PlaneSetup (1/w first, then v/w per
-// varying) and fixed data follow it in the record (see record_bytes()).
+// varying) and fixed data follow it in the record (see record_bytes()). Records are 64-byte
+// aligned and a multiple of 64 bytes long; the first cache line holds everything the
+// small-box path of the traversal reads (traverse.inl), since records are read in bin order,
+// i.e. scattered over the arena.
 struct TriangleRecord {
-    EdgeSetup edge[3];
-    std::int32_t min_x = 0, min_y = 0, max_x = 0, max_y = 0;   // inclusive pixel bounds
-    std::int32_t ref_x = 0, ref_y = 0;                         // snapped vertex 0 (Fx24_8 raw)
+    // ---- first cache line ----
+    std::int16_t min_x = 0, min_y = 0, max_x = 0, max_y = 0;   // inclusive pixel bounds
+    std::int32_t ea[3] = {0, 0, 0};        // edge k: a, b of EdgeSetup
+    std::int32_t eb[3] = {0, 0, 0};
+    std::uint32_t ec_lo[3] = {0, 0, 0};    // c of EdgeSetup modulo 2^32
+    // The z plane as traverse.inl's tile_plane gives it for the tile that holds pixel
+    // (min_x, min_y) (the same double operations, done at setup): t, dx, dy.
+    float zt = 0.0f, zdx = 0.0f, zdy = 0.0f;
+    bool front_facing = true;
+    bool small = false;       // vertex extents <= kSmallExtent in x and y
+    // ---- the rest ----
+    std::int64_t ec[3] = {0, 0, 0};        // c of EdgeSetup
+    std::int32_t ref_x = 0, ref_y = 0;     // snapped vertex 0 (Fx24_8 raw)
     // Integer-only varyings (traverse.inl, interpolate_fixed): per vertex 1/w in Q24
     // normalised to the largest, the exact edge function at a pixel centre is
     // 256 * e + edge_rem[k], and edge values are shifted right by fixed_shift first.
@@ -275,10 +288,14 @@ struct TriangleRecord {
     std::int32_t edge_rem[3] = {0, 0, 0};
     std::int32_t fixed_shift = 0;
     float w_min = 1.0f;       // 1/w planes are scaled by this (the smallest vertex w)
-    bool front_facing = true;
-    bool small = false;       // vertex extents <= kSmallExtent in x and y
-    PlaneSetup z;                                              // window depth
+    PlaneSetup z;             // window depth
+
+    EdgeSetup edge(int k) const noexcept { return EdgeSetup{ea[k], eb[k], ec[k]}; }
 };
+static_assert(offsetof(TriangleRecord, ec) == 64, "the small-box fields fill the first cache line");
+// Bounds are frame pixels of the region: inside [-kMaxViewDimension, 2 kMaxViewDimension].
+static_assert(2 * kMaxViewDimension <= 32767 && kMaxViewDimension <= 32768, "record bounds fit int16");
+inline constexpr std::size_t kRecordAlign = 64;
 
 struct TileJob {
     std::int32_t tile_x = 0, tile_y = 0;    // frame pixel origin of the tile (multiple of 64)
@@ -308,7 +325,7 @@ struct TileKernel {
 std::size_t record_bytes(std::int32_t varying_count, std::int32_t fixed_count) noexcept;
 
 inline const PlaneSetup* record_planes(const TriangleRecord* t) noexcept {
-    return reinterpret_cast<const PlaneSetup*>(t + 1);
+    return reinterpret_cast<const PlaneSetup*>(t + 1);   // sizeof(TriangleRecord) is a multiple of 8
 }
 
 // ---- The rasterizer -------------------------------------------------------------------------

@@ -266,7 +266,7 @@ inline void interpolate_fixed(const pr::TriangleRecord& tri, const std::int32_t*
         const std::int64_t px = px0 + i;
         std::int64_t u[3];
         for (int k = 0; k < 3; ++k) {
-            const pr::EdgeSetup& e = tri.edge[k];
+            const pr::EdgeSetup e = tri.edge(k);
             const std::int64_t ev = e.c + static_cast<std::int64_t>(e.a) * px + static_cast<std::int64_t>(e.b) * py;
             std::int64_t E = ev * 256 + tri.edge_rem[k];
             if (E < 0) E = 0;
@@ -343,9 +343,10 @@ inline constexpr std::int32_t kPrefetchMinRows = 8;
 // Tiles with at least this many triangles are prefetched whole before traversal.
 inline constexpr std::int32_t kPrefetchTileTriangles = PIXLIT_RASTER_PREFETCH_TILE_TRIANGLES;
 #ifndef PIXLIT_RASTER_PREFETCH_RECORDS
-#define PIXLIT_RASTER_PREFETCH_RECORDS 2
+#define PIXLIT_RASTER_PREFETCH_RECORDS 8
 #endif
-// Records are fetched this many bin entries ahead.
+// Records are fetched this many bin entries ahead (8: +14 % small-triangle rate over 2 on
+// the AVX2 host; 6 to 12 measured alike).
 inline constexpr std::int32_t kPrefetchRecords = PIXLIT_RASTER_PREFETCH_RECORDS;
 
 // Pass-1 inputs for the rows of a triangle inside a tile (chunk by chunk).
@@ -1056,6 +1057,8 @@ void rasterize_tile(const Shader& shader, const pr::TileJob& job, pr::RasterStat
         }
     }
 #endif
+    // Planes (and fixed data) are read per triangle only with varyings.
+    const bool prefetch_whole_records = nvary > 0 || job.fixed_count > 0;
     for (std::int32_t ti = 0; ti < job.triangle_count; ++ti) {
         const auto* tri = reinterpret_cast<const pr::TriangleRecord*>(
             job.records + static_cast<std::size_t>(job.triangles[ti]) * static_cast<std::size_t>(job.record_stride));
@@ -1064,9 +1067,11 @@ void rasterize_tile(const Shader& shader, const pr::TileJob& job, pr::RasterStat
         if (ti + kPrefetchRecords < job.triangle_count) {
             const std::uint8_t* next = job.records + static_cast<std::size_t>(job.triangles[ti + kPrefetchRecords]) *
                                                          static_cast<std::size_t>(job.record_stride);
-            __builtin_prefetch(next);
-            __builtin_prefetch(next + 64);
-            __builtin_prefetch(next + 128);
+            __builtin_prefetch(next);   // the small-box path reads this line only
+            if (prefetch_whole_records) {
+                __builtin_prefetch(next + 64);
+                __builtin_prefetch(next + 128);
+            }
         }
 #endif
         const std::int32_t rx0 = tri->min_x > job.x0 ? tri->min_x : job.x0;
@@ -1081,9 +1086,6 @@ void rasterize_tile(const Shader& shader, const pr::TileJob& job, pr::RasterStat
         const std::int32_t o_begin = bx_begin - job.tile_x, o_end = o_begin + nb * kN;
         const std::int32_t vy0 = ry0 - job.color.origin_y;   // view row of the first row
         const pr::PlaneSetup* planes = pr::record_planes(tri);
-        const TilePlane zp = tile_plane(tri->z, *tri, job.tile_x, job.tile_y);
-        rb.zt = zp.t;
-        rb.zdy = zp.dy;
         rb.py = ry0;
         rb.nb = nb;
         const bool small = small_pass != nullptr && tri->small && nb <= kSmallBlocks && bx_begin >= job.x0 &&
@@ -1092,14 +1094,24 @@ void rasterize_tile(const Shader& shader, const pr::TileJob& job, pr::RasterStat
             // Edge values of block 0's lanes in row ry0, modulo 2^32 (exact: raster.h).
             const simd::I32 lanes_x = simd::set1_i32(bx_begin) + lane_i;
             for (int k = 0; k < 3; ++k) {
-                const pr::EdgeSetup& e = tri->edge[k];
-                rb.ea[k] = e.a;
-                rb.eb[k] = e.b;
-                const std::uint32_t c0 = static_cast<std::uint32_t>(static_cast<std::uint64_t>(e.c)) +
-                                         static_cast<std::uint32_t>(e.b) * static_cast<std::uint32_t>(ry0);
-                rb.erow[k] = simd::set1_i32(static_cast<std::int32_t>(c0)) + simd::mullo(simd::set1_i32(e.a), lanes_x);
+                rb.ea[k] = tri->ea[k];
+                rb.eb[k] = tri->eb[k];
+                const std::uint32_t c0 = tri->ec_lo[k] + static_cast<std::uint32_t>(tri->eb[k]) * static_cast<std::uint32_t>(ry0);
+                rb.erow[k] = simd::set1_i32(static_cast<std::int32_t>(c0)) + simd::mullo(simd::set1_i32(tri->ea[k]), lanes_x);
             }
-            rb.zdx = zp.dx;
+            // The z plane of the triangle's first tile was formed at setup (same operations);
+            // other tiles evaluate it here.
+            if ((tri->min_x >> pr::kTileShift) * pr::kTileSize == job.tile_x &&
+                (tri->min_y >> pr::kTileShift) * pr::kTileSize == job.tile_y) {
+                rb.zt = tri->zt;
+                rb.zdx = tri->zdx;
+                rb.zdy = tri->zdy;
+            } else {
+                const TilePlane zp = tile_plane(tri->z, *tri, job.tile_x, job.tile_y);
+                rb.zt = zp.t;
+                rb.zdx = zp.dx;
+                rb.zdy = zp.dy;
+            }
             rb.o_begin = o_begin;
             rb.rows = ry1 - ry0;
             rb.color = job.color.row(vy0) + static_cast<std::ptrdiff_t>(bx_begin - job.color.origin_x) * cbpp;
@@ -1113,7 +1125,7 @@ void rasterize_tile(const Shader& shader, const pr::TileJob& job, pr::RasterStat
             std::int64_t ec[3];
             bool rejected = false;
             for (int k = 0; k < 3; ++k) {
-                const pr::EdgeSetup& e = tri->edge[k];
+                const pr::EdgeSetup e = tri->edge(k);
                 const std::int64_t e00 = e.c + static_cast<std::int64_t>(e.a) * rx0 + static_cast<std::int64_t>(e.b) * ry0;
                 const std::int64_t sx = static_cast<std::int64_t>(e.a) * (rx1 - 1 - rx0);
                 const std::int64_t sy = static_cast<std::int64_t>(e.b) * (ry1 - 1 - ry0);
@@ -1145,6 +1157,9 @@ void rasterize_tile(const Shader& shader, const pr::TileJob& job, pr::RasterStat
                 rb.erow[k] = simd::set1_i32(wrap_i32(ec[k] + static_cast<std::int64_t>(rb.ea[k]) * bx_begin +
                                                      static_cast<std::int64_t>(rb.eb[k]) * ry0)) +
                              simd::mullo(simd::set1_i32(rb.ea[k]), lane_i);
+            const TilePlane zp = tile_plane(tri->z, *tri, job.tile_x, job.tile_y);
+            rb.zt = zp.t;
+            rb.zdy = zp.dy;
             plane_products(zp.dx, o_begin, o_end, zx);
             // Row prefetch pays for tall boxes (a tile's first touch); a small triangle's rows
             // are mostly cached already (its tile was touched by earlier triangles).
