@@ -28,24 +28,25 @@ struct Backend {
     void (*program)(const pl::detail::RcHookCase&, std::uint32_t*) noexcept;
     void (*cube)(const std::uint8_t*, std::int32_t, bool, const float*, std::int32_t, std::uint8_t*) noexcept;
     void (*trilinear)(const pl::KernelMips&, const float*, std::int32_t, std::int32_t*, float*) noexcept;
+    void (*ops)(const std::int16_t*, const std::int16_t*, const std::int16_t*, std::int32_t, std::int16_t*) noexcept;
 };
 
 std::vector<Backend> backends() {
     std::vector<Backend> b;
     b.push_back({"scalar", pixlit::Isa::scalar, &pl::k_scalar::pp_kernel::rc_program_hook,
                  &pl::k_scalar::pp_kernel::cube_lookup_hook,
-                 &pl::k_scalar::pp_kernel::trilinear_hook});
+                 &pl::k_scalar::pp_kernel::trilinear_hook, &pl::k_scalar::pp_kernel::rc_ops_hook});
 #if PIXLIT_ENABLE_SSE2
     b.push_back({"sse2", pixlit::Isa::sse2, &pl::k_sse2::pp_kernel::rc_program_hook, &pl::k_sse2::pp_kernel::cube_lookup_hook,
-                 &pl::k_sse2::pp_kernel::trilinear_hook});
+                 &pl::k_sse2::pp_kernel::trilinear_hook, &pl::k_sse2::pp_kernel::rc_ops_hook});
 #endif
 #if PIXLIT_ENABLE_AVX2
     b.push_back({"avx2", pixlit::Isa::avx2, &pl::k_avx2::pp_kernel::rc_program_hook, &pl::k_avx2::pp_kernel::cube_lookup_hook,
-                 &pl::k_avx2::pp_kernel::trilinear_hook});
+                 &pl::k_avx2::pp_kernel::trilinear_hook, &pl::k_avx2::pp_kernel::rc_ops_hook});
 #endif
 #if PIXLIT_ENABLE_NEON
     b.push_back({"neon", pixlit::Isa::neon, &pl::k_neon::pp_kernel::rc_program_hook, &pl::k_neon::pp_kernel::cube_lookup_hook,
-                 &pl::k_neon::pp_kernel::trilinear_hook});
+                 &pl::k_neon::pp_kernel::trilinear_hook, &pl::k_neon::pp_kernel::rc_ops_hook});
 #endif
     std::vector<Backend> usable;
     for (const Backend& x : b)
@@ -210,6 +211,46 @@ TEST_CASE("perpixel integer: the 16-bit lane combiner program equals the combine
         }
     }
     MESSAGE("compared " << compared << " pixels on " << be.size() << " ISAs");
+}
+
+TEST_CASE("perpixel integer: lane products, half, dot3 and Newton step equal combiners.h over the Rc9 domain") {
+    // Every (a, b) pair of Rc9 values (511^2) for mul, the unsigned product and the half of
+    // a + b; dot3(v, v) and newton_step(v) of v = (a, b, c) with c cycling through the domain
+    // (every component value in every position, 261121 vectors). The lane forms use pmulhuw /
+    // psignw / shift-accumulate where the ISA has them (kernel_combiners.inl): same bits.
+    constexpr std::int32_t kLo = -rc::kOne, kHi = rc::kOne, kSpan = kHi - kLo + 1;
+    const std::int32_t step = PIXLIT_BARE_METAL ? 7 : 1;   // bare metal: every 7th b
+    std::vector<std::int16_t> a, b, c;
+    for (std::int32_t x = kLo; x <= kHi; ++x)
+        for (std::int32_t y = kLo; y <= kHi; y += step) {
+            a.push_back(static_cast<std::int16_t>(x));
+            b.push_back(static_cast<std::int16_t>(y));
+            c.push_back(static_cast<std::int16_t>(kLo + (x * 37 + y * 11 + 1000 * kSpan) % kSpan));
+        }
+    const auto n = static_cast<std::int32_t>(a.size());
+    constexpr std::size_t kOuts = static_cast<std::size_t>(pl::detail::kRcOpsOutputs);
+    std::vector<std::int16_t> out(a.size() * kOuts);
+    for (const Backend& be : backends()) {
+        CAPTURE(be.name);
+        be.ops(a.data(), b.data(), c.data(), n, out.data());
+        std::int64_t wrong = 0;
+        for (std::size_t i = 0; i < a.size(); ++i) {
+            const std::int32_t v[3] = {a[i], b[i], c[i]};
+            std::int32_t nt[3];
+            rc::newton_step(v, nt);
+            const std::int32_t ua = v[0] < 0 ? -v[0] : v[0], ub = v[1] < 0 ? -v[1] : v[1];
+            const std::int32_t want[kOuts] = {rc::mul(v[0], v[1]), rc::mul(ua, ub),
+                                              rc::output(v[0] + v[1], rc::OutScale::half, rc::OutBias::none),
+                                              rc::dot3(v, v), nt[0], nt[1], nt[2]};
+            for (std::size_t k = 0; k < kOuts; ++k) {
+                if (out[i * kOuts + k] == want[k]) continue;
+                if (wrong < 5) MESSAGE("op " << k << " a=" << v[0] << " b=" << v[1] << " c=" << v[2] << ": lane "
+                                             << out[i * kOuts + k] << " model " << want[k]);
+                ++wrong;
+            }
+        }
+        CHECK(wrong == 0);
+    }
 }
 
 TEST_CASE("perpixel integer: the lane cube-map lookup equals cube_map.h (nearest, bilinear, edges, corners)") {

@@ -48,11 +48,18 @@ struct RcHookCase {
     const std::int32_t* tex = nullptr; // [pixel][4], 0..255
 };
 
+// rc_ops_hook's outputs per element i (a, b, c Rc9, i.e. -255..255): mul(a, b),
+// mul(|a|, |b|) by the unsigned product, output(a + b, half), dot3(v, v) and
+// newton_step(v) (3 values) of v = (a, b, c).
+inline constexpr int kRcOpsOutputs = 7;
+
 }  // namespace detail
 
 #define PIXLIT_PP_INT_HOOKS                                                                    \
     namespace pp_kernel {                                                                      \
     void rc_program_hook(const ::pixlit::lighting::detail::RcHookCase& c, std::uint32_t* rgba) noexcept; \
+    void rc_ops_hook(const std::int16_t* a, const std::int16_t* b, const std::int16_t* c, std::int32_t count, \
+                     std::int16_t* out) noexcept;                                              \
     void cube_lookup_hook(const std::uint8_t* texels, std::int32_t face_size, bool bilinear,  \
                           const float* xyz, std::int32_t count, std::uint8_t* rgb) noexcept;   \
     void trilinear_hook(const ::pixlit::lighting::KernelMips& m, const float* uvd, std::int32_t count, \

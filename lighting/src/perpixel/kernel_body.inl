@@ -338,7 +338,7 @@ void fetch_float_blend(const pl::KernelMips& m, const Block& in, F rho2, M minif
 
 // RGBA bytes with 8-bit bilinear weights, rounded once: integers after the address
 // conversion, as the texture units of the GeForce2 did.
-inline void fetch_bytes(const pl::KernelTexture& t, pl::TexFilter filter, F u, F v, I rgba[4]) {
+PIXLIT_PP_HOT void fetch_bytes(const pl::KernelTexture& t, pl::TexFilter filter, F u, F v, I rgba[4]) {
     const std::int32_t* base = texel_base(t);
     if (filter == pl::TexFilter::nearest) {
         const I idx = simd::mullo(wrap_nearest(v, t.height), splat_i(t.stride_texels)) + wrap_nearest(u, t.width);

@@ -51,26 +51,81 @@ inline P p_clamp_s(P v) { return simd::min(simd::max(v, ps(-255)), ps(255)); }
 inline P p_clamp_u(P v) { return simd::min(simd::max(v, ps(0)), ps(255)); }
 // (m ^ s) - s with s = 0 or -1: m or -m.
 inline P p_apply_sign(P m, P s) { return (m ^ s) - s; }
+
+// The products below are the integer functions of combiners.h, written with fewer lane
+// operations where an ISA has the instruction; every form gives the same bits (the proofs
+// are beside each, and perpixel_integer_lanes_test compares every product, Newton step and
+// half of the Rc9 domain with combiners.h on every compiled ISA: rc_ops_hook).
+//
+// div255_round(p) = (t + (t >> 8)) >> 8 with t = p + 128 <= 65153 equals (257 t) >> 16: for an
+// integer t, floor((t + floor(t / 256)) / 256) = floor((t + t / 256) / 256) (the numerator
+// t + floor(t / 256) is an integer, and adding the dropped fraction < 1 cannot reach the next
+// multiple of 256), and (t + t / 256) / 256 = 257 t / 65536. x86 has that as one unsigned
+// multiply-high (pmulhuw, SSE2); NEON folds t + (t >> 8) into one shift-and-accumulate.
+// psignw (AVX2, SSSE3) negates m where s < 0 and zeroes it where s == 0: sign(sign(m, a), b)
+// is m signed by a b, and is 0 (= m) when a or b is 0.
+#if defined(PIXLIT_PLATFORM_SIMD_AVX2_H)
+inline P p_div255(P p) { return {_mm256_mulhi_epu16((p + ps(128)).v, ps(257).v)}; }
+inline P p_sign(P m, P s) { return {_mm256_sign_epi16(m.v, s.v)}; }
+#elif defined(PIXLIT_PLATFORM_SIMD_SSE2_H)
+inline P p_div255(P p) { return {_mm_mulhi_epu16((p + ps(128)).v, ps(257).v)}; }
+#elif defined(PIXLIT_PLATFORM_SIMD_NEON_H)
+inline P p_div255(P p) {
+    const uint16x8_t t = vreinterpretq_u16_s16((p + ps(128)).v);
+    return {vreinterpretq_s16_u16(vshrq_n_u16(vsraq_n_u16(t, t, 8), 8))};
+}
+#else
 inline P p_div255(P p) {   // combiners.h div255_round on the unsigned bits of p (<= 65025)
     const P t = p + ps(128);
     return simd::srl<8>(t + simd::srl<8>(t));
 }
+#endif
+// m (>= 0) with the sign of a b (m is 0 where a or b is), and with the sign of v.
+#if defined(PIXLIT_PLATFORM_SIMD_AVX2_H)
+inline P p_sign2(P m, P a, P b) { return p_sign(p_sign(m, a), b); }
+inline P p_sign1(P m, P v) { return p_sign(m, v); }
+#else
+inline P p_sign2(P m, P a, P b) { return p_apply_sign(m, simd::sra<15>(a ^ b)); }
+inline P p_sign1(P m, P v) { return p_apply_sign(m, simd::sra<15>(v)); }
+#endif
 inline P p_mul_u(P a, P b) { return p_div255(simd::mullo(a, b)); }   // both in [0, 255]
-inline P p_mul(P a, P b) {   // combiners.h mul: magnitudes rounded, sign applied after
-    const P m = p_div255(simd::mullo(simd::abs(a), simd::abs(b)));
-    return p_apply_sign(m, simd::sra<15>(a ^ b));
-}
+// output(div255_round(p), half) = (div255_round(p) + 1) >> 1 for p in [0, 65025]. x86:
+// (mulhu(p + 383, 257)) >> 1, one add fewer: (floor(257 (p + 128) / 65536) + 1) >> 1 =
+// floor((257 (p + 383) + 1) / 131072), which equals floor(257 (p + 383) / 131072) unless
+// 257 (p + 383) = -1 mod 131072; no p in [0, 65025] is (checked exhaustively).
+#if defined(PIXLIT_PLATFORM_SIMD_AVX2_H)
+inline P p_half_div255(P p) { return simd::srl<1>(P{_mm256_mulhi_epu16((p + ps(383)).v, ps(257).v)}); }
+#elif defined(PIXLIT_PLATFORM_SIMD_SSE2_H)
+inline P p_half_div255(P p) { return simd::srl<1>(P{_mm_mulhi_epu16((p + ps(383)).v, ps(257).v)}); }
+#else
+inline P p_half_div255(P p) { return simd::srl<1>(p_div255(p) + ps(1)); }
+#endif
+// combiners.h mul: magnitudes rounded, sign applied after; aa = |a|, ab = |b| (the callers
+// share them between products).
+inline P p_mul_abs(P a, P b, P aa, P ab) { return p_sign2(p_div255(simd::mullo(aa, ab)), a, b); }
+inline P p_mul(P a, P b) { return p_mul_abs(a, b, simd::abs(a), simd::abs(b)); }
 inline P p_dot3(const P a[3], const P b[3]) {
     return p_clamp_s((p_mul(a[0], b[0]) + p_mul(a[1], b[1])) + p_mul(a[2], b[2]));
 }
-inline P p_half(P v) {   // OutScale::half: round half away from zero
-    const P s = simd::sra<15>(v);
-    return p_apply_sign(simd::srl<1>(simd::abs(v) + ps(1)), s);
+inline P p_half(P v) {   // OutScale::half: round half away from zero (|v| <= 32767)
+    return p_sign1(simd::srl<1>(simd::abs(v) + ps(1)), v);
 }
-inline void p_newton(const P v[3], P out[3]) {   // combiners.h newton_step
-    const P d = p_clamp_u(p_dot3(v, v));
+// combiners.h newton_step for |v| <= 255 (every caller clamps v to Rc9 first), in fewer
+// operations with the same bits: dot3(v, v) is a sum of three non-negative products, so its
+// signed and unsigned clamps are one min with 255; one_minus_d = 255 - d >= 0, so
+// mul(v, one_minus_d) = sign(v) div255(|v| one_minus_d), and output(., half) of it is
+// sign(v) m with m = (div255(|v| one_minus_d) + 1) >> 1 (0 where v is 0), <= 128: its clamp
+// is the identity. v + sign(v) m has v's sign, so its clamp to [-255, 255] is
+// sign(v) min(|v| + m, 255).
+inline void p_newton(const P v[3], P out[3]) {
+    P av[3];
+    for (int c = 0; c < 3; ++c) av[c] = simd::abs(v[c]);
+    const P d = simd::min((p_mul_u(av[0], av[0]) + p_mul_u(av[1], av[1])) + p_mul_u(av[2], av[2]), ps(255));
     const P one_minus_d = ps(255) - d;
-    for (int c = 0; c < 3; ++c) out[c] = p_clamp_s(v[c] + p_clamp_s(p_half(p_mul(v[c], one_minus_d))));
+    for (int c = 0; c < 3; ++c) {
+        const P m = p_half_div255(simd::mullo(av[c], one_minus_d));
+        out[c] = p_sign1(simd::min(av[c] + m, ps(255)), v[c]);
+    }
 }
 inline P p_pow(P x, std::int32_t e) {   // e: reachable exponent, uniform; spec_pow's twin
     P result = ps(255), base = x;
@@ -107,8 +162,8 @@ inline RcLightConst rc_light_const(const std::int32_t amb[3], const std::int32_t
 template <bool kSpecular, bool kSelfShadow>
 PIXLIT_PP_HOT void rc_light(const P n[3], const P lh[3], P ss, const I* att, const RcLightConst& k,
                      std::int32_t exponent, P acc[3]) {
-    const P d = p_dot3(n, lh);   // (N.L | N.H)
-    const P du = p_clamp_u(d);
+    const P d = p_dot3(n, lh);   // (N.L | N.H), in [-255, 255]
+    const P du = simd::max(d, ps(0));
     P x;                         // (diffuse | specular), both unsigned
     if constexpr (kSpecular) {
         x = blend_lo(du, p_pow(du, exponent));
@@ -124,8 +179,10 @@ PIXLIT_PP_HOT void rc_light(const P n[3], const P lh[3], P ss, const I* att, con
     }
     for (int c = 0; c < 3; ++c) {
         // (lit_c | spec * s_c): lit = clamp(a + diff * d); the specular half needs no clamp.
-        const P y = p_clamp_u(k.amb_zero[c] + p_mul_u(x, k.dif_spec[c]));
-        acc[c] = p_clamp_u(acc[c] + (att ? p_mul_u(pair(*att, splat_i(255)), y) : y));
+        // The constants and acc are unsigned Rc9 (to_rc_u, rc_base), the products >= 0: the
+        // sums are >= 0 and their clamps to [0, 255] are one min.
+        const P y = simd::min(k.amb_zero[c] + p_mul_u(x, k.dif_spec[c]), ps(255));
+        acc[c] = simd::min(acc[c] + (att ? p_mul_u(pair(*att, splat_i(255)), y) : y), ps(255));
     }
 }
 
@@ -139,9 +196,9 @@ inline I rc_finish(const P acc[3], std::int32_t rc_alpha, const I tex[4]) {
         P v;
         if constexpr (kBaseTexture && kSeparateSpecular) {
             const P m = p_mul_u(acc[c], pair(tex[c], splat_i(255)));
-            v = p_clamp_u(m + simd::swap_halves(m));
+            v = simd::min(m + simd::swap_halves(m), ps(255));
         } else {
-            v = p_clamp_u(acc[c] + simd::swap_halves(acc[c]));
+            v = simd::min(acc[c] + simd::swap_halves(acc[c]), ps(255));   // acc >= 0 (rc_light)
             if constexpr (kBaseTexture) v = p_mul_u(v, pair(tex[c], tex[c]));
         }
         rgb[c] = simd::widen_lo(v);
@@ -580,6 +637,35 @@ void rc_program_hook(const pl::detail::RcHookCase& c, std::uint32_t* rgba) noexc
         else if (c.specular) rc_hook_finish_switch<true, false>(c, first, rgba);
         else if (c.self_shadow) rc_hook_finish_switch<false, true>(c, first, rgba);
         else rc_hook_finish_switch<false, false>(c, first, rgba);
+    }
+}
+
+void rc_ops_hook(const std::int16_t* a, const std::int16_t* b, const std::int16_t* c, std::int32_t count,
+                 std::int16_t* out) noexcept {
+    constexpr std::int32_t kW = 2 * kN;   // I16 lanes
+    constexpr int kRcOpsOutputs = pl::detail::kRcOpsOutputs;
+    constexpr std::size_t kOuts = static_cast<std::size_t>(kRcOpsOutputs);
+    for (std::int32_t first = 0; first < count; first += kW) {
+        alignas(32) std::int16_t in[3][kW];
+        for (std::int32_t i = 0; i < kW; ++i) {
+            const std::size_t p = static_cast<std::size_t>(first + i < count ? first + i : count - 1);
+            const std::size_t li = static_cast<std::size_t>(i);
+            in[0][li] = a[p];
+            in[1][li] = b[p];
+            in[2][li] = c[p];
+        }
+        const P va = simd::load_i16(in[0]), vb = simd::load_i16(in[1]), vc = simd::load_i16(in[2]);
+        const P v[3] = {va, vb, vc};
+        P nt[3];
+        p_newton(v, nt);
+        const P r[kRcOpsOutputs] = {p_mul(va, vb), p_mul_u(simd::abs(va), simd::abs(vb)), p_half(va + vb),
+                                    p_dot3(v, v), nt[0], nt[1], nt[2]};
+        for (int k = 0; k < kRcOpsOutputs; ++k) {
+            alignas(32) std::int16_t o[kW];
+            simd::store(o, r[k]);
+            for (std::int32_t i = 0; i < kW && first + i < count; ++i)
+                out[static_cast<std::size_t>(first + i) * kOuts + static_cast<std::size_t>(k)] = o[static_cast<std::size_t>(i)];
+        }
     }
 }
 
