@@ -1,8 +1,8 @@
 #!/usr/bin/env bash
-# Footprint report for the Cortex-M4F build of pixlit (arm-none-eabi, release at -Os and -O2),
-# for the build configurations "everything" (PIXLIT_VARIANTS=all, PIXLIT_GL_VERTEX_STAGE=all)
-# and "minimal" (one per-pixel variant key, $FOOTPRINT_KEY, and the float eye-space Gouraud
-# vertex stage only), plus "minimal-float" at -Os (the same with a float-rung key):
+# Footprint report for the Cortex-M4F build of pixlit (arm-none-eabi, release), for the build
+# configurations "everything" (PIXLIT_VARIANTS=all, PIXLIT_GL_VERTEX_STAGE=all; -Os) and
+# "minimal" (one per-pixel variant key, $FOOTPRINT_KEY, and the float eye-space Gouraud vertex
+# stage only; -Os and -O2), plus "minimal-float" at -Os (the same with a float-rung key):
 #  1. every module compiled: .text / .rodata / .data+.bss summed over each static library;
 #  2. linked configurations: the apps in tools/footprint/apps/, linked with --gc-sections,
 #     minus the empty baseline app, split per module from the linker map;
@@ -71,9 +71,13 @@ float_key=${FOOTPRINT_FLOAT_KEY:-surface_local/float_exact/L1[d]/nm+ss}
 
 # Configurations: optimisation level, a label, PIXLIT_VARIANTS (the per-pixel kernels
 # compiled) and PIXLIT_GL_VERTEX_STAGE (what the Gouraud vertex stage compiles).
-for config in "Os minimal $key minimal" "O2 minimal $key minimal" "Os minimal-float $float_key minimal" \
-              "Os all all all" "O2 all all all"; do
-  read -r opt label variants glstage <<<"$config"
+# The everything build runs at -Os only: at -O2 it compiled every kernel a second time for one
+# table column (docs/embedded.md keeps the last -O2 figures). It splits the kernels over two
+# translation units (PIXLIT_KERNEL_PARTS) so that both cores compile them; the one-key builds
+# keep one, so that their libraries hold no duplicated helpers.
+for config in "Os minimal $key minimal 1" "O2 minimal $key minimal 1" "Os minimal-float $float_key minimal 1" \
+              "Os all all all 2"; do
+  read -r opt label variants glstage parts <<<"$config"
   b=$work/m4f-$opt-$label
   variants_text="PIXLIT_VARIANTS=$variants PIXLIT_GL_VERTEX_STAGE=$glstage"
   echo "== Cortex-M4F (-mcpu=cortex-m4 -mfpu=fpv4-sp-d16 -mfloat-abi=hard), -$opt, $variants_text: building in $b"
@@ -81,7 +85,7 @@ for config in "Os minimal $key minimal" "O2 minimal $key minimal" "Os minimal-fl
     -DCMAKE_TOOLCHAIN_FILE="$root/cmake/toolchains/arm-none-eabi.cmake" -DPIXLIT_MCU=cortex-m4f \
     -DCMAKE_BUILD_TYPE=Release "-DCMAKE_CXX_FLAGS_RELEASE=-$opt -DNDEBUG" \
     "-DCMAKE_C_FLAGS_RELEASE=-$opt -DNDEBUG" -DPIXLIT_WERROR=ON "-DPIXLIT_VARIANTS=$variants" \
-    "-DPIXLIT_GL_VERTEX_STAGE=$glstage" >"$b.log" 2>&1 ||
+    "-DPIXLIT_GL_VERTEX_STAGE=$glstage" "-DPIXLIT_KERNEL_PARTS=$parts" >"$b.log" 2>&1 ||
     { cat "$b.log"; exit 1; }
   # Each module on its own, so that one that does not build is reported and the rest measured.
   broken=""

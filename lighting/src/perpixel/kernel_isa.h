@@ -24,16 +24,38 @@ struct VariantTable {
     std::size_t count;
 };
 
-VariantTable variants_scalar() noexcept;
+// One table per part of each ISA's kernels (kernel_part.h): variants_<isa>() is part 0,
+// variants_<isa>_p<N>() part N.
+#define PIXLIT_PP_DECLARE_TABLES(isa)                      \
+    VariantTable variants_##isa() noexcept;                \
+    VariantTable variants_##isa##_p1() noexcept;           \
+    VariantTable variants_##isa##_p2() noexcept;           \
+    VariantTable variants_##isa##_p3() noexcept;
+PIXLIT_PP_DECLARE_TABLES(scalar)
 #if PIXLIT_ENABLE_SSE2
-VariantTable variants_sse2() noexcept;
+PIXLIT_PP_DECLARE_TABLES(sse2)
 #endif
 #if PIXLIT_ENABLE_AVX2
-VariantTable variants_avx2() noexcept;
+PIXLIT_PP_DECLARE_TABLES(avx2)
 #endif
 #if PIXLIT_ENABLE_NEON
-VariantTable variants_neon() noexcept;
+PIXLIT_PP_DECLARE_TABLES(neon)
 #endif
+#undef PIXLIT_PP_DECLARE_TABLES
+
+// The parts of one ISA's kernels (count = PIXLIT_KERNEL_PARTS).
+struct KernelTables {
+    VariantTable part[4];
+    int count;
+};
+
+// The kernel of `code`, from whichever part holds it; null if it was not compiled.
+inline DrawFn find_draw(const KernelTables& t, VariantCode code) noexcept {
+    for (int p = 0; p < t.count; ++p)
+        for (std::size_t e = 0; e < t.part[p].count; ++e)
+            if (t.part[p].entries[e].code == code && t.part[p].entries[e].draw != nullptr) return t.part[p].entries[e].draw;
+    return nullptr;
+}
 
 // Test hook: the lane pow of the kernel (scalar build), for its error bound.
 void kernel_pow_scalar(const float* x, float e, float* out, int n) noexcept;

@@ -1,4 +1,5 @@
-// The per-pixel kernel compiled for neon (one instantiation per compiled variant).
+// The per-pixel kernels compiled for neon: one instantiation per compiled variant of this part
+// (kernel_part.h).
 #include <cmath>
 #include <cstddef>
 #include <cstdint>
@@ -7,19 +8,21 @@
 #include "pixlit/platform/simd_neon.h"
 #include "pixlit/raster/raster.h"
 #include "kernel_isa.h"
+#include "kernel_part.h"
 #include "pixlit/lighting/rsqrt.h"
 #include "variant_list.h"
 
 namespace pixlit {
 namespace lighting {
-namespace k_neon {
+namespace PIXLIT_PP_PART_NAME(k_neon) {
 namespace simd = ::pixlit::simd::neon;
 #include "kernel_tu.inl"
-}  // namespace k_neon
+}  // namespace k_neon (k_neon_p<N> in part N)
+namespace kpart = PIXLIT_PP_PART_NAME(k_neon);
 
 namespace detail {
-VariantTable variants_neon() noexcept {
-    return {k_neon::pp_tables::kTable.e, k_neon::pp_tables::kCount};
+VariantTable PIXLIT_PP_PART_NAME(variants_neon)() noexcept {
+    return {kpart::pp_tables::kTable.e, kpart::pp_tables::kCount};
 }
 }  // namespace detail
 }  // namespace lighting

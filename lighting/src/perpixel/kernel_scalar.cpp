@@ -1,4 +1,5 @@
-// The per-pixel kernel compiled for scalar (one instantiation per compiled variant).
+// The per-pixel kernels compiled for scalar: one instantiation per compiled variant of this part
+// (kernel_part.h).
 #include <cmath>
 #include <cstddef>
 #include <cstdint>
@@ -7,21 +8,24 @@
 #include "pixlit/platform/simd_scalar.h"
 #include "pixlit/raster/raster.h"
 #include "kernel_isa.h"
+#include "kernel_part.h"
 #include "pixlit/lighting/rsqrt.h"
 #include "variant_list.h"
 
 namespace pixlit {
 namespace lighting {
-namespace k_scalar {
+namespace PIXLIT_PP_PART_NAME(k_scalar) {
 namespace simd = ::pixlit::simd::scalar;
 #include "kernel_tu.inl"
-}  // namespace k_scalar
+}  // namespace k_scalar (k_scalar_p<N> in part N)
+namespace kpart = PIXLIT_PP_PART_NAME(k_scalar);
 
 namespace detail {
-VariantTable variants_scalar() noexcept {
-    return {k_scalar::pp_tables::kTable.e, k_scalar::pp_tables::kCount};
+VariantTable PIXLIT_PP_PART_NAME(variants_scalar)() noexcept {
+    return {kpart::pp_tables::kTable.e, kpart::pp_tables::kCount};
 }
 
+#if PIXLIT_KERNEL_PART == 0
 void kernel_pow_scalar(const float* x, float e, float* out, int n) noexcept {
     namespace simd = ::pixlit::simd::scalar;
     for (int i = 0; i < n; i += simd::kLanes) {
@@ -38,6 +42,7 @@ void kernel_pow_int_scalar(const float* x, std::int32_t n, float* out, int count
         simd::store_partial(out + i, k_scalar::pp_kernel::pow_int_lanes(v, n), m);
     }
 }
+#endif
 }  // namespace detail
 }  // namespace lighting
 }  // namespace pixlit

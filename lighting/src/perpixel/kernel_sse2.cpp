@@ -1,4 +1,5 @@
-// The per-pixel kernel compiled for sse2 (one instantiation per compiled variant).
+// The per-pixel kernels compiled for sse2: one instantiation per compiled variant of this part
+// (kernel_part.h).
 #include <cmath>
 #include <cstddef>
 #include <cstdint>
@@ -7,19 +8,21 @@
 #include "pixlit/platform/simd_sse2.h"
 #include "pixlit/raster/raster.h"
 #include "kernel_isa.h"
+#include "kernel_part.h"
 #include "pixlit/lighting/rsqrt.h"
 #include "variant_list.h"
 
 namespace pixlit {
 namespace lighting {
-namespace k_sse2 {
+namespace PIXLIT_PP_PART_NAME(k_sse2) {
 namespace simd = ::pixlit::simd::sse2;
 #include "kernel_tu.inl"
-}  // namespace k_sse2
+}  // namespace k_sse2 (k_sse2_p<N> in part N)
+namespace kpart = PIXLIT_PP_PART_NAME(k_sse2);
 
 namespace detail {
-VariantTable variants_sse2() noexcept {
-    return {k_sse2::pp_tables::kTable.e, k_sse2::pp_tables::kCount};
+VariantTable PIXLIT_PP_PART_NAME(variants_sse2)() noexcept {
+    return {kpart::pp_tables::kTable.e, kpart::pp_tables::kCount};
 }
 }  // namespace detail
 }  // namespace lighting

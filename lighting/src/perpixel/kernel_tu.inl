@@ -53,10 +53,18 @@ struct Table {
     ::pixlit::lighting::detail::VariantEntry e[N > 0 ? N : 1];
 };
 
+// Entry I of this part's table: the kernel if this part holds variant I (kernel_part.h), else
+// the code with a null draw (no instantiation).
+template <std::size_t I>
+constexpr ::pixlit::lighting::detail::VariantEntry entry() {
+    constexpr ::pixlit::lighting::VariantCode code = ::pixlit::lighting::detail::kCompiledSet.codes[I];
+    if constexpr (I % PIXLIT_KERNEL_PARTS == PIXLIT_KERNEL_PART) return {code, &draw_variant<code>};
+    else return {code, nullptr};
+}
+
 template <std::size_t... I>
 constexpr Table<sizeof...(I)> make_table(std::index_sequence<I...>) {
-    return {{{::pixlit::lighting::detail::kCompiledSet.codes[I],
-              &draw_variant<::pixlit::lighting::detail::kCompiledSet.codes[I]>}...}};
+    return {{entry<I>()...}};
 }
 
 inline constexpr std::size_t kCount = ::pixlit::lighting::detail::kCompiledVariantCount;

@@ -329,18 +329,38 @@ std::uint32_t required_attributes(const VariantKey& k) {
     return r;
 }
 
-detail::VariantTable table_for(Isa isa) {
+// The kernel parts that this build has (kernel_part.h); absent parts are empty tables.
+#define PIXLIT_PP_NO_PART detail::VariantTable{nullptr, 0}
+#if PIXLIT_KERNEL_PARTS > 1
+#define PIXLIT_PP_PART1(isa) detail::variants_##isa##_p1()
+#else
+#define PIXLIT_PP_PART1(isa) PIXLIT_PP_NO_PART
+#endif
+#if PIXLIT_KERNEL_PARTS > 2
+#define PIXLIT_PP_PART2(isa) detail::variants_##isa##_p2()
+#else
+#define PIXLIT_PP_PART2(isa) PIXLIT_PP_NO_PART
+#endif
+#if PIXLIT_KERNEL_PARTS > 3
+#define PIXLIT_PP_PART3(isa) detail::variants_##isa##_p3()
+#else
+#define PIXLIT_PP_PART3(isa) PIXLIT_PP_NO_PART
+#endif
+#define PIXLIT_PP_TABLES(isa) \
+    detail::KernelTables{{detail::variants_##isa(), PIXLIT_PP_PART1(isa), PIXLIT_PP_PART2(isa), PIXLIT_PP_PART3(isa)}, PIXLIT_KERNEL_PARTS}
+
+detail::KernelTables table_for(Isa isa) {
     switch (isa) {
 #if PIXLIT_ENABLE_SSE2
-        case Isa::sse2: return detail::variants_sse2();
+        case Isa::sse2: return PIXLIT_PP_TABLES(sse2);
 #endif
 #if PIXLIT_ENABLE_AVX2
-        case Isa::avx2: return detail::variants_avx2();
+        case Isa::avx2: return PIXLIT_PP_TABLES(avx2);
 #endif
 #if PIXLIT_ENABLE_NEON
-        case Isa::neon: return detail::variants_neon();
+        case Isa::neon: return PIXLIT_PP_TABLES(neon);
 #endif
-        default: return detail::variants_scalar();
+        default: return PIXLIT_PP_TABLES(scalar);
     }
 }
 
@@ -457,7 +477,7 @@ Status render(const Scene& scene, const RenderOptions& opt, const ColorView& col
         if (l.spot_exponent < 0.0f || l.spot_exponent > 128.0f) return Status::invalid_value;
         if (l.k0 < 0.0f || l.k1 < 0.0f || l.k2 < 0.0f || (l.k0 + l.k1 + l.k2) <= 0.0f) return Status::invalid_value;
     }
-    const detail::VariantTable table = table_for(opt.isa);
+    const detail::KernelTables table = table_for(opt.isa);
     for (std::int32_t i = 0; i < scene.object_count; ++i) {
         const SceneObject& o = scene.objects[i];
         if (o.mesh == nullptr) return Status::null_pointer;
@@ -474,11 +494,7 @@ Status render(const Scene& scene, const RenderOptions& opt, const ColorView& col
             !finite(o.material.shininess))
             return Status::non_finite;
         if (o.material.shininess < 0.0f || o.material.shininess > 128.0f) return Status::invalid_value;
-        bool found = false;
-        const VariantCode code = encode(k);
-        for (std::size_t e = 0; e < table.count; ++e)
-            if (table.entries[e].code == code) found = true;
-        if (!found) {
+        if (detail::find_draw(table, encode(k)) == nullptr) {
             if (missing_key != nullptr) *missing_key = k;
             return Status::variant_not_compiled;
         }
@@ -597,9 +613,7 @@ Status render(const Scene& scene, const RenderOptions& opt, const ColorView& col
         call.color = color;
         call.depth = depth;
         const VariantCode code = encode(k);
-        detail::DrawFn fn = nullptr;
-        for (std::size_t e = 0; e < table.count; ++e)
-            if (table.entries[e].code == code) fn = table.entries[e].draw;
+        const detail::DrawFn fn = detail::find_draw(table, code);
         if (mesh.vertex_count <= wl.vertex_slots) {
             for (std::uint32_t v = 0; v < mesh.vertex_count; ++v) vs.run(v, vbuf + vs.stride * v);
             call.vertices.vertex_count = static_cast<std::int32_t>(mesh.vertex_count);
