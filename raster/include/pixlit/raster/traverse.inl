@@ -796,10 +796,18 @@ struct DepthRowsFns {
     DepthRowsFn small;
 };
 
+// PIXLIT_RASTER_SMALL_BOXES 0 turns the small-box path off (tests/raster/small_box_test.cpp
+// compares the two paths); it is on wherever PIXLIT_RASTER_SPECIALIZE is.
+#ifndef PIXLIT_RASTER_SMALL_BOXES
+#define PIXLIT_RASTER_SMALL_BOXES 1
+#endif
+
 template <DepthKind DK, int F, bool Paint>
 inline DepthRowsFns depth_rows_fns() {
-#if PIXLIT_RASTER_SPECIALIZE
+#if PIXLIT_RASTER_SPECIALIZE && PIXLIT_RASTER_SMALL_BOXES
     return DepthRowsFns{{&depth_rows<DK, F, false, Paint>, &depth_rows<DK, F, true, Paint>}, &small_rows<DK, F, Paint>};
+#elif PIXLIT_RASTER_SPECIALIZE
+    return DepthRowsFns{{&depth_rows<DK, F, false, Paint>, &depth_rows<DK, F, true, Paint>}, nullptr};
 #else
     // One copy: the edge-testing pass also serves triangles with no live edge and small ones.
     return DepthRowsFns{{&depth_rows<DK, F, true, Paint>, &depth_rows<DK, F, true, Paint>}, nullptr};

@@ -1,0 +1,170 @@
+// The small-box path of the traversal (traverse.inl, small_rows: triangles whose box spans at
+// most 16 pixels per row inside the job rectangle) must give the bytes and statistics of the
+// general path (depth_rows with range masks and trivial accept/reject). The general-path
+// reference is the traversal compiled here with PIXLIT_RASTER_SMALL_BOXES 0 (scalar lanes);
+// the library's kernels (every ISA, 1 and 2 threads) take the small path.
+#include <doctest/doctest.h>
+
+#include <cstdint>
+#include <cstring>
+#include <vector>
+
+#include "guarded_buffer.h"
+#include "pixlit/config.h"
+#include "pixlit/platform/simd_scalar.h"
+#include "pixlit/raster/raster.h"
+#include "pixlit/raster/shaders.h"
+#include "raster_test_util.h"
+#include "rng.h"
+#include "test_scale.h"
+
+#define PIXLIT_RASTER_SMALL_BOXES 0
+namespace small_box_test_general {
+namespace simd = ::pixlit::simd::scalar;
+#include "pixlit/raster/traverse.inl"
+#include "pixlit/raster/shaders.inl"
+
+// As the library's draw_flat shader (raster/src/shaders_body.inl): painted during pass 1.
+struct PaintShader : FlatShader {
+    using FlatShader::FlatShader;
+    static constexpr bool kUniformColor = true;
+    std::uint32_t uniform_rgba8() const { return packed; }
+};
+
+::pixlit::Status draw_flat(::pixlit::raster::Rasterizer& r, const ::pixlit::raster::DrawCall& c,
+                           const ::pixlit::raster::FlatUniforms& u) {
+    const PaintShader s(u);
+    return r.draw(c, tile_kernel(s));
+}
+::pixlit::Status draw_varying(::pixlit::raster::Rasterizer& r, const ::pixlit::raster::DrawCall& c,
+                              const ::pixlit::raster::VaryingColorUniforms& u) {
+    const VaryingColorShader s{&u};
+    return r.draw(c, tile_kernel(s));
+}
+}  // namespace small_box_test_general
+
+using namespace pixlit;
+using namespace pixlit::test;
+using namespace pixlit::test::raster;
+
+namespace {
+
+// Small overlapping triangles (0.3 to 14 pixels across, many on tile and block borders),
+// perspective w, 4 varyings; a few large ones so that both paths run in one draw.
+Mesh small_scene(std::uint64_t seed, int triangles, const Rect& vp) {
+    Rng rng(seed);
+    Mesh m;
+    m.nvar = 4;
+    for (int t = 0; t < triangles; ++t) {
+        double cx = rng.uniform(vp.x - 4.0, vp.x + vp.width + 4.0), cy = rng.uniform(vp.y - 4.0, vp.y + vp.height + 4.0);
+        if (t % 3 == 0) cx = 64.0 * static_cast<double>(static_cast<int>(cx / 64.0)) + rng.uniform(-3.0, 3.0);
+        if (t % 5 == 0) cy = 64.0 * static_cast<double>(static_cast<int>(cy / 64.0)) + rng.uniform(-3.0, 3.0);
+        const double size = t % 17 == 0 ? rng.uniform(20.0, 90.0) : rng.uniform(0.3, 14.0);
+        std::uint32_t id[3];
+        for (int i = 0; i < 3; ++i) {
+            const double w = rng.uniform(0.5, 3.0);
+            const float v[4] = {static_cast<float>(rng.uniform(0.0, 1.0)), static_cast<float>(rng.uniform(0.0, 1.0)),
+                                static_cast<float>(rng.uniform(0.0, 1.0)), static_cast<float>(rng.uniform(0.0, 1.0))};
+            id[i] = m.add(ndc_x(cx + rng.uniform(-size, size), vp) * static_cast<float>(w),
+                          ndc_y(cy + rng.uniform(-size, size), vp) * static_cast<float>(w),
+                          static_cast<float>(rng.uniform(-0.9, 0.9) * w), static_cast<float>(w), v);
+        }
+        m.tri(id[0], id[1], id[2]);
+    }
+    return m;
+}
+
+struct Frame {
+    GuardedBuffer color, depth;
+    ColorView cv;
+    DepthView dv;
+    Frame(std::int32_t w, std::int32_t h, PixelFormat cf, DepthFormat df, std::int32_t ox, std::int32_t oy)
+        : color(w, h, bytes_per_pixel(cf), w * bytes_per_pixel(cf) + 20),
+          depth(w, h, bytes_per_depth(df), w * bytes_per_depth(df) + 12) {
+        color.fill_pixels(0x5A);
+        depth.fill_pixels(df == DepthFormat::f32 ? 0x3F : 0x9C);   // passes in a random-looking pattern
+        cv = color.color_view(cf);
+        dv = depth.depth_view(df);
+        cv.origin_x = dv.origin_x = ox;
+        cv.origin_y = dv.origin_y = oy;
+    }
+};
+
+bool same_bytes(const GuardedBuffer& a, const GuardedBuffer& b) {
+    const std::size_t row = static_cast<std::size_t>(a.width()) * static_cast<std::size_t>(a.elem_bytes());
+    for (std::int32_t y = 0; y < a.height(); ++y)
+        if (std::memcmp(a.data() + static_cast<std::ptrdiff_t>(y) * a.stride_bytes(),
+                        b.data() + static_cast<std::ptrdiff_t>(y) * b.stride_bytes(), row) != 0)
+            return false;
+    return true;
+}
+
+}  // namespace
+
+TEST_CASE("raster: the small-box path gives the bytes and statistics of the general path") {
+    struct Case {
+        std::int32_t w, h, ox, oy;
+        Rect vp;
+    };
+    // A whole frame, a strip whose origin is not block aligned (blocks straddling the job
+    // rectangle take the general path), a viewport partly outside the view.
+    const Case cases[] = {{200, 136, 0, 0, Rect{0, 0, 200, 136}},
+                          {141, 70, 13, 5, Rect{-7, 3, 160, 96}}};
+    pr::FlatUniforms fu;
+    fu.rgba[0] = 0.9f;
+    fu.rgba[1] = 0.3f;
+    fu.rgba[2] = 0.55f;
+    fu.rgba[3] = 1.0f;
+    pr::VaryingColorUniforms vu;
+    const std::vector<Isa> isas = supported_isas();
+    const PixelFormat formats[] = {PixelFormat::rgba8888, PixelFormat::rgb565};
+    const DepthFormat depths[] = {DepthFormat::d16, DepthFormat::d32, DepthFormat::f32};
+    const pr::DepthFunc funcs[] = {pr::DepthFunc::less, pr::DepthFunc::lequal, pr::DepthFunc::greater,
+                                   pr::DepthFunc::notequal};
+    const std::size_t arena = pr::Rasterizer::arena_bytes_for(256, 160, 400, 4);
+    TestRasterizer ref_r(arena), r(arena);
+    int compared = 0;
+    std::uint64_t shaded = 0;
+    for (const Case& k : cases) {
+        const Mesh m = small_scene(77 + static_cast<std::uint64_t>(k.w), static_cast<int>(scaled_count(1500, 150)), k.vp);
+        for (PixelFormat cf : formats)
+            for (DepthFormat df : depths)
+                for (pr::DepthFunc f : funcs)
+                    for (int write = 0; write < 2; ++write)
+                        for (int shader = 0; shader < 2; ++shader) {
+                            pr::RasterState st;
+                            st.viewport = k.vp;
+                            st.depth_func = f;
+                            st.depth_write = write != 0;
+                            Frame ref(k.w, k.h, cf, df, k.ox, k.oy);
+                            const pr::DrawCall rc = make_call(m, ref.cv, &ref.dv, st);
+                            ref_r.r.reset_stats();
+                            REQUIRE((shader == 0 ? small_box_test_general::draw_flat(ref_r.r, rc, fu)
+                                                 : small_box_test_general::draw_varying(ref_r.r, rc, vu)) == Status::ok);
+                            shaded += ref_r.r.stats().pixels_shaded;
+                            for (Isa isa : isas)
+                                for (int threads = 1; threads <= (PIXLIT_HAVE_THREADS ? 2 : 1); ++threads) {
+                                    REQUIRE(r.r.set_threads(threads) == Status::ok);
+                                    Frame out(k.w, k.h, cf, df, k.ox, k.oy);
+                                    const pr::DrawCall c = make_call(m, out.cv, &out.dv, st);
+                                    r.r.reset_stats();
+                                    REQUIRE((shader == 0 ? pr::draw_flat(r.r, c, fu, isa)
+                                                         : pr::draw_varying_color(r.r, c, vu, isa)) == Status::ok);
+                                    INFO("isa " << isa_name(isa) << " threads " << threads << " format "
+                                                << static_cast<int>(cf) << " depth " << static_cast<int>(df) << " func "
+                                                << static_cast<int>(f) << " write " << write << " shader " << shader
+                                                << " case " << k.w << "x" << k.h);
+                                    CHECK(same_bytes(out.color, ref.color));
+                                    CHECK(same_bytes(out.depth, ref.depth));
+                                    CHECK(out.color.check_guards().ok());
+                                    CHECK(out.depth.check_guards().ok());
+                                    CHECK(r.r.stats().pixels_shaded == ref_r.r.stats().pixels_shaded);
+                                    CHECK(r.r.stats().pixels_depth_failed == ref_r.r.stats().pixels_depth_failed);
+                                    ++compared;
+                                }
+                            (void)r.r.set_threads(1);
+                        }
+    }
+    CHECK(compared >= 2 * 2 * 3 * 4 * 2 * 2);
+    CHECK(shaded > 0);   // something was drawn
+}
