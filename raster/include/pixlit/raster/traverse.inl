@@ -1212,21 +1212,15 @@ void rasterize_tile(const Shader& shader, const pr::TileJob& job, pr::RasterStat
             sr.tri = tri;
             sr.fixed = reinterpret_cast<const std::int32_t*>(planes + 1 + nvary);
         }
-        if (small) {
-            // Pass 1 ran above over every row (one chunk).
-            sr.rows = ry1 - ry0;
-            shaded += shade_rows(shader, sr, rm, fb, cb);
-            continue;
-        }
-
         const DepthRowsFn depth_pass = depth_fns.fn[rb.live > 0 ? 1 : 0];
-        // Painting keeps nothing per chunk: all rows in one call.
-        const std::int32_t chunk_rows = paint ? ry1 - ry0 : kChunkFloats / (nb * kN);
+        // Painting keeps nothing per chunk: all rows in one call. A small box is one chunk
+        // whose pass 1 ran above. (One call site of shade_rows, so that it stays inlined.)
+        const std::int32_t chunk_rows = paint || small ? ry1 - ry0 : kChunkFloats / (nb * kN);
         for (std::int32_t py = ry0; py < ry1; py += chunk_rows) {
             const std::int32_t rows = ry1 - py < chunk_rows ? ry1 - py : chunk_rows;
             rb.rows = rows;
             sr.rows = rows;
-            depth_failed += depth_pass(rb, rm);
+            if (!small) depth_failed += depth_pass(rb, rm);
             if (!paint) shaded += shade_rows(shader, sr, rm, fb, cb);
         }
     }
