@@ -618,8 +618,16 @@ int process_fast(const SetupContext& ctx, std::int32_t t, Emit&& emit) noexcept 
     const ClipPlanes& g = ctx.guard;
     ClipVertex cv[3];
     WindowVertex wv[3];
+    std::uint32_t indices[3];
+    if (ix.type == IndexType::u16) {
+        const std::uint16_t* p = static_cast<const std::uint16_t*>(ix.indices) + 3 * t;
+        for (int i = 0; i < 3; ++i) indices[i] = p[i];
+    } else {
+        const std::uint32_t* p = static_cast<const std::uint32_t*>(ix.indices) + 3 * t;
+        for (int i = 0; i < 3; ++i) indices[i] = p[i];
+    }
     for (int i = 0; i < 3; ++i) {
-        const std::uint32_t index = index_at(ix, 3 * t + i);
+        const std::uint32_t index = indices[i];
         const float* p = reinterpret_cast<const float*>(reinterpret_cast<const std::uint8_t*>(vin.positions) +
                                                         static_cast<std::size_t>(index) *
                                                             static_cast<std::size_t>(vin.position_stride_bytes));

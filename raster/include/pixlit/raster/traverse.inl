@@ -1088,9 +1088,13 @@ void rasterize_tile(const Shader& shader, const pr::TileJob& job, pr::RasterStat
         const std::int32_t ry1 = tri->max_y + 1 < job.y1 ? tri->max_y + 1 : job.y1;
         if (rx0 >= rx1 || ry0 >= ry1) continue;
 
-        // Blocks are aligned to kN inside the tile, so every lane is inside the tile.
-        const std::int32_t bx_begin = job.tile_x + ((rx0 - job.tile_x) / kN) * kN;
-        const std::int32_t nb = (rx1 - bx_begin + kN - 1) / kN;
+        // Blocks are aligned to kN inside the tile, so every lane is inside the tile. (Both
+        // quotients are of non-negative values: unsigned, so that they compile to shifts.)
+        const auto div_lanes = [](std::int32_t v) {
+            return static_cast<std::int32_t>(static_cast<std::uint32_t>(v) / static_cast<std::uint32_t>(kN));
+        };
+        const std::int32_t bx_begin = job.tile_x + div_lanes(rx0 - job.tile_x) * kN;
+        const std::int32_t nb = div_lanes(rx1 - bx_begin + kN - 1);
         const std::int32_t o_begin = bx_begin - job.tile_x, o_end = o_begin + nb * kN;
         const std::int32_t vy0 = ry0 - job.color.origin_y;   // view row of the first row
         const pr::PlaneSetup* planes = pr::record_planes(tri);
