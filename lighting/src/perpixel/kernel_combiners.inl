@@ -322,7 +322,7 @@ inline void fetch_bytes_mip(const pl::KernelMips& m, const Block& in, std::int32
 // The filtered texture for the program: trilinear only in the derivative kernel (Deriv),
 // otherwise fetch_bytes (trilinear without derivatives reads bilinearly).
 template <bool Deriv>
-inline void rc_fetch(const pl::KernelUniforms& uu, const pl::KernelTexture& t, const pl::KernelMips& m,
+PIXLIT_PP_HOT void rc_fetch(const pl::KernelUniforms& uu, const pl::KernelTexture& t, const pl::KernelMips& m,
                      const Block& in, I rgba[4]) {
     const F tu = load_v(in, uu.layout.uv), tv = load_v(in, uu.layout.uv + 1);
     if constexpr (Deriv) {
