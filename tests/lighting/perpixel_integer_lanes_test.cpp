@@ -218,37 +218,43 @@ TEST_CASE("perpixel integer: lane products, half, dot3 and Newton step equal com
     // a + b; dot3(v, v) and newton_step(v) of v = (a, b, c) with c cycling through the domain
     // (every component value in every position, 261121 vectors). The lane forms use pmulhuw /
     // psignw / shift-accumulate where the ISA has them (kernel_combiners.inl): same bits.
+    // One row of b values per call (a fixed), so that the buffers stay small on bare metal.
     constexpr std::int32_t kLo = -rc::kOne, kHi = rc::kOne, kSpan = kHi - kLo + 1;
     const std::int32_t step = PIXLIT_BARE_METAL ? 7 : 1;   // bare metal: every 7th b
-    std::vector<std::int16_t> a, b, c;
-    for (std::int32_t x = kLo; x <= kHi; ++x)
-        for (std::int32_t y = kLo; y <= kHi; y += step) {
-            a.push_back(static_cast<std::int16_t>(x));
-            b.push_back(static_cast<std::int16_t>(y));
-            c.push_back(static_cast<std::int16_t>(kLo + (x * 37 + y * 11 + 1000 * kSpan) % kSpan));
-        }
-    const auto n = static_cast<std::int32_t>(a.size());
     constexpr std::size_t kOuts = static_cast<std::size_t>(pl::detail::kRcOpsOutputs);
-    std::vector<std::int16_t> out(a.size() * kOuts);
+    std::vector<std::int16_t> a, b, c, out;
     for (const Backend& be : backends()) {
         CAPTURE(be.name);
-        be.ops(a.data(), b.data(), c.data(), n, out.data());
-        std::int64_t wrong = 0;
-        for (std::size_t i = 0; i < a.size(); ++i) {
-            const std::int32_t v[3] = {a[i], b[i], c[i]};
-            std::int32_t nt[3];
-            rc::newton_step(v, nt);
-            const std::int32_t ua = v[0] < 0 ? -v[0] : v[0], ub = v[1] < 0 ? -v[1] : v[1];
-            const std::int32_t want[kOuts] = {rc::mul(v[0], v[1]), rc::mul(ua, ub),
-                                              rc::output(v[0] + v[1], rc::OutScale::half, rc::OutBias::none),
-                                              rc::dot3(v, v), nt[0], nt[1], nt[2]};
-            for (std::size_t k = 0; k < kOuts; ++k) {
-                if (out[i * kOuts + k] == want[k]) continue;
-                if (wrong < 5) MESSAGE("op " << k << " a=" << v[0] << " b=" << v[1] << " c=" << v[2] << ": lane "
-                                             << out[i * kOuts + k] << " model " << want[k]);
-                ++wrong;
+        std::int64_t wrong = 0, checked = 0;
+        for (std::int32_t x = kLo; x <= kHi; ++x) {
+            a.clear();
+            b.clear();
+            c.clear();
+            for (std::int32_t y = kLo; y <= kHi; y += step) {
+                a.push_back(static_cast<std::int16_t>(x));
+                b.push_back(static_cast<std::int16_t>(y));
+                c.push_back(static_cast<std::int16_t>(kLo + (x * 37 + y * 11 + 1000 * kSpan) % kSpan));
+            }
+            out.assign(a.size() * kOuts, 0);
+            be.ops(a.data(), b.data(), c.data(), static_cast<std::int32_t>(a.size()), out.data());
+            for (std::size_t i = 0; i < a.size(); ++i) {
+                const std::int32_t v[3] = {a[i], b[i], c[i]};
+                std::int32_t nt[3];
+                rc::newton_step(v, nt);
+                const std::int32_t ua = v[0] < 0 ? -v[0] : v[0], ub = v[1] < 0 ? -v[1] : v[1];
+                const std::int32_t want[kOuts] = {rc::mul(v[0], v[1]), rc::mul(ua, ub),
+                                                  rc::output(v[0] + v[1], rc::OutScale::half, rc::OutBias::none),
+                                                  rc::dot3(v, v), nt[0], nt[1], nt[2]};
+                for (std::size_t k = 0; k < kOuts; ++k) {
+                    ++checked;
+                    if (out[i * kOuts + k] == want[k]) continue;
+                    if (wrong < 5) MESSAGE("op " << k << " a=" << v[0] << " b=" << v[1] << " c=" << v[2] << ": lane "
+                                                 << out[i * kOuts + k] << " model " << want[k]);
+                    ++wrong;
+                }
             }
         }
+        CHECK(checked == static_cast<std::int64_t>(kSpan) * ((kSpan + step - 1) / step) * static_cast<std::int64_t>(kOuts));
         CHECK(wrong == 0);
     }
 }
