@@ -1,6 +1,7 @@
 #include "scene.h"
 
 #include <cmath>
+#include <cstring>
 
 #include <glm/gtc/matrix_transform.hpp>
 
@@ -16,9 +17,14 @@ pixlit::TextureView OwnedTexture::view() const {
 
 namespace {
 
+// One RGBA8 texel: bytes R, G, B, 255 in memory order on every host, since a TextureView is
+// read byte by byte (a shifted uint32 put them in reverse order on big-endian hosts).
 std::uint32_t pack(int r, int g, int b) {
-    const auto c = [](int v) { return static_cast<std::uint32_t>(v < 0 ? 0 : (v > 255 ? 255 : v)); };
-    return c(r) | (c(g) << 8) | (c(b) << 16) | 0xFF000000u;
+    const auto c = [](int v) { return static_cast<std::uint8_t>(v < 0 ? 0 : (v > 255 ? 255 : v)); };
+    const std::uint8_t bytes[4] = {c(r), c(g), c(b), 255};
+    std::uint32_t texel;
+    std::memcpy(&texel, bytes, sizeof texel);
+    return texel;
 }
 
 std::uint32_t encode_normal(float x, float y, float z) {

@@ -19,7 +19,7 @@ struct OwnedMesh {
 };
 
 struct OwnedTexture {
-    std::vector<std::uint32_t> texels;   // RGBA8, R in bits 0-7
+    std::vector<std::uint32_t> texels;   // RGBA8: bytes R, G, B, A in memory order
     std::int32_t width = 0, height = 0;
     pixlit::TextureView view() const;
 };

@@ -381,3 +381,39 @@ TEST_CASE("perpixel integer: trilinear bytes are within kTrilinearBytesMaxError 
         else CHECK(bytes == first_bytes);
     }
 }
+
+TEST_CASE("perpixel: every ISA's texture fetch reads rgba8 texels as the bytes R, G, B, A") {
+    // TextureFormat::rgba8 is bytes in memory order on every host (core/texture.h). The kernels
+    // gather texels as 32-bit words, which a big-endian host loads in reverse order: they once
+    // read A, B, G, R there (s390x; the demo scene, which packed its texels as words, hid it,
+    // and its mip chains, built byte by byte, came out wrong). At texel centres with zero
+    // derivatives the byte (integer rungs) and float (float rungs) fetches return the texel.
+    const std::int32_t w = 4, h = 2;
+    std::vector<std::uint32_t> storage(static_cast<std::size_t>(w * h));
+    auto* mem = reinterpret_cast<std::uint8_t*>(storage.data());
+    for (std::size_t i = 0; i < storage.size() * 4u; ++i) mem[i] = static_cast<std::uint8_t>(3 + 7 * i);
+    pl::KernelMips m;
+    m.count = 1;
+    m.level[0].texels = storage.data();
+    m.level[0].width = w;
+    m.level[0].height = h;
+    m.level[0].stride_texels = w;
+    std::vector<float> uvd;
+    for (std::int32_t y = 0; y < h; ++y)
+        for (std::int32_t x = 0; x < w; ++x) {
+            const float v[6] = {(static_cast<float>(x) + 0.5f) / static_cast<float>(w),
+                                (static_cast<float>(y) + 0.5f) / static_cast<float>(h), 0, 0, 0, 0};
+            uvd.insert(uvd.end(), v, v + 6);
+        }
+    for (const Backend& b : backends()) {
+        CAPTURE(b.name);
+        std::vector<std::int32_t> bytes(storage.size() * 4u);
+        std::vector<float> floats(bytes.size());
+        b.trilinear(m, uvd.data(), w * h, bytes.data(), floats.data());
+        for (std::size_t i = 0; i < bytes.size(); ++i) {
+            CAPTURE(i);
+            CHECK(bytes[i] == mem[i]);
+            CHECK(floats[i] == static_cast<float>(mem[i]));
+        }
+    }
+}

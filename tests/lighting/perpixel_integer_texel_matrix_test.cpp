@@ -101,13 +101,6 @@ TEST_CASE("perpixel integer: trilinear at the integer rungs follows the trilinea
         const Err e0 = compare(lvl0, ref);
         MESSAGE((std::string("trilinear ") + pl::rung_name(kRungs[ri])) << ": texel matrix max " << e.max_diff << " rmse "
                 << e.rmse << "; level 0 bilinear max " << e0.max_diff << " rmse " << e0.rmse);
-#if defined(__BYTE_ORDER__) && __BYTE_ORDER__ == __ORDER_BIG_ENDIAN__
-        // Big-endian hosts draw the integer rungs' trilinear as bilinear (kernel_tu.inl: a
-        // wrong combiner_newton image on s390x, not traced): exactly the level-0 bytes.
-        MESSAGE("big-endian host: integer trilinear falls back to bilinear (known issue)");
-        CHECK(img.px == lvl0.px);
-        continue;
-#endif
         CHECK(e.max_diff <= kTrilinearBound[ri]);
         CHECK(e.rmse < 5.0);
         CHECK(e.rmse * 2.0 < e0.rmse);

@@ -160,6 +160,16 @@ PIXLIT_SIMD_INLINE F pow_uniform(F x, float e, std::int32_t n) { return n > 0 ? 
 inline const std::int32_t* texel_base(const pl::KernelTexture& t) {
     return reinterpret_cast<const std::int32_t*>(t.texels);
 }
+// Gathered RGBA8 texels as words with R in bits 0-7 on every host: TextureFormat::rgba8 is the
+// bytes R, G, B, A, which a 32-bit load reverses on a big-endian host (no-op elsewhere).
+inline I texel_gather(const std::int32_t* base, I idx) {
+    const I w = simd::gather_i32(base, idx);
+#if defined(__BYTE_ORDER__) && __BYTE_ORDER__ == __ORDER_BIG_ENDIAN__
+    return simd::srl<24>(w) | (simd::srl<8>(w) & splat_i(0xFF00)) | (simd::sll<8>(w) & splat_i(0xFF0000)) | simd::sll<24>(w);
+#else
+    return w;
+#endif
+}
 inline I channel(I texel, int c) {
     I r = texel;
     if (c == 1) r = simd::srl<8>(texel);
@@ -188,10 +198,10 @@ inline void wrap_bilinear(F u, std::int32_t size, I& i0, I& i1, F& frac) {
 // byte downstream, are the same on every ISA.
 template <class IV>
 inline void gather_taps(const std::int32_t* base, IV r0, IV r1, IV x0, IV x1, IV& t00, IV& t10, IV& t01, IV& t11) {
-    t00 = simd::gather_i32(base, r0 + x0);
-    t10 = simd::gather_i32(base, r0 + x1);
-    t01 = simd::gather_i32(base, r1 + x0);
-    t11 = simd::gather_i32(base, r1 + x1);
+    t00 = texel_gather(base, r0 + x0);
+    t10 = texel_gather(base, r0 + x1);
+    t01 = texel_gather(base, r1 + x0);
+    t11 = texel_gather(base, r1 + x1);
 }
 #if defined(PIXLIT_PLATFORM_SIMD_AVX2_H)
 // AVX2: where every lane's x1 is x0 + 1 (all but the wrapping column; then width >= 2 and
@@ -228,7 +238,7 @@ inline void gather_taps(const std::int32_t* base, ::pixlit::simd::avx2::I32 r0, 
 template <int NC>
 PIXLIT_SIMD_INLINE void nearest_float(const pl::KernelTexture& t, F u, F v, F* out) {
     const I idx = simd::mullo(wrap_nearest(v, t.height), splat_i(t.stride_texels)) + wrap_nearest(u, t.width);
-    const I tx = simd::gather_i32(texel_base(t), idx);
+    const I tx = texel_gather(texel_base(t), idx);
     for (int c = 0; c < NC; ++c) out[c] = simd::to_f32(channel(tx, c));
 }
 template <int NC>
@@ -342,7 +352,7 @@ PIXLIT_PP_HOT void fetch_bytes(const pl::KernelTexture& t, pl::TexFilter filter,
     const std::int32_t* base = texel_base(t);
     if (filter == pl::TexFilter::nearest) {
         const I idx = simd::mullo(wrap_nearest(v, t.height), splat_i(t.stride_texels)) + wrap_nearest(u, t.width);
-        const I tx = simd::gather_i32(base, idx);
+        const I tx = texel_gather(base, idx);
         for (int c = 0; c < 4; ++c) rgba[c] = channel(tx, c);
         return;
     }
@@ -623,9 +633,10 @@ struct PerPixelShader {
     static double fetch_channel_ref(const pl::KernelTexture& t, pl::TexFilter filter, double uu,
                                     double vv, int c) {
         const auto texel = [&](std::int32_t x, std::int32_t y) {
-            const std::uint32_t p = t.texels[static_cast<std::size_t>(y) * static_cast<std::size_t>(t.stride_texels) +
-                                             static_cast<std::size_t>(x)];
-            return static_cast<double>((p >> (8 * c)) & 255u);
+            // Byte c of the texel: rgba8 is the bytes R, G, B, A on every host.
+            const auto* p = reinterpret_cast<const std::uint8_t*>(
+                t.texels + static_cast<std::size_t>(y) * static_cast<std::size_t>(t.stride_texels) + static_cast<std::size_t>(x));
+            return static_cast<double>(p[c]);
         };
         const double fu = uu - std::floor(uu), fv = vv - std::floor(vv);
         if (filter == pl::TexFilter::nearest) {

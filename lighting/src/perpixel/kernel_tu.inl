@@ -20,17 +20,8 @@ template <::pixlit::lighting::VariantCode C>
     const bool trilinear = kTextured && local.filter == pl::TexFilter::trilinear && mipped;
     if constexpr (Plain::kInt) {
         // The integer rungs: their own shader with the per-draw constants of the combiner
-        // program (kernel_combiners.inl); trilinear draws take its derivative kernel, except
-        // on big-endian hosts, where they read bilinearly as before integer trilinear existed:
-        // on s390x the combiner_newton rung's trilinear image was wrong (max 124 against the
-        // reference, 19 on x86; the same at -O1 and with -fno-strict-aliasing; not traced,
-        // docs/integer-rungs.md).
-#if defined(__BYTE_ORDER__) && __BYTE_ORDER__ == __ORDER_BIG_ENDIAN__
-        constexpr bool kIntegerTrilinear = false;
-#else
-        constexpr bool kIntegerTrilinear = true;
-#endif
-        if (kIntegerTrilinear && trilinear) {
+        // program (kernel_combiners.inl); trilinear draws take its derivative kernel.
+        if (trilinear) {
             const pp_kernel::CombinerShader<C, true> shader{&local, pp_kernel::rc_prepare<C>(local)};
             return r.draw(call, tile_kernel(shader));
         }
