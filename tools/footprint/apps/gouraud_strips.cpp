@@ -37,7 +37,10 @@ std::uint16_t g_indices[kMaxIndices];
 constexpr std::uint32_t kScratchVertices = 64;
 float g_clip[4 * kScratchVertices];
 float g_varyings[pixlit::gl::kGouraudVaryings * kScratchVertices];
-constexpr std::int32_t kTrianglesPerFlush = 16;
+// 12 triangles per flush keep the arena in 6 KiB since the raster's records became 64-byte
+// aligned lines (fourth session: 16 per flush needed 6,896 bytes on x86-64); the pixels do
+// not depend on the flush size.
+constexpr std::int32_t kTrianglesPerFlush = 12;
 constexpr std::size_t kArenaBytes = 6 * 1024;   // checked against arena_bytes_for() below
 alignas(16) unsigned char g_arena[kArenaBytes];
 std::uint16_t g_centre = 0;
