@@ -13,6 +13,7 @@
 #include "pixlit/platform/simd_scalar.h"
 #include "pixlit/raster/raster.h"
 #include "pixlit/raster/shaders.h"
+#include "frame_compare.h"
 #include "raster_test_util.h"
 #include "rng.h"
 #include "test_scale.h"
@@ -73,36 +74,6 @@ std::uint32_t pack(const pr::FlatUniforms& u) {
         p |= static_cast<std::uint32_t>(static_cast<std::int32_t>(x * 255.0f + 0.5f)) << (8 * c);
     }
     return p;
-}
-
-struct Frame {
-    GuardedBuffer color, depth;
-    ColorView cv;
-    DepthView dv;
-    Frame(std::int32_t w, std::int32_t h, PixelFormat cf, DepthFormat df, std::int32_t ox, std::int32_t oy)
-        : color(w, h, bytes_per_pixel(cf), w * bytes_per_pixel(cf) + 20),
-          depth(w, h, bytes_per_depth(df), w * bytes_per_depth(df) + 12) {
-        color.fill_pixels(0x5A);
-        // A depth buffer that is not cleared: a mid value in every byte, so that tests pass
-        // in a random-looking pattern from the start.
-        depth.fill_pixels(df == DepthFormat::f32 ? 0x3F : 0x9C);
-        cv = color.color_view(cf);
-        dv = depth.depth_view(df);
-        cv.origin_x = dv.origin_x = ox;
-        cv.origin_y = dv.origin_y = oy;
-    }
-};
-
-// Same pixel bytes in two buffers of one shape (row padding holds guard bytes, which the
-// guard checks cover).
-bool same_bytes(const GuardedBuffer& a, const GuardedBuffer& b) {
-    if (a.width() != b.width() || a.height() != b.height() || a.elem_bytes() != b.elem_bytes()) return false;
-    const std::size_t row = static_cast<std::size_t>(a.width()) * static_cast<std::size_t>(a.elem_bytes());
-    for (std::int32_t y = 0; y < a.height(); ++y)
-        if (std::memcmp(a.data() + static_cast<std::ptrdiff_t>(y) * a.stride_bytes(),
-                        b.data() + static_cast<std::ptrdiff_t>(y) * b.stride_bytes(), row) != 0)
-            return false;
-    return true;
 }
 
 }  // namespace

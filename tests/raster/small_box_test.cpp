@@ -14,6 +14,7 @@
 #include "pixlit/platform/simd_scalar.h"
 #include "pixlit/raster/raster.h"
 #include "pixlit/raster/shaders.h"
+#include "frame_compare.h"
 #include "raster_test_util.h"
 #include "rng.h"
 #include "test_scale.h"
@@ -72,31 +73,6 @@ Mesh small_scene(std::uint64_t seed, int triangles, const Rect& vp) {
         m.tri(id[0], id[1], id[2]);
     }
     return m;
-}
-
-struct Frame {
-    GuardedBuffer color, depth;
-    ColorView cv;
-    DepthView dv;
-    Frame(std::int32_t w, std::int32_t h, PixelFormat cf, DepthFormat df, std::int32_t ox, std::int32_t oy)
-        : color(w, h, bytes_per_pixel(cf), w * bytes_per_pixel(cf) + 20),
-          depth(w, h, bytes_per_depth(df), w * bytes_per_depth(df) + 12) {
-        color.fill_pixels(0x5A);
-        depth.fill_pixels(df == DepthFormat::f32 ? 0x3F : 0x9C);   // passes in a random-looking pattern
-        cv = color.color_view(cf);
-        dv = depth.depth_view(df);
-        cv.origin_x = dv.origin_x = ox;
-        cv.origin_y = dv.origin_y = oy;
-    }
-};
-
-bool same_bytes(const GuardedBuffer& a, const GuardedBuffer& b) {
-    const std::size_t row = static_cast<std::size_t>(a.width()) * static_cast<std::size_t>(a.elem_bytes());
-    for (std::int32_t y = 0; y < a.height(); ++y)
-        if (std::memcmp(a.data() + static_cast<std::ptrdiff_t>(y) * a.stride_bytes(),
-                        b.data() + static_cast<std::ptrdiff_t>(y) * b.stride_bytes(), row) != 0)
-            return false;
-    return true;
 }
 
 }  // namespace
