@@ -296,6 +296,20 @@ namespace {
 
 using detail::SetupContext;
 
+// Normalised device coordinates to frame coordinates (fx, fy) and a clamped nz: the one mapping
+// of both set-up paths (process_triangle, process_fast), so that they snap alike.
+struct WindowPoint {
+    double fx, fy, nz;
+};
+inline WindowPoint to_window(const SetupContext& ctx, double nx, double ny, double nz) noexcept {
+    if (nz < -1.0) nz = -1.0;
+    if (nz > 1.0) nz = 1.0;
+    return {ctx.vp_x + (nx + 1.0) * ctx.vp_hw, ctx.vp_y + (1.0 - ny) * ctx.vp_hh, nz};
+}
+inline WindowVertex snap_window(const SetupContext& ctx, const WindowPoint& p, double q) noexcept {
+    return {snap(p.fx), snap(p.fy), ctx.depth_n + (ctx.depth_f - ctx.depth_n) * 0.5 * (p.nz + 1.0), q};
+}
+
 void fetch(const SetupContext& ctx, std::uint32_t index, ClipVertex* out) noexcept {
     const VertexInput& v = ctx.call->vertices;
     const float* p = reinterpret_cast<const float*>(reinterpret_cast<const std::uint8_t*>(v.positions) +
@@ -570,24 +584,16 @@ bool process_triangle(const SetupContext& ctx, std::int32_t t, Emit&& emit) noex
     for (int i = 0; i < n; ++i) {
         const ClipVertex& v = poly[i];
         const double rw = 1.0 / v.w;
-        const double nx = v.x * rw, ny = v.y * rw;
-        double nz = v.z * rw;
         const double q = v.s * rw;   // 1 / unscaled clip w
-        if (nz < -1.0) nz = -1.0;
-        if (nz > 1.0) nz = 1.0;
-        const double fx = ctx.vp_x + (nx + 1.0) * ctx.vp_hw;
-        const double fy = ctx.vp_y + (1.0 - ny) * ctx.vp_hh;
-        bool ok = finite(fx) && finite(fy) && finite(nz) && finite(q) && q > 0.0;
+        const WindowPoint wp = to_window(ctx, v.x * rw, v.y * rw, v.z * rw);
+        bool ok = finite(wp.fx) && finite(wp.fy) && finite(wp.nz) && finite(q) && q > 0.0;
         for (std::int32_t k = 0; k < ctx.nv && ok; ++k) ok = finite(v.v[k] * q);
         for (std::int32_t k = 0; k < ctx.nf && ok; ++k) ok = finite(v.f[k]);
         if (!ok) {
             PIXLIT_RASTER_STAT(ctx.stats, rejected_non_finite, 1);
             return true;
         }
-        wv[i].X = snap(fx);
-        wv[i].Y = snap(fy);
-        wv[i].z = ctx.depth_n + (ctx.depth_f - ctx.depth_n) * 0.5 * (nz + 1.0);
-        wv[i].q = q;
+        wv[i] = snap_window(ctx, wp, q);
     }
     for (int i = 1; i + 1 < n; ++i) {
         const WindowVertex* w3[3] = {&wv[0], &wv[i], &wv[i + 1]};
@@ -661,15 +667,7 @@ int process_fast(const SetupContext& ctx, std::int32_t t, Emit&& emit) noexcept 
             for (std::int32_t k = 0; k < ctx.nf; ++k) c.f[k] = static_cast<double>(a[k]);
         }
         const double rw = 1.0 / w;
-        double nz = z * rw;
-        if (nz < -1.0) nz = -1.0;
-        if (nz > 1.0) nz = 1.0;
-        const double fx = ctx.vp_x + (x * rw + 1.0) * ctx.vp_hw;
-        const double fy = ctx.vp_y + (1.0 - y * rw) * ctx.vp_hh;
-        wv[i].X = snap(fx);
-        wv[i].Y = snap(fy);
-        wv[i].z = ctx.depth_n + (ctx.depth_f - ctx.depth_n) * 0.5 * (nz + 1.0);
-        wv[i].q = rw;
+        wv[i] = snap_window(ctx, to_window(ctx, x * rw, y * rw, z * rw), rw);
     }
     PIXLIT_RASTER_STAT(ctx.stats, triangles_in, 1);
     const WindowVertex* w3[3] = {&wv[0], &wv[1], &wv[2]};
