@@ -161,13 +161,13 @@ inline const std::int32_t* texel_base(const pl::KernelTexture& t) {
     return reinterpret_cast<const std::int32_t*>(t.texels);
 }
 // Gathered RGBA8 texels as words with R in bits 0-7 on every host: TextureFormat::rgba8 is the
-// bytes R, G, B, A, which a 32-bit load reverses on a big-endian host (no-op elsewhere).
+// bytes R, G, B, A, which a 32-bit load reverses on a big-endian host; there the lane API's
+// byte-order-free gather_u8x4 reads them (at byte offset 4 idx).
 inline I texel_gather(const std::int32_t* base, I idx) {
-    const I w = simd::gather_i32(base, idx);
 #if defined(__BYTE_ORDER__) && __BYTE_ORDER__ == __ORDER_BIG_ENDIAN__
-    return simd::srl<24>(w) | (simd::srl<8>(w) & splat_i(0xFF00)) | (simd::sll<8>(w) & splat_i(0xFF0000)) | simd::sll<24>(w);
+    return simd::gather_u8x4(reinterpret_cast<const std::uint8_t*>(base), simd::sll<2>(idx));
 #else
-    return w;
+    return simd::gather_i32(base, idx);
 #endif
 }
 inline I channel(I texel, int c) {
