@@ -5,6 +5,7 @@ set(_pixlit_platform_test_sources
   platform_smoke_test.cpp
   simd_test.cpp
   simd_scalar_test.cpp
+  simd_pair_test.cpp
   platform_sys_test.cpp
 )
 set(_pixlit_platform_test_libs "")
@@ -16,6 +17,9 @@ pixlit_add_test_suite(platform SOURCES ${_pixlit_platform_test_sources} LIBS ${_
 pixlit_isa_source(pixlit-tests-platform sse2 simd_sse2_test.cpp)
 pixlit_isa_source(pixlit-tests-platform avx2 simd_avx2_test.cpp)
 pixlit_isa_source(pixlit-tests-platform neon simd_neon_test.cpp)
+pixlit_isa_source(pixlit-tests-platform sse2 simd_sse2x2_test.cpp)
+pixlit_isa_source(pixlit-tests-platform avx2 simd_avx2x2_test.cpp)
+pixlit_isa_source(pixlit-tests-platform neon simd_neonx2_test.cpp)
 
 # The same binary with the ISA capped: the cpu test checks the cap, the lane test then runs
 # only what the cap allows (and says so).

@@ -320,17 +320,20 @@ long check_backend(const LaneBackend& be, int vectors_per_op = kVectorsPerOp) {
     return total_bad;
 }
 
-// Which backends check_backend() ran, for the non-vacuity test.
+// Which backends check_backend() ran, for the non-vacuity test (bit = Isa), single and paired.
 unsigned g_ran_mask = 0;
+unsigned g_ran_pair_mask = 0;
 
-void run_backend_test(const LaneBackend& be, Isa isa) {
+void run_backend_test(const LaneBackend& be, Isa isa, int base_lanes = 0) {
     if (!pixlit::isa_supported(isa)) {
         MESSAGE(doctest::String(be.name), ": compiled but not run (isa_supported() is false: CPU lacks it or PIXLIT_FORCE_ISA caps it)");
         return;
     }
     CHECK(be.isa == isa);
+    // A pair backend has exactly twice its base's lanes (simd_pair.h).
+    if (base_lanes > 0) CHECK(be.lanes == 2 * base_lanes);
     const long bad = check_backend(be);
-    g_ran_mask |= 1u << static_cast<unsigned>(isa);
+    (base_lanes > 0 ? g_ran_pair_mask : g_ran_mask) |= 1u << static_cast<unsigned>(isa);
     MESSAGE(doctest::String(be.name), " lane test ran: ", be.lanes, " lanes, ", kOpCount, " ops x ", kVectorsPerOp,
             " vectors, ", bad, " mismatches", doctest::String(be.flushes_denormals ? " (flushes denormals)" : ""));
 }
@@ -351,6 +354,20 @@ TEST_CASE("lanes: avx2 matches scalar") { run_backend_test(avx2_backend(), Isa::
 #endif
 #if PIXLIT_ENABLE_NEON
 TEST_CASE("lanes: neon matches scalar") { run_backend_test(neon_backend(), Isa::neon); }
+#endif
+
+// The paired backends (simd_pair.h) against the scalar semantics at the doubled width: the
+// same op list and the same references, so pack/widen/unpack lane orders, partial and masked
+// memory, masks, iota and gathers are checked across the two halves.
+TEST_CASE("lanes: scalarx2 matches scalar") { run_backend_test(scalarx2_backend(), Isa::scalar, 4); }
+#if PIXLIT_ENABLE_SSE2
+TEST_CASE("lanes: sse2x2 matches scalar") { run_backend_test(sse2x2_backend(), Isa::sse2, sse2_backend().lanes); }
+#endif
+#if PIXLIT_ENABLE_AVX2
+TEST_CASE("lanes: avx2x2 matches scalar") { run_backend_test(avx2x2_backend(), Isa::avx2, avx2_backend().lanes); }
+#endif
+#if PIXLIT_ENABLE_NEON
+TEST_CASE("lanes: neonx2 matches scalar") { run_backend_test(neonx2_backend(), Isa::neon, neon_backend().lanes); }
 #endif
 
 TEST_CASE("lanes: every SIMD backend this CPU supports is tested") {
@@ -378,6 +395,32 @@ TEST_CASE("lanes: every SIMD backend this CPU supports is tested") {
         if (!((g_ran_mask >> static_cast<unsigned>(entry.isa)) & 1u)) run_backend_test(entry.get(), entry.isa);
     }
     CHECK(g_ran_mask == expected);
+    // The pair of every backend run above, and scalarx2 on every target.
+    const struct {
+        Isa isa;
+        LaneBackend (*get)() noexcept;
+        LaneBackend (*base)() noexcept;
+    } pairs[] = {
+        {Isa::scalar, &scalarx2_backend, &scalar_backend},
+#if PIXLIT_ENABLE_SSE2
+        {Isa::sse2, &sse2x2_backend, &sse2_backend},
+#endif
+#if PIXLIT_ENABLE_AVX2
+        {Isa::avx2, &avx2x2_backend, &avx2_backend},
+#endif
+#if PIXLIT_ENABLE_NEON
+        {Isa::neon, &neonx2_backend, &neon_backend},
+#endif
+    };
+    unsigned expected_pairs = 0;
+    for (const auto& entry : pairs) {
+        if (!pixlit::isa_supported(entry.isa)) continue;
+        expected_pairs |= 1u << static_cast<unsigned>(entry.isa);
+        if (!((g_ran_pair_mask >> static_cast<unsigned>(entry.isa)) & 1u))
+            run_backend_test(entry.get(), entry.isa, entry.base().lanes);
+    }
+    CHECK(g_ran_pair_mask == expected_pairs);
+    CHECK(((g_ran_pair_mask >> static_cast<unsigned>(Isa::scalar)) & 1u) == 1u);
     doctest::String ran;
     for (int i = 1; i < pixlit::kIsaCount; ++i)
         if ((g_ran_mask >> i) & 1u) ran += doctest::String(pixlit::isa_name(static_cast<Isa>(i))) + " ";

@@ -9,6 +9,13 @@
 //   simd_avx2.h    pixlit::simd::avx2    kLanes 8  TU compiled with -mavx2 -mpopcnt
 //   simd_neon.h    pixlit::simd::neon    kLanes 4  aarch64, or armv7 with NEON flags
 //
+// Paired lanes (simd_pair.h): the same API at twice a backend's width, as two independent
+// halves, for kernels whose blocks are latency-bound (two dependency chains in flight):
+//   simd_pair.h    pixlit::simd::scalarx2  kLanes 8   any target
+//   simd_sse2x2.h  pixlit::simd::sse2x2    kLanes 8   TU rules of sse2
+//   simd_avx2x2.h  pixlit::simd::avx2x2    kLanes 16  TU rules of avx2
+//   simd_neonx2.h  pixlit::simd::neonx2    kLanes 8   TU rules of neon
+//
 // Every operation gives the same bits on every backend for every input (tests/platform
 // checks it against scalar), with two stated exceptions: the payload and sign of a NaN
 // result, and denormal floats on armv7 NEON (flushed to zero there).
