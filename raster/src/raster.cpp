@@ -151,9 +151,11 @@ std::int32_t snap(double v) noexcept {
 }  // namespace
 
 std::size_t record_bytes(std::int32_t varying_count, std::int32_t fixed_count) noexcept {
-    return align_record(sizeof(TriangleRecord) +
-                  sizeof(PlaneSetup) * static_cast<std::size_t>(1 + varying_count) +
-                  sizeof(std::int32_t) * 3u * static_cast<std::size_t>(fixed_count));
+    // The 1/w plane and the v/w planes are written and read only with varyings; fixed data
+    // sits after the 1/w plane's slot (traverse.inl: planes + 1 + varying_count).
+    const std::size_t planes = varying_count > 0 || fixed_count > 0 ? static_cast<std::size_t>(1 + varying_count) : 0u;
+    return align_record(sizeof(TriangleRecord) + sizeof(PlaneSetup) * planes +
+                        sizeof(std::int32_t) * 3u * static_cast<std::size_t>(fixed_count));
 }
 
 Rasterizer::Rasterizer(void* arena, std::size_t arena_bytes) noexcept {
@@ -270,7 +272,7 @@ struct SetupContext {
     const DrawCall* call;
     ClipPlanes guard;
     double vp_x, vp_y, vp_hw, vp_hh;   // viewport origin and half size
-    double depth_n, depth_f;
+    double depth_n, depth_f, depth_half;   // depth_half = (depth_f - depth_n) * 0.5
     std::int32_t x0, y0, x1, y1;       // writable frame rectangle
     std::int32_t nv, nf;
     RasterStats* stats;
@@ -306,8 +308,12 @@ inline WindowPoint to_window(const SetupContext& ctx, double nx, double ny, doub
     if (nz > 1.0) nz = 1.0;
     return {ctx.vp_x + (nx + 1.0) * ctx.vp_hw, ctx.vp_y + (1.0 - ny) * ctx.vp_hh, nz};
 }
+// n + (f - n) / 2 (nz + 1), with (f - n) * 0.5 formed once per draw (the same operation).
+inline double window_depth(const SetupContext& ctx, double nz) noexcept {
+    return ctx.depth_n + ctx.depth_half * (nz + 1.0);
+}
 inline WindowVertex snap_window(const SetupContext& ctx, const WindowPoint& p, double q) noexcept {
-    return {snap(p.fx), snap(p.fy), ctx.depth_n + (ctx.depth_f - ctx.depth_n) * 0.5 * (p.nz + 1.0), q};
+    return {snap(p.fx), snap(p.fy), window_depth(ctx, p.nz), q};
 }
 
 void fetch(const SetupContext& ctx, std::uint32_t index, ClipVertex* out) noexcept {
@@ -424,8 +430,8 @@ bool setup_triangle(const SetupContext& ctx, const WindowVertex* wv[3], const Cl
         const std::int64_t q = floor_subpixel(Cp);
         rec->ea[k] = static_cast<std::int32_t>(A);
         rec->eb[k] = static_cast<std::int32_t>(B);
-        rec->ec[k] = q;
         rec->ec_lo[k] = static_cast<std::uint32_t>(static_cast<std::uint64_t>(q));
+        rec->ec_hi[k] = static_cast<std::int16_t>(q >> 32);   // arithmetic shift (see floor_subpixel)
         // E = E' + bias = 256 e + (C' - 256 q) + bias.
         rec->edge_rem[k] = static_cast<std::int32_t>(Cp - q * kSubpixelOne) + (owned ? 0 : 1);
     }
@@ -507,6 +513,7 @@ bool make_context(const DrawCall& call, RasterStats* stats, SetupContext* ctx) n
     ctx->vp_hh = 0.5 * vp.height;
     ctx->depth_n = static_cast<double>(call.state.depth_near);
     ctx->depth_f = static_cast<double>(call.state.depth_far);
+    ctx->depth_half = (ctx->depth_f - ctx->depth_n) * 0.5;
     const double G = kGuardBandPixels;
     // frame x = vp_x + (ndc_x + 1) hw; frame y = vp_y + (1 - ndc_y) hh (NDC y up, rows down).
     ctx->guard.gx_min = (-G - ctx->vp_x) / ctx->vp_hw - 1.0;
@@ -604,24 +611,64 @@ bool process_triangle(const SetupContext& ctx, std::int32_t t, Emit&& emit) noex
 }
 
 // The common case of process_triangle, without its general machinery: a triangle whose three
-// vertices are finite and inside every clip plane, set up from unscaled vertices. Returns -1,
-// having done nothing (no statistic), when the triangle needs process_triangle; else 1, or 0
-// if emit asked to stop. Same snapped vertices, depths, 1/w and varyings as process_triangle,
-// because its power-of-two scale s (fetch) changes no result of an unclipped triangle: every
-// operation on the scaled values is exact scaling of the same operation on unscaled ones
-// (double has the range: inputs are floats, s in [2^-128, 2^150]), so x s / (w s) = x / w,
-// s / (w s) = 1 / w and the signs of the plane distances 0, 1, 3..6 are those of the unscaled
-// distances. Plane 2 (w s >= kMinW) is the one that is not scale invariant: it is taken here
-// only when w >= 2^-99 max(|x|, |y|, |z|, |w|), which gives w s >= 2^-99 > kMinW; other
-// vertices go to the general path. Finite clip-space floats inside the planes give finite
-// window values (|x/w| and |y/w| bounded by the guard band, 1/w <= 2^149, v/w < 2^277), so
-// process_triangle's second finiteness test cannot fail either.
+// vertices are finite and well inside every clip plane, set up from unscaled vertices. Returns
+// -1, having done nothing (no statistic), when the triangle needs process_triangle; else 1, or
+// 0 if emit asked to stop. Same snapped vertices, depths, 1/w and varyings as
+// process_triangle (fast_vertex says why), so it may take any subset of the unclipped
+// triangles: it takes those whose vertices pass fast_vertex's float test.
+//
+// fast_vertex's test, on the clip-space floats (x, y, z, w):
+//   2^-126 <= w <= FLT_MAX, |z| <= w, |x| <= kFastNdc w, |y| <= kFastNdc w      (*)
+// (NaN fails every comparison; an infinite x, y or z fails one of the last three.) Why (*)
+// puts the vertex inside all seven planes of process_triangle, as it tests them:
+//  - process_triangle tests the vertex scaled by fetch's power of two s; every operation on
+//    the scaled values is exact scaling of the same operation on the unscaled ones (double
+//    has the range: s in [2^-130, 2^126] here), so planes 0, 1, 3..6 have the signs of the
+//    unscaled distances, and the unscaled ones are what the rest of this note bounds.
+//  - near, far: fl(z + w) >= 0 and fl(w - z) >= 0 hold exactly when z >= -w and z <= w
+//    (a correctly rounded sum has the sign of the exact one).
+//  - w > kMinW: max(|x|, |y|, |z|, |w|) = m <= kFastNdc w and m s >= 1, so w s >= 1 / kFastNdc.
+//  - guard band: with D = kMaxViewDimension, validate() gives vp_x >= -D, vp_x + 2 hw <= 2D,
+//    hw <= D / 2 (same in y). So (G - vp_x) / hw >= (G - 2D) / (D/2) + 2 and
+//    (-G - vp_x) / hw <= -(G - D) / (D/2); make_context's gx_max = fl(fl((G - vp_x) / hw) - 1)
+//    is then >= kGuardNdc = 2 (G - 2D) / D + 1 (monotone rounding, and that bound is a double
+//    with few bits), gx_min <= -kGuardNdc, and likewise gy_min, gy_max. Then fl(gx_max w) >=
+//    kGuardNdc w > kFastNdc w >= x, so fl(fl(gx_max w) - x) >= 0; the other three alike.
+// Past the test, |x/w|, |y/w| <= kFastNdc put frame x, y within
+// [-D - (kFastNdc - 1) D/2, 2D + (kFastNdc - 1) D/2], inside snap()'s clamp limits with
+// margin, so fast_vertex rounds without clamping (same value); and 1/w <= 2^126 is finite.
+// kFastNdc is a power of two, so fl(|x| / kFastNdc) <= w decides |x| <= kFastNdc w exactly for
+// w >= 2^-126 (the quotient is exact unless |x| < 2^-124, and then both hold).
+constexpr float kFastNdc = 4.0f;
+constexpr double kGuardNdc = 2.0 * (kGuardBandPixels - 2.0 * kMaxViewDimension) / kMaxViewDimension + 1.0;
+static_assert(kGuardNdc > static_cast<double>(kFastNdc) + 0.5, "the fast path's bound must be well inside the guard band");
+static_assert((2.0 * kMaxViewDimension + (static_cast<double>(kFastNdc) - 1.0) * kMaxViewDimension / 2.0 + 1.0) * kSubpixelOne <
+                  static_cast<double>((std::int32_t{1} << kCoordBits) - 1),
+              "fast-path frame coordinates need no clamp");
+
+// fast_vertex: p's window vertex as process_triangle computes it (to_window and snap_window,
+// operation for operation; snap without its clamp, see above), or false if p fails (*).
+inline bool fast_vertex(const SetupContext& ctx, const float* p, WindowVertex* out) noexcept {
+    const float x = p[0], y = p[1], z = p[2], w = p[3];
+    constexpr float kInv = 1.0f / kFastNdc;
+    const bool ok = (w >= 0x1p-126f) & (w <= 3.40282346638528859812e+38f) & (std::fabs(z) <= w) &
+                    (std::fabs(x) * kInv <= w) & (std::fabs(y) * kInv <= w);
+    if (!ok) return false;
+    const double rw = 1.0 / static_cast<double>(w);
+    const WindowPoint wp = to_window(ctx, static_cast<double>(x) * rw, static_cast<double>(y) * rw,
+                                     static_cast<double>(z) * rw);
+    out->X = static_cast<std::int32_t>(round_even(wp.fx * kSubpixelOne));
+    out->Y = static_cast<std::int32_t>(round_even(wp.fy * kSubpixelOne));
+    out->z = window_depth(ctx, wp.nz);
+    out->q = rw;
+    return true;
+}
+
 template <class Emit>
 int process_fast(const SetupContext& ctx, std::int32_t t, Emit&& emit) noexcept {
     const DrawCall& call = *ctx.call;
     const IndexInput& ix = call.indices;
     const VertexInput& vin = call.vertices;
-    const ClipPlanes& g = ctx.guard;
     ClipVertex cv[3];
     WindowVertex wv[3];
     std::uint32_t indices[3];
@@ -632,42 +679,32 @@ int process_fast(const SetupContext& ctx, std::int32_t t, Emit&& emit) noexcept 
         const std::uint32_t* p = static_cast<const std::uint32_t*>(ix.indices) + 3 * t;
         for (int i = 0; i < 3; ++i) indices[i] = p[i];
     }
-    for (int i = 0; i < 3; ++i) {
-        const std::uint32_t index = indices[i];
-        const float* p = reinterpret_cast<const float*>(reinterpret_cast<const std::uint8_t*>(vin.positions) +
-                                                        static_cast<std::size_t>(index) *
-                                                            static_cast<std::size_t>(vin.position_stride_bytes));
-        const double x = static_cast<double>(p[0]), y = static_cast<double>(p[1]);
-        const double z = static_cast<double>(p[2]), w = static_cast<double>(p[3]);
-        double m = std::fabs(x);
-        if (std::fabs(y) > m) m = std::fabs(y);
-        if (std::fabs(z) > m) m = std::fabs(z);
-        // w > 0 and w the largest magnitude up to 2^99: finite and inside plane 2 as scaled.
-        // (NaN fails every comparison; an infinite x, y or z fails the second one.)
-        if (!(w > 0.0 && w <= 3.4028234663852886e38 && m <= w * 0x1p99)) return -1;
-        const bool inside = z + w >= 0.0 && w - z >= 0.0 && x - g.gx_min * w >= 0.0 && g.gx_max * w - x >= 0.0 &&
-                            y - g.gy_min * w >= 0.0 && g.gy_max * w - y >= 0.0;
-        if (!inside) return -1;
-        ClipVertex& c = cv[i];
-        if (ctx.nv > 0) {
-            const float* a = reinterpret_cast<const float*>(reinterpret_cast<const std::uint8_t*>(vin.varyings) +
-                                                            static_cast<std::size_t>(index) *
-                                                                static_cast<std::size_t>(vin.varying_stride_bytes));
-            bool ok = true;
-            for (std::int32_t k = 0; k < ctx.nv; ++k) {
-                c.v[k] = static_cast<double>(a[k]);
-                ok = ok && finite(c.v[k]);
+    const auto* pos = reinterpret_cast<const std::uint8_t*>(vin.positions);
+    const std::size_t pstride = static_cast<std::size_t>(vin.position_stride_bytes);
+    for (int i = 0; i < 3; ++i)
+        if (!fast_vertex(ctx, reinterpret_cast<const float*>(pos + indices[i] * pstride), &wv[i])) return -1;
+    if (ctx.nv > 0 || ctx.nf > 0) {
+        for (int i = 0; i < 3; ++i) {
+            const std::uint32_t index = indices[i];
+            ClipVertex& c = cv[i];
+            if (ctx.nv > 0) {
+                const float* a = reinterpret_cast<const float*>(reinterpret_cast<const std::uint8_t*>(vin.varyings) +
+                                                                static_cast<std::size_t>(index) *
+                                                                    static_cast<std::size_t>(vin.varying_stride_bytes));
+                bool ok = true;
+                for (std::int32_t k = 0; k < ctx.nv; ++k) {
+                    c.v[k] = static_cast<double>(a[k]);
+                    ok = ok && finite(c.v[k]);
+                }
+                if (!ok) return -1;
             }
-            if (!ok) return -1;
+            if (ctx.nf > 0) {
+                const std::int32_t* a = reinterpret_cast<const std::int32_t*>(
+                    reinterpret_cast<const std::uint8_t*>(vin.fixed_varyings) +
+                    static_cast<std::size_t>(index) * static_cast<std::size_t>(vin.fixed_stride_bytes));
+                for (std::int32_t k = 0; k < ctx.nf; ++k) c.f[k] = static_cast<double>(a[k]);
+            }
         }
-        if (ctx.nf > 0) {
-            const std::int32_t* a = reinterpret_cast<const std::int32_t*>(
-                reinterpret_cast<const std::uint8_t*>(vin.fixed_varyings) +
-                static_cast<std::size_t>(index) * static_cast<std::size_t>(vin.fixed_stride_bytes));
-            for (std::int32_t k = 0; k < ctx.nf; ++k) c.f[k] = static_cast<double>(a[k]);
-        }
-        const double rw = 1.0 / w;
-        wv[i] = snap_window(ctx, to_window(ctx, x * rw, y * rw, z * rw), rw);
     }
     PIXLIT_RASTER_STAT(ctx.stats, triangles_in, 1);
     const WindowVertex* w3[3] = {&wv[0], &wv[1], &wv[2]};

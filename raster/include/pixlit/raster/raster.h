@@ -263,10 +263,10 @@ struct PlaneSetup {
 };
 
 // The fixed part of a set-up triangle; float_count PlaneSetup (1/w first, then v/w per
-// varying) and fixed data follow it in the record (see record_bytes()). Records are 64-byte
-// aligned and a multiple of 64 bytes long; the first cache line holds everything the
-// small-box path of the traversal reads (traverse.inl), since records are read in bin order,
-// i.e. scattered over the arena.
+// varying) and fixed data follow it in the record when the draw has varyings (see
+// record_bytes()). Records are 64-byte aligned and a multiple of 64 bytes long: two cache
+// lines without varyings. The first line holds everything the small-box path of the traversal
+// reads (traverse.inl), since records are read in bin order, i.e. scattered over the arena.
 struct TriangleRecord {
     // ---- first cache line ----
     std::int16_t min_x = 0, min_y = 0, max_x = 0, max_y = 0;   // inclusive pixel bounds
@@ -278,8 +278,8 @@ struct TriangleRecord {
     float zt = 0.0f, zdx = 0.0f, zdy = 0.0f;
     bool front_facing = true;
     bool small = false;       // vertex extents <= kSmallExtent in x and y
-    // ---- the rest ----
-    std::int64_t ec[3] = {0, 0, 0};        // c of EdgeSetup
+    std::int16_t ec_hi[3] = {0, 0, 0};     // c of EdgeSetup = ec_hi 2^32 + ec_lo (edge())
+    // ---- second cache line ----
     std::int32_t ref_x = 0, ref_y = 0;     // snapped vertex 0 (Fx24_8 raw)
     // Integer-only varyings (traverse.inl, interpolate_fixed): per vertex 1/w in Q24
     // normalised to the largest, the exact edge function at a pixel centre is
@@ -290,9 +290,15 @@ struct TriangleRecord {
     float w_min = 1.0f;       // 1/w planes are scaled by this (the smallest vertex w)
     PlaneSetup z;             // window depth
 
-    EdgeSetup edge(int k) const noexcept { return EdgeSetup{ea[k], eb[k], ec[k]}; }
+    EdgeSetup edge(int k) const noexcept {
+        return EdgeSetup{ea[k], eb[k], std::int64_t{ec_hi[k]} * 4294967296 + std::int64_t{ec_lo[k]}};
+    }
 };
-static_assert(offsetof(TriangleRecord, ec) == 64, "the small-box fields fill the first cache line");
+// |c| of an edge: c = floor(C' / 256) with |C'| <= |C| + 128 (|A| + |B|) + 1 < 2^(2 kCoordBits + 2)
+// (raster.h's setup bound), so c / 2^32 fits int16 with room.
+static_assert(2 * kCoordBits + 2 - kSubpixelBits - 32 <= 14, "edge c must fit ec_hi:ec_lo");
+static_assert(offsetof(TriangleRecord, ref_x) == 64, "the small-box fields fill the first cache line");
+static_assert(sizeof(TriangleRecord) == 128, "a record without varyings is two cache lines");
 // Bounds are frame pixels of the region: inside [-kMaxViewDimension, 2 kMaxViewDimension].
 static_assert(2 * kMaxViewDimension <= 32767 && kMaxViewDimension <= 32768, "record bounds fit int16");
 inline constexpr std::size_t kRecordAlign = 64;
