@@ -745,6 +745,35 @@ Status Rasterizer::snapped_triangles(const DrawCall& call, std::int32_t* xy_out,
     return Status::ok;
 }
 
+Status Rasterizer::probe_setup(const DrawCall& call, std::int32_t t, SetupProbe* out) const noexcept {
+    if (out == nullptr) return Status::null_pointer;
+    *out = SetupProbe{};
+    const Status s = validate(call);
+    if (s != Status::ok) return s;
+    if (t < 0 || t >= call.indices.count / 3) return Status::invalid_value;
+    SetupContext ctx;
+    RasterStats local;
+    if (!make_context(call, &local, &ctx)) return Status::ok;
+    const auto copy = [](const WindowVertex* w3[3], std::int32_t* xy, double* zq) {
+        for (int i = 0; i < 3; ++i) {
+            xy[2 * i] = w3[i]->X;
+            xy[2 * i + 1] = w3[i]->Y;
+            zq[2 * i] = w3[i]->z;
+            zq[2 * i + 1] = w3[i]->q;
+        }
+    };
+    out->fast = process_fast(ctx, t, [&](const WindowVertex* w3[3], const ClipVertex* [3]) {
+                    copy(w3, out->fast_xy, out->fast_zq);
+                    return true;
+                }) > 0;
+    process_triangle(ctx, t, [&](const WindowVertex* w3[3], const ClipVertex* [3]) {
+        if (out->general == 0) copy(w3, out->general_xy, out->general_zq);
+        ++out->general;
+        return true;
+    });
+    return Status::ok;
+}
+
 void Rasterizer::flush(Batch& b, const DrawCall& call, const TileKernel& kernel) noexcept {
     PIXLIT_RASTER_STAT(&stats_, flushes, 1);
     const std::int32_t tiles = b.tiles_x * b.tiles_y;

@@ -7,6 +7,7 @@ pixlit_add_test_suite(raster SOURCES
   ${CMAKE_CURRENT_SOURCE_DIR}/consistency_test.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/paint_test.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/small_box_test.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/fast_setup_test.cpp
 )
 # Under an emulator (qemu-user, QEMU boards) the heaviest randomised loops run scaled down;
 # natively they run at full size (100,000 reference triangles).

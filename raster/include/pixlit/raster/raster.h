@@ -389,6 +389,18 @@ public:
     Status snapped_triangles(const DrawCall& call, std::int32_t* xy_out, std::int32_t max_triangles,
                              std::int32_t* count) noexcept;
 
+    // For tests: input triangle t's window vertices by the set-up fast path (taken only for
+    // some unclipped triangles) and by the general path (fetch, clip, snap), which must agree
+    // bit for bit whenever the fast path takes a triangle. Per vertex: Fx24_8 x, y; window z;
+    // 1 / clip w.
+    struct SetupProbe {
+        bool fast = false;          // the fast path took the triangle
+        std::int32_t general = 0;   // fan triangles the general path emitted (after snapping)
+        std::int32_t fast_xy[6] = {0, 0, 0, 0, 0, 0}, general_xy[6] = {0, 0, 0, 0, 0, 0};
+        double fast_zq[6] = {0, 0, 0, 0, 0, 0}, general_zq[6] = {0, 0, 0, 0, 0, 0};   // z, q per vertex
+    };
+    Status probe_setup(const DrawCall& call, std::int32_t t, SetupProbe* out) const noexcept;
+
 private:
     struct Batch;
     Status validate(const DrawCall& call) const noexcept;
