@@ -205,6 +205,16 @@ Status Rasterizer::set_threads(int count) noexcept {
     return Status::ok;
 }
 
+namespace {
+// Whether any of p[0..count) is >= n: the largest decides (no branch per index).
+template <class Index>
+bool any_index_at_least(const Index* p, std::int32_t count, std::uint32_t n) noexcept {
+    std::uint32_t m = 0;
+    for (std::int32_t i = 0; i < count; ++i) m = p[i] > m ? p[i] : m;
+    return count > 0 && m >= n;
+}
+}  // namespace
+
 Status Rasterizer::validate(const DrawCall& c) const noexcept {
     Status s = ::pixlit::validate(c.color);
     if (s != Status::ok) return s;
@@ -256,13 +266,10 @@ Status Rasterizer::validate(const DrawCall& c) const noexcept {
         (v.varyings != nullptr && reinterpret_cast<std::uintptr_t>(v.varyings) % 4u != 0) ||
         (v.fixed_varyings != nullptr && reinterpret_cast<std::uintptr_t>(v.fixed_varyings) % 4u != 0))
         return Status::misaligned;
-    for (std::int32_t i = 0; i < ix.count; ++i) {
-        const std::uint32_t k = ix.type == IndexType::u16
-                                    ? static_cast<const std::uint16_t*>(ix.indices)[i]
-                                    : static_cast<const std::uint32_t*>(ix.indices)[i];
-        if (k >= static_cast<std::uint32_t>(v.vertex_count)) return Status::index_out_of_range;
-    }
-    return Status::ok;
+    const std::uint32_t n = static_cast<std::uint32_t>(v.vertex_count);
+    const bool bad = ix.type == IndexType::u16 ? any_index_at_least(static_cast<const std::uint16_t*>(ix.indices), ix.count, n)
+                                               : any_index_at_least(static_cast<const std::uint32_t*>(ix.indices), ix.count, n);
+    return bad ? Status::index_out_of_range : Status::ok;
 }
 
 namespace detail {
@@ -419,6 +426,7 @@ bool setup_triangle(const SetupContext& ctx, const WindowVertex* wv[3], const Cl
     // (top). E' = E - (owned ? 0 : 1) >= 0 <=> covered. With X = 256 px + 128:
     // E' = 256 (A px + B py) + C', C' = 128 (A + B) + C - bias, and for q = floor(C' / 256),
     // E' >= 0 <=> q + A px + B py >= 0 (C' - 256 q is in [0, 256)), exactly.
+    std::int32_t edge_rem[3];
     for (int k = 0; k < 3; ++k) {
         const WindowVertex* pi = p[k];
         const WindowVertex* pj = p[(k + 1) % 3];
@@ -433,10 +441,12 @@ bool setup_triangle(const SetupContext& ctx, const WindowVertex* wv[3], const Cl
         rec->ec_lo[k] = static_cast<std::uint32_t>(static_cast<std::uint64_t>(q));
         rec->ec_hi[k] = static_cast<std::int16_t>(q >> 32);   // arithmetic shift (see floor_subpixel)
         // E = E' + bias = 256 e + (C' - 256 q) + bias.
-        rec->edge_rem[k] = static_cast<std::int32_t>(Cp - q * kSubpixelOne) + (owned ? 0 : 1);
+        edge_rem[k] = static_cast<std::int32_t>(Cp - q * kSubpixelOne) + (owned ? 0 : 1);
     }
-    // Inside the triangle each E_k <= area2 < 2^49; shift so that E * inv_w (Q24) < 2^61.
-    {
+    if (ctx.nf > 0) {
+        // Read only by the integer-only varyings (traverse.inl, interpolate_fixed).
+        for (int k = 0; k < 3; ++k) rec->edge_rem[k] = edge_rem[k];
+        // Inside the triangle each E_k <= area2 < 2^49; shift so that E * inv_w (Q24) < 2^61.
 #if defined(__GNUC__)
         const int bits = 64 - __builtin_clzll(static_cast<unsigned long long>(area2));   // area2 > 0
 #else
@@ -470,9 +480,9 @@ bool setup_triangle(const SetupContext& ctx, const WindowVertex* wv[3], const Cl
     }
     auto* planes = reinterpret_cast<PlaneSetup*>(rec + 1);
     if (ctx.nv == 0 && ctx.nf == 0) {
-        // Nothing reads 1/w without varyings (traverse.inl): skip its divisions.
+        // Nothing reads 1/w, nor the fixed-varying fields, without varyings (traverse.inl):
+        // skip its divisions.
         rec->w_min = 1.0f;
-        for (int i = 0; i < 3; ++i) rec->fixed_inv_w[i] = 1;
         return true;
     }
     // 1/w scaled by w_min so that values lie in (0, 1] whatever the clip w.
@@ -614,10 +624,10 @@ bool process_triangle(const SetupContext& ctx, std::int32_t t, Emit&& emit) noex
 // vertices are finite and well inside every clip plane, set up from unscaled vertices. Returns
 // -1, having done nothing (no statistic), when the triangle needs process_triangle; else 1, or
 // 0 if emit asked to stop. Same snapped vertices, depths, 1/w and varyings as
-// process_triangle (fast_vertex says why), so it may take any subset of the unclipped
-// triangles: it takes those whose vertices pass fast_vertex's float test.
+// process_triangle (the note below says why), so it may take any subset of the unclipped
+// triangles: it takes those whose vertices pass fast_inside's float test.
 //
-// fast_vertex's test, on the clip-space floats (x, y, z, w):
+// fast_inside's test, on the clip-space floats (x, y, z, w):
 //   2^-126 <= w <= FLT_MAX, |z| <= w, |x| <= kFastNdc w, |y| <= kFastNdc w      (*)
 // (NaN fails every comparison; an infinite x, y or z fails one of the last three.) Why (*)
 // puts the vertex inside all seven planes of process_triangle, as it tests them:
@@ -646,22 +656,22 @@ static_assert((2.0 * kMaxViewDimension + (static_cast<double>(kFastNdc) - 1.0) *
                   static_cast<double>((std::int32_t{1} << kCoordBits) - 1),
               "fast-path frame coordinates need no clamp");
 
-// fast_vertex: p's window vertex as process_triangle computes it (to_window and snap_window,
-// operation for operation; snap without its clamp, see above), or false if p fails (*).
-inline bool fast_vertex(const SetupContext& ctx, const float* p, WindowVertex* out) noexcept {
+// Test (*) on clip-space vertex p.
+inline bool fast_inside(const float* p) noexcept {
     const float x = p[0], y = p[1], z = p[2], w = p[3];
     constexpr float kInv = 1.0f / kFastNdc;
-    const bool ok = (w >= 0x1p-126f) & (w <= 3.40282346638528859812e+38f) & (std::fabs(z) <= w) &
-                    (std::fabs(x) * kInv <= w) & (std::fabs(y) * kInv <= w);
-    if (!ok) return false;
-    const double rw = 1.0 / static_cast<double>(w);
-    const WindowPoint wp = to_window(ctx, static_cast<double>(x) * rw, static_cast<double>(y) * rw,
-                                     static_cast<double>(z) * rw);
-    out->X = static_cast<std::int32_t>(round_even(wp.fx * kSubpixelOne));
-    out->Y = static_cast<std::int32_t>(round_even(wp.fy * kSubpixelOne));
-    out->z = window_depth(ctx, wp.nz);
-    out->q = rw;
-    return true;
+    return (w >= 0x1p-126f) & (w <= 3.40282346638528859812e+38f) & (std::fabs(z) <= w) & (std::fabs(x) * kInv <= w) &
+           (std::fabs(y) * kInv <= w);
+}
+
+// The window vertex of p (which passed (*)) as process_triangle computes it: to_window and
+// snap_window operation for operation, snap without its clamp (see above).
+inline WindowVertex fast_vertex(const SetupContext& ctx, const float* p) noexcept {
+    const double rw = 1.0 / static_cast<double>(p[3]);
+    const WindowPoint wp = to_window(ctx, static_cast<double>(p[0]) * rw, static_cast<double>(p[1]) * rw,
+                                     static_cast<double>(p[2]) * rw);
+    return {static_cast<std::int32_t>(round_even(wp.fx * kSubpixelOne)),
+            static_cast<std::int32_t>(round_even(wp.fy * kSubpixelOne)), window_depth(ctx, wp.nz), rw};
 }
 
 template <class Emit>
@@ -681,8 +691,11 @@ int process_fast(const SetupContext& ctx, std::int32_t t, Emit&& emit) noexcept 
     }
     const auto* pos = reinterpret_cast<const std::uint8_t*>(vin.positions);
     const std::size_t pstride = static_cast<std::size_t>(vin.position_stride_bytes);
-    for (int i = 0; i < 3; ++i)
-        if (!fast_vertex(ctx, reinterpret_cast<const float*>(pos + indices[i] * pstride), &wv[i])) return -1;
+    const float* p3[3];
+    for (int i = 0; i < 3; ++i) p3[i] = reinterpret_cast<const float*>(pos + indices[i] * pstride);
+    // All three tests first, one branch: the three vertices' divisions then overlap.
+    if (!(fast_inside(p3[0]) & fast_inside(p3[1]) & fast_inside(p3[2]))) return -1;
+    for (int i = 0; i < 3; ++i) wv[i] = fast_vertex(ctx, p3[i]);
     if (ctx.nv > 0 || ctx.nf > 0) {
         for (int i = 0; i < 3; ++i) {
             const std::uint32_t index = indices[i];
@@ -793,6 +806,10 @@ void Rasterizer::flush(Batch& b, const DrawCall& call, const TileKernel& kernel)
         const std::int32_t tx1 = (tri->max_x >> kTileShift) - b.tile_col0;
         const std::int32_t ty0 = (tri->min_y >> kTileShift) - b.tile_row0;
         const std::int32_t ty1 = (tri->max_y >> kTileShift) - b.tile_row0;
+        if ((tx0 ^ tx1) == 0 && (ty0 ^ ty1) == 0) {   // one tile: most small triangles
+            bins[b.tile_offset[ty0 * b.tiles_x + tx0]++] = r;
+            continue;
+        }
         for (std::int32_t ty = ty0; ty <= ty1; ++ty)
             for (std::int32_t tx = tx0; tx <= tx1; ++tx) bins[b.tile_offset[ty * b.tiles_x + tx]++] = r;
     }
@@ -915,8 +932,11 @@ void setup_chunk(void* p, int c) noexcept {
                 return false;
             }
             PIXLIT_RASTER_STAT(ctx.stats, triangles_setup, 1);
-            for (std::int32_t ty = r.ty0; ty <= r.ty1; ++ty)
-                for (std::int32_t tx = r.tx0; tx <= r.tx1; ++tx) ++ch.tile_count[ty * ps->tiles_x + tx];
+            if (n == 1)
+                ++ch.tile_count[r.ty0 * ps->tiles_x + r.tx0];
+            else
+                for (std::int32_t ty = r.ty0; ty <= r.ty1; ++ty)
+                    for (std::int32_t tx = r.tx0; tx <= r.tx1; ++tx) ++ch.tile_count[ty * ps->tiles_x + tx];
             ch.bins += n;
             ++ch.records;
             return true;
@@ -948,6 +968,10 @@ void bin_chunk(void* p, int c) noexcept {
         const std::uint32_t slot = ch.slot0 + k;
         const TileRange r =
             tile_range(reinterpret_cast<const TriangleRecord*>(ps->records + static_cast<std::size_t>(slot) * ps->stride), *ps);
+        if ((r.tx0 ^ r.tx1) == 0 && (r.ty0 ^ r.ty1) == 0) {
+            ps->bins[ch.tile_count[r.ty0 * ps->tiles_x + r.tx0]++] = slot;
+            continue;
+        }
         for (std::int32_t ty = r.ty0; ty <= r.ty1; ++ty)
             for (std::int32_t tx = r.tx0; tx <= r.tx1; ++tx) ps->bins[ch.tile_count[ty * ps->tiles_x + tx]++] = slot;
     }
@@ -1084,7 +1108,8 @@ Status Rasterizer::draw(const DrawCall& call, const TileKernel& kernel) noexcept
     for (std::size_t i = 0; i < tiles; ++i) b.tile_count[i] = 0;
     if (draw_parallel(b, call, kernel, ctx)) return Status::ok;
 
-    for (std::int32_t t = 0; t < call.indices.count / 3; ++t) {
+    const std::int32_t ntri = call.indices.count / 3;
+    for (std::int32_t t = 0; t < ntri; ++t) {
         const auto emit = [&](const WindowVertex* w3[3], const ClipVertex* c3[3]) {
             // Worst case this triangle needs a record and one bin per tile.
             if (static_cast<std::size_t>(b.record_count + 1) * b.record_stride +
@@ -1098,10 +1123,15 @@ Status Rasterizer::draw(const DrawCall& call, const TileKernel& kernel) noexcept
             const std::int32_t tx1 = (tri->max_x >> kTileShift) - b.tile_col0;
             const std::int32_t ty0 = (tri->min_y >> kTileShift) - b.tile_row0;
             const std::int32_t ty1 = (tri->max_y >> kTileShift) - b.tile_row0;
+            ++b.record_count;
+            if ((tx0 ^ tx1) == 0 && (ty0 ^ ty1) == 0) {   // one tile: most small triangles
+                ++b.tile_count[ty0 * b.tiles_x + tx0];
+                ++b.bin_entries;
+                return true;
+            }
             for (std::int32_t ty = ty0; ty <= ty1; ++ty)
                 for (std::int32_t tx = tx0; tx <= tx1; ++tx) ++b.tile_count[ty * b.tiles_x + tx];
             b.bin_entries += static_cast<std::size_t>(tx1 - tx0 + 1) * static_cast<std::size_t>(ty1 - ty0 + 1);
-            ++b.record_count;
             return true;
         };
         if (process_fast(ctx, t, emit) < 0) process_triangle(ctx, t, emit);
