@@ -22,6 +22,22 @@ inline constexpr int kN = simd::kLanes;
 using Block = pr::FragmentBlock<kN>;
 using Out = pr::ColorBlock<kN>;
 
+// Paired lanes (kernel_<isa>.cpp, platform simd_pair.h): simd's vectors are then {lo, hi}
+// halves of simd1's (one block of the ISA). The few helpers written with ISA intrinsics take
+// simd1's types; per_block applies them to each half (or to the whole vector when unpaired).
+inline constexpr bool kPaired = simd::kLanes != simd1::kLanes;
+static_assert(simd::kLanes == simd1::kLanes || simd::kLanes == 2 * simd1::kLanes, "simd is simd1 or its pair");
+template <class V, class Fn>
+PIXLIT_SIMD_INLINE V per_block(V a, Fn f) {
+    if constexpr (kPaired) return {f(a.lo), f(a.hi)};
+    else return f(a);
+}
+template <class V, class Fn>
+PIXLIT_SIMD_INLINE V per_block(V a, V b, Fn f) {
+    if constexpr (kPaired) return {f(a.lo, b.lo), f(a.hi, b.hi)};
+    else return f(a, b);
+}
+
 struct V3 {
     F x, y, z;
 };
@@ -194,27 +210,22 @@ inline void wrap_bilinear(F u, std::int32_t size, I& i0, I& i1, F& frac) {
 }
 
 // The four bilinear taps (texels at rows r0/r1, columns x0/x1): four lane gathers. The AVX2
-// overload below reads the same texels with fewer gathers; the texel values, and so every
+// version below reads the same texels with fewer gathers; the texel values, and so every
 // byte downstream, are the same on every ISA.
-template <class IV>
-inline void gather_taps(const std::int32_t* base, IV r0, IV r1, IV x0, IV x1, IV& t00, IV& t10, IV& t01, IV& t11) {
-    t00 = texel_gather(base, r0 + x0);
-    t10 = texel_gather(base, r0 + x1);
-    t01 = texel_gather(base, r1 + x0);
-    t11 = texel_gather(base, r1 + x1);
-}
 #if defined(PIXLIT_PLATFORM_SIMD_AVX2_H)
-// AVX2: where every lane's x1 is x0 + 1 (all but the wrapping column; then width >= 2 and
-// both texels lie in one row), one 64-bit gather fetches a lane's (x0, x1) pair, halving the
-// gathered elements (perf: the 8-wide 32-bit gathers were about half of bilinear_float's
-// time). Other blocks take the four 32-bit gathers.
-inline void gather_taps(const std::int32_t* base, ::pixlit::simd::avx2::I32 r0, ::pixlit::simd::avx2::I32 r1,
-                        ::pixlit::simd::avx2::I32 x0, ::pixlit::simd::avx2::I32 x1, ::pixlit::simd::avx2::I32& t00,
-                        ::pixlit::simd::avx2::I32& t10, ::pixlit::simd::avx2::I32& t01,
-                        ::pixlit::simd::avx2::I32& t11) {
+// AVX2, per 8-lane block: where every lane's x1 is x0 + 1 (all but the wrapping column; then
+// width >= 2 and both texels lie in one row), one 64-bit gather fetches a lane's (x0, x1)
+// pair, halving the gathered elements (perf: the 8-wide 32-bit gathers were about half of
+// bilinear_float's time). Other blocks take the four 32-bit gathers.
+inline void gather_taps1(const std::int32_t* base, simd1::I32 r0, simd1::I32 r1, simd1::I32 x0, simd1::I32 x1,
+                         simd1::I32& t00, simd1::I32& t10, simd1::I32& t01, simd1::I32& t11) {
     const __m256i next = _mm256_cmpeq_epi32(x1.v, _mm256_add_epi32(x0.v, _mm256_set1_epi32(1)));
     if (_mm256_movemask_epi8(next) != -1) {
-        gather_taps<::pixlit::simd::avx2::I32>(base, r0, r1, x0, x1, t00, t10, t01, t11);
+        // Little-endian only (AVX2): texel_gather is the plain 32-bit gather.
+        t00 = simd1::gather_i32(base, r0 + x0);
+        t10 = simd1::gather_i32(base, r0 + x1);
+        t01 = simd1::gather_i32(base, r1 + x0);
+        t11 = simd1::gather_i32(base, r1 + x1);
         return;
     }
     const auto* b = reinterpret_cast<const long long*>(base);
@@ -231,6 +242,23 @@ inline void gather_taps(const std::int32_t* base, ::pixlit::simd::avx2::I32 r0, 
     t10.v = _mm256_permute4x64_epi64(_mm256_castps_si256(_mm256_shuffle_ps(a, bb, _MM_SHUFFLE(3, 1, 3, 1))), kOrder);
     t01.v = _mm256_permute4x64_epi64(_mm256_castps_si256(_mm256_shuffle_ps(c, d, _MM_SHUFFLE(2, 0, 2, 0))), kOrder);
     t11.v = _mm256_permute4x64_epi64(_mm256_castps_si256(_mm256_shuffle_ps(c, d, _MM_SHUFFLE(3, 1, 3, 1))), kOrder);
+}
+template <class IV>
+inline void gather_taps(const std::int32_t* base, IV r0, IV r1, IV x0, IV x1, IV& t00, IV& t10, IV& t01, IV& t11) {
+    if constexpr (kPaired) {
+        gather_taps1(base, r0.lo, r1.lo, x0.lo, x1.lo, t00.lo, t10.lo, t01.lo, t11.lo);
+        gather_taps1(base, r0.hi, r1.hi, x0.hi, x1.hi, t00.hi, t10.hi, t01.hi, t11.hi);
+    } else {
+        gather_taps1(base, r0, r1, x0, x1, t00, t10, t01, t11);
+    }
+}
+#else
+template <class IV>
+inline void gather_taps(const std::int32_t* base, IV r0, IV r1, IV x0, IV x1, IV& t00, IV& t10, IV& t01, IV& t11) {
+    t00 = texel_gather(base, r0 + x0);
+    t10 = texel_gather(base, r0 + x1);
+    t01 = texel_gather(base, r1 + x0);
+    t11 = texel_gather(base, r1 + x1);
 }
 #endif
 

@@ -64,20 +64,35 @@ inline P p_apply_sign(P m, P s) { return (m ^ s) - s; }
 // multiply-high (pmulhuw, SSE2); NEON folds t + (t >> 8) into one shift-and-accumulate.
 // psignw (AVX2, SSSE3) negates m where s < 0 and zeroes it where s == 0: sign(sign(m, a), b)
 // is m signed by a b, and is 0 (= m) when a or b is 0.
+// The intrinsics take one block of the ISA (simd1, kernel_body.inl); per_block runs them on
+// each half of paired lanes.
+#if defined(PIXLIT_PLATFORM_SIMD_AVX2_H) || defined(PIXLIT_PLATFORM_SIMD_SSE2_H)
+inline P p_mulhi_u16(P a, P b) {   // high 16 bits of the unsigned 32-bit product
+    return per_block(a, b, [](simd1::I16 x, simd1::I16 y) {
 #if defined(PIXLIT_PLATFORM_SIMD_AVX2_H)
-inline P p_div255(P p) { return {_mm256_mulhi_epu16((p + ps(128)).v, ps(257).v)}; }
-inline P p_sign(P m, P s) { return {_mm256_sign_epi16(m.v, s.v)}; }
-#elif defined(PIXLIT_PLATFORM_SIMD_SSE2_H)
-inline P p_div255(P p) { return {_mm_mulhi_epu16((p + ps(128)).v, ps(257).v)}; }
+        return simd1::I16{_mm256_mulhi_epu16(x.v, y.v)};
+#else
+        return simd1::I16{_mm_mulhi_epu16(x.v, y.v)};
+#endif
+    });
+}
+inline P p_div255(P p) { return p_mulhi_u16(p + ps(128), ps(257)); }
 #elif defined(PIXLIT_PLATFORM_SIMD_NEON_H)
 inline P p_div255(P p) {
-    const uint16x8_t t = vreinterpretq_u16_s16((p + ps(128)).v);
-    return {vreinterpretq_s16_u16(vshrq_n_u16(vsraq_n_u16(t, t, 8), 8))};
+    return per_block(p + ps(128), [](simd1::I16 x) {
+        const uint16x8_t t = vreinterpretq_u16_s16(x.v);
+        return simd1::I16{vreinterpretq_s16_u16(vshrq_n_u16(vsraq_n_u16(t, t, 8), 8))};
+    });
 }
 #else
 inline P p_div255(P p) {   // combiners.h div255_round on the unsigned bits of p (<= 65025)
     const P t = p + ps(128);
     return simd::srl<8>(t + simd::srl<8>(t));
+}
+#endif
+#if defined(PIXLIT_PLATFORM_SIMD_AVX2_H)
+inline P p_sign(P m, P s) {
+    return per_block(m, s, [](simd1::I16 x, simd1::I16 y) { return simd1::I16{_mm256_sign_epi16(x.v, y.v)}; });
 }
 #endif
 // m (>= 0) with the sign of a b (m is 0 where a or b is), and with the sign of v.
@@ -93,10 +108,8 @@ inline P p_mul_u(P a, P b) { return p_div255(simd::mullo(a, b)); }   // both in 
 // (mulhu(p + 383, 257)) >> 1, one add fewer: (floor(257 (p + 128) / 65536) + 1) >> 1 =
 // floor((257 (p + 383) + 1) / 131072), which equals floor(257 (p + 383) / 131072) unless
 // 257 (p + 383) = -1 mod 131072; no p in [0, 65025] is (checked exhaustively).
-#if defined(PIXLIT_PLATFORM_SIMD_AVX2_H)
-inline P p_half_div255(P p) { return simd::srl<1>(P{_mm256_mulhi_epu16((p + ps(383)).v, ps(257).v)}); }
-#elif defined(PIXLIT_PLATFORM_SIMD_SSE2_H)
-inline P p_half_div255(P p) { return simd::srl<1>(P{_mm_mulhi_epu16((p + ps(383)).v, ps(257).v)}); }
+#if defined(PIXLIT_PLATFORM_SIMD_AVX2_H) || defined(PIXLIT_PLATFORM_SIMD_SSE2_H)
+inline P p_half_div255(P p) { return simd::srl<1>(p_mulhi_u16(p + ps(383), ps(257))); }
 #else
 inline P p_half_div255(P p) { return simd::srl<1>(p_div255(p) + ps(1)); }
 #endif

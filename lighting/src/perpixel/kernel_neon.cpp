@@ -5,7 +5,7 @@
 #include <cstdint>
 #include <utility>
 
-#include "pixlit/platform/simd_neon.h"
+#include "pixlit/platform/simd_neonx2.h"
 #include "pixlit/raster/raster.h"
 #include "kernel_isa.h"
 #include "kernel_part.h"
@@ -15,7 +15,15 @@
 namespace pixlit {
 namespace lighting {
 namespace PIXLIT_PP_PART_NAME(k_neon) {
+// PIXLIT_PP_PAIRED_NEON (sources.cmake, PIXLIT_PP_PAIRED_LANES): blocks of 2 x neon's lanes
+// as two independent halves (simd_pair.h), whose dependency chains overlap; simd1 is one
+// block of the ISA, the lanes of the ISA-specific helpers (kernel_combiners.inl).
+namespace simd1 = ::pixlit::simd::neon;
+#if PIXLIT_PP_PAIRED_NEON
+namespace simd = ::pixlit::simd::neonx2;
+#else
 namespace simd = ::pixlit::simd::neon;
+#endif
 #include "kernel_tu.inl"
 }  // namespace k_neon (k_neon_p<N> in part N)
 namespace kpart = PIXLIT_PP_PART_NAME(k_neon);

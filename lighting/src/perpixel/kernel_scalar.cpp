@@ -16,6 +16,7 @@ namespace pixlit {
 namespace lighting {
 namespace PIXLIT_PP_PART_NAME(k_scalar) {
 namespace simd = ::pixlit::simd::scalar;
+namespace simd1 = ::pixlit::simd::scalar;   // single lanes: the footprint builds' kernel
 #include "kernel_tu.inl"
 }  // namespace k_scalar (k_scalar_p<N> in part N)
 namespace kpart = PIXLIT_PP_PART_NAME(k_scalar);
