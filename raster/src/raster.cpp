@@ -656,13 +656,50 @@ static_assert((2.0 * kMaxViewDimension + (static_cast<double>(kFastNdc) - 1.0) *
                   static_cast<double>((std::int32_t{1} << kCoordBits) - 1),
               "fast-path frame coordinates need no clamp");
 
-// Test (*) on clip-space vertex p.
+// 2^-126 <= w <= FLT_MAX on w's bits: positive floats order as their bits, and every
+// negative float, -0, Inf and NaN lies outside the unsigned range.
+inline bool fast_w_in_range(const float* p) noexcept {
+    std::uint32_t b;
+    std::memcpy(&b, p + 3, sizeof b);
+    const bool in = b - 0x00800000u <= 0x7F7FFFFFu - 0x00800000u;
+    return in;
+}
+
+#if defined(__GNUC__)
+// Test (*) on clip-space vertices a, b, c, the three |x|, |y|, |z| tests of a vertex in the
+// lanes of one 4-float vector (GCC vector extensions: SSE on x86-64, NEON on aarch64, scalar
+// code elsewhere). The same IEEE comparisons as the scalar form below: fl(|v| * s) <= w
+// with s = 1 / kFastNdc for x and y, 1 for z and w (lane 3 holds |w| <= w, implied by the
+// range test).
+using FastF4 = float __attribute__((vector_size(16)));
+using FastI4 = std::int32_t __attribute__((vector_size(16)));
+inline FastI4 fast_lanes(const float* p) noexcept {
+    FastF4 v;
+    std::memcpy(&v, p, sizeof v);
+    const FastF4 a = reinterpret_cast<FastF4>(reinterpret_cast<FastI4>(v) & 0x7FFFFFFF);   // |v|
+    const FastF4 s = {1.0f / kFastNdc, 1.0f / kFastNdc, 1.0f, 1.0f};
+    const FastF4 w = {p[3], p[3], p[3], p[3]};
+    return a * s <= w;
+}
+inline bool fast_inside3(const float* a, const float* b, const float* c) noexcept {
+    const FastI4 m = fast_lanes(a) & fast_lanes(b) & fast_lanes(c);
+    const bool xyz = (m[0] & m[1] & m[2]) != 0;
+    const bool wa = fast_w_in_range(a), wb = fast_w_in_range(b), wc = fast_w_in_range(c);
+    return xyz & wa & wb & wc;
+}
+#else
 inline bool fast_inside(const float* p) noexcept {
     const float x = p[0], y = p[1], z = p[2], w = p[3];
     constexpr float kInv = 1.0f / kFastNdc;
-    return (w >= 0x1p-126f) & (w <= 3.40282346638528859812e+38f) & (std::fabs(z) <= w) & (std::fabs(x) * kInv <= w) &
-           (std::fabs(y) * kInv <= w);
+    const bool wr = fast_w_in_range(p), zr = std::fabs(z) <= w;
+    const bool xr = std::fabs(x) * kInv <= w, yr = std::fabs(y) * kInv <= w;
+    return wr & zr & xr & yr;
 }
+inline bool fast_inside3(const float* a, const float* b, const float* c) noexcept {
+    const bool ia = fast_inside(a), ib = fast_inside(b), ic = fast_inside(c);
+    return ia & ib & ic;
+}
+#endif
 
 // The window vertex of p (which passed (*)) as process_triangle computes it: to_window and
 // snap_window operation for operation, snap without its clamp (see above).
@@ -694,7 +731,7 @@ int process_fast(const SetupContext& ctx, std::int32_t t, Emit&& emit) noexcept 
     const float* p3[3];
     for (int i = 0; i < 3; ++i) p3[i] = reinterpret_cast<const float*>(pos + indices[i] * pstride);
     // All three tests first, one branch: the three vertices' divisions then overlap.
-    if (!(fast_inside(p3[0]) & fast_inside(p3[1]) & fast_inside(p3[2]))) return -1;
+    if (!fast_inside3(p3[0], p3[1], p3[2])) return -1;
     for (int i = 0; i < 3; ++i) wv[i] = fast_vertex(ctx, p3[i]);
     if (ctx.nv > 0 || ctx.nf > 0) {
         for (int i = 0; i < 3; ++i) {
