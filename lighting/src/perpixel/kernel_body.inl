@@ -295,9 +295,11 @@ PIXLIT_SIMD_INLINE void bilinear_float(const pl::KernelTexture& t, F u, F v, F* 
 }
 
 // RGBA in [0, 255] as floats (nearest or bilinear on level 0; trilinear without
-// derivatives reads as bilinear).
+// derivatives reads as bilinear). Forced inline: GCC kept it inline at 8 lanes but not with
+// paired lanes, whose 64-byte vectors then went through memory per block (nearest float
+// rungs 5-9 % slower).
 template <int NC = 4>
-inline void fetch_float(const pl::KernelTexture& t, pl::TexFilter filter, F u, F v, F* out) {
+PIXLIT_SIMD_INLINE void fetch_float(const pl::KernelTexture& t, pl::TexFilter filter, F u, F v, F* out) {
     if (filter == pl::TexFilter::nearest) nearest_float<NC>(t, u, v, out);
     else bilinear_float<NC>(t, u, v, out);
 }

@@ -221,7 +221,8 @@ inline I rc_finish(const P acc[3], std::int32_t rc_alpha, const I tex[4]) {
 }
 
 // (L | V) from the interpolated vectors (Rc9 after conversion) -> Newton -> (L | H).
-inline void rc_newton_lh(const I l0[3], const I v0[3], P lh[3]) {
+// Forced inline (paired lanes: GCC called it out of line, as it never did at 8 lanes).
+PIXLIT_SIMD_INLINE void rc_newton_lh(const I l0[3], const I v0[3], P lh[3]) {
     P lv0[3], lv[3], h0[3], h1[3], h[3];
     for (int c = 0; c < 3; ++c) lv0[c] = p_clamp_s(pair(l0[c], v0[c]));
     p_newton(lv0, lv);
