@@ -50,8 +50,8 @@ PIXLIT_SIMD_INLINE void store_bytes(void* p, I32 a) {
     base::store_bytes(b + detail::kHalfBytes, a.hi);
 }
 
-// Partial access: the hi half's pointer is formed only when it has lanes to touch (p may
-// point at the last elements of an array).
+// Partial and masked access: the hi half's pointer is formed only when it has lanes to touch
+// (p may point at the last elements of an array).
 PIXLIT_SIMD_INLINE F32 load_partial_f32(const float* p, int n) {
     const int k = detail::clamp_lanes(n);
     if (k <= base::kLanes) return {base::load_partial_f32(p, k), base::set1_f32(0.0f)};
@@ -82,11 +82,11 @@ PIXLIT_SIMD_INLINE void store_partial(std::int32_t* p, I32 a, int n) {
 }
 PIXLIT_SIMD_INLINE void store_masked(float* p, M32 m, F32 a) {
     base::store_masked(p, m.lo, a.lo);
-    base::store_masked(p + base::kLanes, m.hi, a.hi);
+    if (base::any(m.hi)) base::store_masked(p + base::kLanes, m.hi, a.hi);
 }
 PIXLIT_SIMD_INLINE void store_masked(std::int32_t* p, M32 m, I32 a) {
     base::store_masked(p, m.lo, a.lo);
-    base::store_masked(p + base::kLanes, m.hi, a.hi);
+    if (base::any(m.hi)) base::store_masked(p + base::kLanes, m.hi, a.hi);
 }
 PIXLIT_SIMD_INLINE I32 load_u8(const std::uint8_t* p) { return {base::load_u8(p), base::load_u8(p + base::kLanes)}; }
 PIXLIT_SIMD_INLINE I32 load_u16(const std::uint16_t* p) { return {base::load_u16(p), base::load_u16(p + base::kLanes)}; }
