@@ -39,6 +39,11 @@ endif()
 option(PIXLIT_RASTER_SPECIALIZE "Raster depth pass specialised per depth function (speed over code size)" ${_pixlit_raster_specialize})
 option(PIXLIT_WERROR "Treat warnings as errors" OFF)
 set(PIXLIT_SANITIZE "" CACHE STRING "Sanitizers for every pixlit target, e.g. address,undefined")
+# Extra options for the per-pixel kernel translation units only (lighting/CMakeLists.txt). The
+# sanitize preset compiles them at -O0: under ASan a scalar kernel part took 249 s at -O1 and
+# takes 44 s at -O0, and ASan checks every access at -O0 too. Only these: the raster shaders
+# and the lane tests at -O0 made the raster and platform suites ten times slower.
+set(PIXLIT_PERPIXEL_KERNEL_OPTIONS "" CACHE STRING "Extra compile options for the per-pixel kernel translation units, e.g. -O0")
 
 # How the test suites run. A cross build runs them through CMAKE_CROSSCOMPILING_EMULATOR (set
 # by the toolchain files in cmake/toolchains/); PIXLIT_TEST_EMULATOR does the same for a

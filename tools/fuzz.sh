@@ -28,9 +28,16 @@ if [ -z "$cc" ] || [ -z "$cxx" ]; then
   exit 1
 fi
 
+# Replaying only (0 s, as CI does): the per-pixel kernels are compiled at
+# -O0, which cut their sanitized, coverage-instrumented compile from minutes to seconds; a
+# replay runs each input once, so their speed does not matter. Fuzzing compiles them optimised
+# (executions per second). Switching between the two recompiles the kernels.
+kernel_opts=
+[ "$secs" = 0 ] && kernel_opts=-O0
 if [ ! -f "$build/CMakeCache.txt" ]; then
   if ! cmake -S "$root/tests/fuzz" -B "$build" -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo \
       -DCMAKE_C_COMPILER="$cc" -DCMAKE_CXX_COMPILER="$cxx" -DPIXLIT_WERROR=ON \
+      -DPIXLIT_PERPIXEL_KERNEL_OPTIONS="$kernel_opts" \
       >"$root/build-fuzz.configure.log" 2>&1; then
     cat "$root/build-fuzz.configure.log" >&2
     echo "pixlit fuzz.sh: CONFIGURE FAILED" >&2
@@ -38,7 +45,8 @@ if [ ! -f "$build/CMakeCache.txt" ]; then
   fi
   mv "$root/build-fuzz.configure.log" "$build/configure.log"
 else
-  cmake "$build" >/dev/null || { echo "pixlit fuzz.sh: CONFIGURE FAILED" >&2; exit 1; }
+  cmake "$build" -DPIXLIT_PERPIXEL_KERNEL_OPTIONS="$kernel_opts" >/dev/null ||
+    { echo "pixlit fuzz.sh: CONFIGURE FAILED" >&2; exit 1; }
 fi
 
 targets=()
