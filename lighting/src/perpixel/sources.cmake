@@ -166,9 +166,10 @@ endif()
 # lanes, blocks of twice the ISA's width as two independent halves (platform simd_pair.h):
 # a block's ~200-cycle dependency chain leaves a wide core idle, two chains overlap. Same
 # bytes either way (the fixed-point rungs' golden CRCs, the float rungs' same IEEE ops per
-# lane). Default from docs/per-pixel.md "Fifth session: paired lanes" (measured on the AVX2
-# host). The scalar kernel (bare metal, footprint) keeps single lanes.
-set(PIXLIT_PP_PAIRED_LANES "avx2;sse2;neon" CACHE STRING
+# lane). Default: the ISAs measured faster (docs/per-pixel.md "Fifth session: paired lanes":
+# 1.05-1.52x per rung on the AVX2 host, AVX2 and SSE2); neon is tested (qemu) but not timed,
+# so it is opt-in. The scalar kernel (bare metal, footprint) keeps single lanes.
+set(PIXLIT_PP_PAIRED_LANES "sse2;avx2" CACHE STRING
     "ISAs whose per-pixel kernels use paired lanes (any of sse2 avx2 neon; empty for none)")
 foreach(_isa IN LISTS PIXLIT_PP_PAIRED_LANES)
   if(NOT _isa MATCHES "^(sse2|avx2|neon)$")
