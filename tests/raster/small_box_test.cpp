@@ -101,8 +101,15 @@ TEST_CASE("raster: the small-box path gives the bytes and statistics of the gene
     TestRasterizer ref_r(arena), r(arena);
     int compared = 0;
     std::uint64_t shaded = 0;
+#if defined(PIXLIT_RASTER_TEST_EMULATED)
+    // qemu-user: a third of the triangles (still several flushes of the 400-triangle arena);
+    // every configuration, ISA and thread count is still compared.
+    const int triangles = static_cast<int>(scaled_count(500, 150));
+#else
+    const int triangles = static_cast<int>(scaled_count(1500, 150));
+#endif
     for (const Case& k : cases) {
-        const Mesh m = small_scene(77 + static_cast<std::uint64_t>(k.w), static_cast<int>(scaled_count(1500, 150)), k.vp);
+        const Mesh m = small_scene(77 + static_cast<std::uint64_t>(k.w), triangles, k.vp);
         for (PixelFormat cf : formats)
             for (DepthFormat df : depths)
                 for (pr::DepthFunc f : funcs)
