@@ -359,7 +359,7 @@ TEST_CASE("lanes: neon matches scalar") { run_backend_test(neon_backend(), Isa::
 // The paired backends (simd_pair.h) against the scalar semantics at the doubled width: the
 // same op list and the same references, so pack/widen/unpack lane orders, partial and masked
 // memory, masks, iota and gathers are checked across the two halves.
-TEST_CASE("lanes: scalarx2 matches scalar") { run_backend_test(scalarx2_backend(), Isa::scalar, 4); }
+TEST_CASE("lanes: scalarx2 matches scalar") { run_backend_test(scalarx2_backend(), Isa::scalar, scalar_backend().lanes); }
 #if PIXLIT_ENABLE_SSE2
 TEST_CASE("lanes: sse2x2 matches scalar") { run_backend_test(sse2x2_backend(), Isa::sse2, sse2_backend().lanes); }
 #endif
