@@ -323,6 +323,29 @@ inline WindowVertex snap_window(const SetupContext& ctx, const WindowPoint& p, d
     return {snap(p.fx), snap(p.fy), window_depth(ctx, p.nz), q};
 }
 
+// The float and fixed varyings of vertex `index` into out (both set-up paths); false if a
+// float varying is not finite.
+inline bool fetch_attributes(const SetupContext& ctx, std::uint32_t index, ClipVertex* out) noexcept {
+    const VertexInput& v = ctx.call->vertices;
+    bool ok = true;
+    if (ctx.nv > 0) {
+        const float* a = reinterpret_cast<const float*>(reinterpret_cast<const std::uint8_t*>(v.varyings) +
+                                                        static_cast<std::size_t>(index) *
+                                                            static_cast<std::size_t>(v.varying_stride_bytes));
+        for (std::int32_t k = 0; k < ctx.nv; ++k) {
+            out->v[k] = static_cast<double>(a[k]);
+            ok = ok && finite(out->v[k]);
+        }
+    }
+    if (ctx.nf > 0) {
+        const std::int32_t* a = reinterpret_cast<const std::int32_t*>(
+            reinterpret_cast<const std::uint8_t*>(v.fixed_varyings) +
+            static_cast<std::size_t>(index) * static_cast<std::size_t>(v.fixed_stride_bytes));
+        for (std::int32_t k = 0; k < ctx.nf; ++k) out->f[k] = static_cast<double>(a[k]);
+    }
+    return ok;
+}
+
 void fetch(const SetupContext& ctx, std::uint32_t index, ClipVertex* out) noexcept {
     const VertexInput& v = ctx.call->vertices;
     const float* p = reinterpret_cast<const float*>(reinterpret_cast<const std::uint8_t*>(v.positions) +
@@ -344,18 +367,9 @@ void fetch(const SetupContext& ctx, std::uint32_t index, ClipVertex* out) noexce
         out->z *= out->s;
         out->w *= out->s;
     }
-    if (ctx.nv > 0) {
-        const float* a = reinterpret_cast<const float*>(reinterpret_cast<const std::uint8_t*>(v.varyings) +
-                                                        static_cast<std::size_t>(index) *
-                                                            static_cast<std::size_t>(v.varying_stride_bytes));
-        for (std::int32_t k = 0; k < ctx.nv; ++k) out->v[k] = static_cast<double>(a[k]);
-    }
-    if (ctx.nf > 0) {
-        const std::int32_t* a = reinterpret_cast<const std::int32_t*>(
-            reinterpret_cast<const std::uint8_t*>(v.fixed_varyings) +
-            static_cast<std::size_t>(index) * static_cast<std::size_t>(v.fixed_stride_bytes));
-        for (std::int32_t k = 0; k < ctx.nf; ++k) out->f[k] = static_cast<double>(a[k]);
-    }
+    // The general path rejects non-finite varyings itself, before and after clipping
+    // (process_triangle).
+    (void)fetch_attributes(ctx, index, out);
 }
 
 // Fills rec (record_stride bytes) for window triangle (a, b, c) with clip vertices (ca, cb,
@@ -733,29 +747,9 @@ int process_fast(const SetupContext& ctx, std::int32_t t, Emit&& emit) noexcept 
     // All three tests first, one branch: the three vertices' divisions then overlap.
     if (!fast_inside3(p3[0], p3[1], p3[2])) return -1;
     for (int i = 0; i < 3; ++i) wv[i] = fast_vertex(ctx, p3[i]);
-    if (ctx.nv > 0 || ctx.nf > 0) {
-        for (int i = 0; i < 3; ++i) {
-            const std::uint32_t index = indices[i];
-            ClipVertex& c = cv[i];
-            if (ctx.nv > 0) {
-                const float* a = reinterpret_cast<const float*>(reinterpret_cast<const std::uint8_t*>(vin.varyings) +
-                                                                static_cast<std::size_t>(index) *
-                                                                    static_cast<std::size_t>(vin.varying_stride_bytes));
-                bool ok = true;
-                for (std::int32_t k = 0; k < ctx.nv; ++k) {
-                    c.v[k] = static_cast<double>(a[k]);
-                    ok = ok && finite(c.v[k]);
-                }
-                if (!ok) return -1;
-            }
-            if (ctx.nf > 0) {
-                const std::int32_t* a = reinterpret_cast<const std::int32_t*>(
-                    reinterpret_cast<const std::uint8_t*>(vin.fixed_varyings) +
-                    static_cast<std::size_t>(index) * static_cast<std::size_t>(vin.fixed_stride_bytes));
-                for (std::int32_t k = 0; k < ctx.nf; ++k) c.f[k] = static_cast<double>(a[k]);
-            }
-        }
-    }
+    if (ctx.nv > 0 || ctx.nf > 0)
+        for (int i = 0; i < 3; ++i)
+            if (!fetch_attributes(ctx, indices[i], &cv[i])) return -1;
     PIXLIT_RASTER_STAT(ctx.stats, triangles_in, 1);
     const WindowVertex* w3[3] = {&wv[0], &wv[1], &wv[2]};
     const ClipVertex* c3[3] = {&cv[0], &cv[1], &cv[2]};
