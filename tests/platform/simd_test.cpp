@@ -371,54 +371,37 @@ TEST_CASE("lanes: neonx2 matches scalar") { run_backend_test(neonx2_backend(), I
 #endif
 
 TEST_CASE("lanes: every SIMD backend this CPU supports is tested") {
-    // Runs any supported backend whose own test case was filtered out, so that this test
-    // alone proves the lane layer is not passing vacuously.
+    // Runs any supported backend, and its pair (simd_pair.h), whose own test case was filtered
+    // out, so that this test alone proves the lane layer is not passing vacuously. Scalar is
+    // the reference: only its pair is checked, on every target.
     const struct {
         Isa isa;
-        LaneBackend (*get)() noexcept;
+        LaneBackend (*single)() noexcept;
+        LaneBackend (*pair)() noexcept;
     } compiled[] = {
+        {Isa::scalar, &scalar_backend, &scalarx2_backend},
 #if PIXLIT_ENABLE_SSE2
-        {Isa::sse2, &sse2_backend},
+        {Isa::sse2, &sse2_backend, &sse2x2_backend},
 #endif
 #if PIXLIT_ENABLE_AVX2
-        {Isa::avx2, &avx2_backend},
+        {Isa::avx2, &avx2_backend, &avx2x2_backend},
 #endif
 #if PIXLIT_ENABLE_NEON
-        {Isa::neon, &neon_backend},
+        {Isa::neon, &neon_backend, &neonx2_backend},
 #endif
-        {Isa::scalar, nullptr},
     };
-    unsigned expected = 0;
+    unsigned expected = 0, expected_pairs = 0;
     for (const auto& entry : compiled) {
-        if (entry.get == nullptr || !pixlit::isa_supported(entry.isa)) continue;
-        expected |= 1u << static_cast<unsigned>(entry.isa);
-        if (!((g_ran_mask >> static_cast<unsigned>(entry.isa)) & 1u)) run_backend_test(entry.get(), entry.isa);
+        if (!pixlit::isa_supported(entry.isa)) continue;
+        const unsigned bit = 1u << static_cast<unsigned>(entry.isa);
+        if (entry.isa != Isa::scalar) {
+            expected |= bit;
+            if (!(g_ran_mask & bit)) run_backend_test(entry.single(), entry.isa);
+        }
+        expected_pairs |= bit;
+        if (!(g_ran_pair_mask & bit)) run_backend_test(entry.pair(), entry.isa, entry.single().lanes);
     }
     CHECK(g_ran_mask == expected);
-    // The pair of every backend run above, and scalarx2 on every target.
-    const struct {
-        Isa isa;
-        LaneBackend (*get)() noexcept;
-        LaneBackend (*base)() noexcept;
-    } pairs[] = {
-        {Isa::scalar, &scalarx2_backend, &scalar_backend},
-#if PIXLIT_ENABLE_SSE2
-        {Isa::sse2, &sse2x2_backend, &sse2_backend},
-#endif
-#if PIXLIT_ENABLE_AVX2
-        {Isa::avx2, &avx2x2_backend, &avx2_backend},
-#endif
-#if PIXLIT_ENABLE_NEON
-        {Isa::neon, &neonx2_backend, &neon_backend},
-#endif
-    };
-    unsigned expected_pairs = 0;
-    for (const auto& entry : pairs) {
-        if (!pixlit::isa_supported(entry.isa)) continue;
-        expected_pairs |= 1u << static_cast<unsigned>(entry.isa);
-        if (!((g_ran_pair_mask >> static_cast<unsigned>(entry.isa)) & 1u))
-            run_backend_test(entry.get(), entry.isa, entry.base().lanes);
-    }
     CHECK(g_ran_pair_mask == expected_pairs);
     CHECK(((g_ran_pair_mask >> static_cast<unsigned>(Isa::scalar)) & 1u) == 1u);
     doctest::String ran;
