@@ -39,6 +39,14 @@ int vectors_per_op_default() {
     return n;
 }
 const int kVectorsPerOp = vectors_per_op_default();
+// A pair backend (simd_pair.h) runs its base backend's operations, which the base's own test
+// checks at kVectorsPerOp, on each half: what is new is the half order and the cross-half
+// operations, and a wrong one (pack_i16 halves swapped, a wrong mask_from_bits) failed 58-99 %
+// of vectors when injected. A fifth of the vectors (at least 1000) finds those.
+const int kPairVectorsPerOp = kVectorsPerOp / 5 > 1000 ? kVectorsPerOp / 5 : 1000;
+// With PIXLIT_FORCE_ISA set, the non-vacuity test re-runs backends that the uncapped run of
+// the same binary checked in full: it only has to show that they run and pass.
+constexpr int kForcedVectorsPerOp = 1000;
 
 struct OpInfo {
     const char* name;
@@ -332,9 +340,10 @@ void run_backend_test(const LaneBackend& be, Isa isa, int base_lanes = 0) {
     CHECK(be.isa == isa);
     // A pair backend has exactly twice its base's lanes (simd_pair.h).
     if (base_lanes > 0) CHECK(be.lanes == 2 * base_lanes);
-    const long bad = check_backend(be);
+    const int vectors = pixlit::isa_forced() ? kForcedVectorsPerOp : base_lanes > 0 ? kPairVectorsPerOp : kVectorsPerOp;
+    const long bad = check_backend(be, vectors);
     (base_lanes > 0 ? g_ran_pair_mask : g_ran_mask) |= 1u << static_cast<unsigned>(isa);
-    MESSAGE(doctest::String(be.name), " lane test ran: ", be.lanes, " lanes, ", kOpCount, " ops x ", kVectorsPerOp,
+    MESSAGE(doctest::String(be.name), " lane test ran: ", be.lanes, " lanes, ", kOpCount, " ops x ", vectors,
             " vectors, ", bad, " mismatches", doctest::String(be.flushes_denormals ? " (flushes denormals)" : ""));
 }
 
