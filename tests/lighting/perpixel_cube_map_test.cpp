@@ -106,8 +106,16 @@ TEST_CASE("cube map: generation rejects bad arguments without writing") {
 
 TEST_CASE("cube map: max angular error per face size and filter, incl. edges and corners") {
     std::vector<std::uint8_t> buf(cube::cube_map_bytes(cube::kMaxFaceSize));
-    const int n_random = static_cast<int>(2000000u / pixlit_test::kScaleDiv);
-    const int n_edge = static_cast<int>(200000u / pixlit_test::kScaleDiv);
+    // 2.2 million directions per face size and filter natively. Emulated hosted targets run an
+    // eighth (275,000): the lookups are the same IEEE float code on every target, so the host
+    // run finds the maximum and the target run checks that its own build stays within it.
+#if defined(PIXLIT_LIGHTING_TEST_EMULATED) && !PIXLIT_BARE_METAL
+    constexpr std::uint32_t kDiv = 8;
+#else
+    constexpr std::uint32_t kDiv = pixlit_test::kScaleDiv;
+#endif
+    const int n_random = static_cast<int>(2000000u / kDiv);
+    const int n_edge = static_cast<int>(200000u / kDiv);
     for (int li = 0; li < 6; ++li) {
         const std::int32_t size = 8 << li;
         cube::CubeMapView m;
