@@ -12,6 +12,7 @@
 #include "pixlit/lighting/animation.h"
 #include "pixlit/lighting/frame_diagnostics.h"
 #include "pixlit/lighting/tangent_frame.h"
+#include "test_scale.h"
 
 using namespace pixlit;
 
@@ -170,7 +171,11 @@ TEST_CASE("animated flag: Jacobian frames match recomputation and stay within bo
                           nv, 0};
     const FlagWave wave{0.08f, 0.9f, 1.3f, 1.5f};
     double worst_normal = 0.0, worst_tangent = 0.0;
-    for (float time : {0.0f, 0.37f, 1.1f, 2.9f}) {
+    // Four phases of the wave; bare metal (soft float on Cortex-M3: 17 s for four) runs two.
+    const float times[] = {0.0f, 1.1f, 0.37f, 2.9f};
+    const int n_times = static_cast<int>(pixlit::test::scaled_count(4, 2));
+    for (int ti = 0; ti < n_times; ++ti) {
+        const float time = times[ti];
         REQUIRE(animate_flag(rest.mesh, wave, time, out) == Status::ok);
         Mesh m = rest.mesh;
         m.positions = pos.data();
