@@ -31,6 +31,13 @@
 #define PIXLIT_RASTER_INLINE inline
 #endif
 #endif
+#ifndef PIXLIT_RASTER_LAMBDA_INLINE
+#if defined(__GNUC__)
+#define PIXLIT_RASTER_LAMBDA_INLINE __attribute__((always_inline))
+#else
+#define PIXLIT_RASTER_LAMBDA_INLINE
+#endif
+#endif
 
 namespace raster_traverse {
 
@@ -364,8 +371,6 @@ struct RowBlocks {
     std::int32_t rows = 0;       // rows in the chunk
     std::int32_t tile_y = 0;
     float zt = 0.0f, zdy = 0.0f;  // z plane at the tile origin and per row
-    float zdx = 0.0f;            // small_rows: z plane per pixel in x
-    std::int32_t o_begin = 0;    // small_rows: tile x offset of block 0
     const float* zx = nullptr;   // dx * (x - tile_x) for the z plane, from x = bx_begin
     float zmin = 0.0f, zmax = 1.0f;
     std::uint8_t* depth = nullptr;       // depth bytes of (bx_begin, py) (advanced per call)
@@ -717,83 +722,134 @@ inline constexpr std::int32_t kSmallSpan = 16;
 inline constexpr std::int32_t kSmallBlocks = kSmallSpan / kN;
 static_assert(kSmallBlocks >= 1 && kSmallBlocks * kN <= pr::kTileSize, "a small span fits a tile");
 
+// A block count of 1 known at compile time (small_rows' row loop).
+struct OneBlock {
+    constexpr operator std::int32_t() const { return 1; }
+};
+
+// Per-job inputs of small_rows (constant over a tile job's triangles).
+struct SmallJob {
+    const pr::TileJob* job = nullptr;
+    RowMasks* out = nullptr;
+    std::ptrdiff_t cbpp = 0, dbpp = 0;   // colour and depth bytes per pixel (dbpp 0: no depth)
+    std::uint32_t paint = 0;             // paint passes: the packed colour as stored
+    std::uint64_t painted = 0;           // paint passes: lanes painted so far
+};
+
+// The whole small-box pass of one triangle in one tile: its edge start values, z plane and
+// row pointers are formed here from the record (the operations rasterize_tile forms them
+// with for depth_rows), so that they stay in registers (no RowBlocks round trip, no spills
+// in rasterize_tile's loop). Box: blocks [bx_begin, bx_begin + nb kN) x rows [ry0, ry0 + rows).
 template <DepthKind DK, int F, bool Paint>
-inline std::uint64_t small_rows(RowBlocks& r, RowMasks& out) {
+inline std::uint64_t small_rows(SmallJob& sj, const pr::TriangleRecord& tri, std::int32_t bx_begin, std::int32_t nb,
+                                std::int32_t ry0, std::int32_t rows) {
     constexpr std::ptrdiff_t kDepthBytes = DK == DepthKind::d16 ? 2 : 4;
+    const pr::TileJob& job = *sj.job;
     const simd::I32 minus1 = simd::set1_i32(-1);
+    // Edge values of block 0's lanes in row ry0, modulo 2^32 (exact: raster.h).
+    const simd::I32 lanes_x = simd::set1_i32(bx_begin) + simd::iota_i32(0);
+    const auto start = [&](int k) {
+        const std::uint32_t c0 = tri.ec_lo[k] + static_cast<std::uint32_t>(tri.eb[k]) * static_cast<std::uint32_t>(ry0);
+        return simd::set1_i32(static_cast<std::int32_t>(c0)) + simd::mullo(simd::set1_i32(tri.ea[k]), lanes_x);
+    };
     const auto step = [](std::int32_t a) {
         return simd::set1_i32(static_cast<std::int32_t>(static_cast<std::uint32_t>(a) * static_cast<std::uint32_t>(kN)));
     };
-    simd::I32 r0 = r.erow[0], r1 = r.erow[1], r2 = r.erow[2];
-    const simd::I32 s0 = step(r.ea[0]), s1 = step(r.ea[1]), s2 = step(r.ea[2]);
-    const simd::I32 t0 = simd::set1_i32(r.eb[0]), t1 = simd::set1_i32(r.eb[1]), t2 = simd::set1_i32(r.eb[2]);
-    const std::int32_t nb = r.nb, rows = r.rows;
-    const float zdy = r.zdy;
-    const simd::F32 zmin = simd::set1_f32(r.zmin), zmax = simd::set1_f32(r.zmax);
+    simd::I32 r0 = start(0), r1 = start(1), r2 = start(2);
+    const simd::I32 s0 = step(tri.ea[0]), s1 = step(tri.ea[1]), s2 = step(tri.ea[2]);
+    const simd::I32 t0 = simd::set1_i32(tri.eb[0]), t1 = simd::set1_i32(tri.eb[1]), t2 = simd::set1_i32(tri.eb[2]);
+    // The z plane of the triangle's first tile was formed at setup (same operations); other
+    // tiles evaluate it here.
+    float zt, zdx, zdy;
+    if ((tri.min_x >> pr::kTileShift) * pr::kTileSize == job.tile_x &&
+        (tri.min_y >> pr::kTileShift) * pr::kTileSize == job.tile_y) {
+        zt = tri.zt;
+        zdx = tri.zdx;
+        zdy = tri.zdy;
+    } else {
+        const TilePlane zp = tile_plane(tri.z, tri, job.tile_x, job.tile_y);
+        zt = zp.t;
+        zdx = zp.dx;
+        zdy = zp.dy;
+    }
+    const simd::F32 zmin = simd::set1_f32(job.depth_min), zmax = simd::set1_f32(job.depth_max);
     simd::F32 zx[kSmallBlocks];
     {
         const simd::F32 lane_f = simd::iota_f32(0.0f);
-        const simd::F32 d = simd::set1_f32(r.zdx);
+        const simd::F32 d = simd::set1_f32(zdx);
+        const std::int32_t o_begin = bx_begin - job.tile_x;
         for (std::int32_t b = 0; b < nb; ++b)
-            zx[b] = d * (simd::set1_f32(static_cast<float>(r.o_begin + b * kN)) + lane_f);
+            zx[b] = d * (simd::set1_f32(static_cast<float>(o_begin + b * kN)) + lane_f);
     }
-    std::uint8_t* depth = r.depth;
-    const std::ptrdiff_t depth_stride = r.depth_stride;
-    const bool depth_write = r.depth_write;
-    const pr::DepthFunc func = r.depth_func;
-    std::uint8_t* color = r.color;
-    const std::ptrdiff_t color_stride = r.color_stride;
-    const simd::I32 paint_v = simd::set1_i32(static_cast<std::int32_t>(r.paint));
-    std::uint32_t* const out_cover = out.cover;
-    std::uint32_t* const out_pass = out.pass;
-    float* const out_z = out.z;
+    const std::int32_t vy0 = ry0 - job.color.origin_y;   // view row of the first row
+    std::uint8_t* depth = sj.dbpp != 0 ? job.depth.row(vy0) + static_cast<std::ptrdiff_t>(bx_begin - job.depth.origin_x) * sj.dbpp
+                                       : nullptr;
+    const std::ptrdiff_t depth_stride = sj.dbpp != 0 ? job.depth.stride_bytes : 0;
+    const bool depth_write = job.depth_write;
+    const pr::DepthFunc func = job.depth_func;
+    std::uint8_t* color = job.color.row(vy0) + static_cast<std::ptrdiff_t>(bx_begin - job.color.origin_x) * sj.cbpp;
+    const std::ptrdiff_t color_stride = job.color.stride_bytes;
+    const simd::I32 paint_v = simd::set1_i32(static_cast<std::int32_t>(sj.paint));
+    std::uint32_t* const out_cover = sj.out->cover;
+    std::uint32_t* const out_pass = sj.out->pass;
+    float* const out_z = sj.out->z;
     std::uint64_t failed = 0, painted = 0;
-    const std::int32_t j0 = r.py - r.tile_y;
-    for (std::int32_t row = 0; row < rows; ++row) {
-        // The row term as depth_rows forms it: zt + zdy * fl(py - tile_y).
-        const simd::F32 zrow = simd::set1_f32(r.zt + zdy * static_cast<float>(j0 + row));
-        simd::I32 e0 = r0, e1 = r1, e2 = r2;
-        for (std::int32_t b = 0; b < nb; ++b) {
-            const simd::M32 cover = (e0 | e1 | e2) > minus1;   // every e >= 0: no sign bit in the OR
-            e0 = e0 + s0;
-            e1 = e1 + s1;
-            e2 = e2 + s2;
-            std::uint32_t mask = simd::movemask(cover);
-            const simd::F32 z = simd::max(simd::min(zrow + zx[b], zmax), zmin);
-            simd::M32 pass = cover;
-            if constexpr (DK != DepthKind::none) {
-                const std::uint32_t before = mask;
-                mask = depth_block<DK, F, true>(depth + b * kN * kDepthBytes, cover, mask, z, depth_write, 0, kN, func,
-                                                pass);
-                if (kFastPopcount || before != mask) failed += count_bits(before & ~mask);
+    const std::int32_t j0 = ry0 - job.tile_y;
+    // The row loop with the block count nbv: a compile-time 1 (OneBlock, the common case of
+    // one block per row: no inner loop, fewer live vectors) or the run-time nb. Forced
+    // inline: outlined (GCC does so for the scalar lanes), the captures live in memory.
+    const auto run = [&](auto nbv) PIXLIT_RASTER_LAMBDA_INLINE {
+        const std::int32_t nbk = nbv;
+        for (std::int32_t row = 0; row < rows; ++row) {
+            // The row term as depth_rows forms it: zt + zdy * fl(py - tile_y).
+            const simd::F32 zrow = simd::set1_f32(zt + zdy * static_cast<float>(j0 + row));
+            simd::I32 e0 = r0, e1 = r1, e2 = r2;
+            for (std::int32_t b = 0; b < nbk; ++b) {
+                const simd::M32 cover = (e0 | e1 | e2) > minus1;   // every e >= 0: no sign bit in the OR
+                e0 = e0 + s0;
+                e1 = e1 + s1;
+                e2 = e2 + s2;
+                std::uint32_t mask = simd::movemask(cover);
+                const simd::F32 z = simd::max(simd::min(zrow + zx[b], zmax), zmin);
+                simd::M32 pass = cover;
+                if constexpr (DK != DepthKind::none) {
+                    const std::uint32_t before = mask;
+                    mask = depth_block<DK, F, true>(depth + b * kN * kDepthBytes, cover, mask, z, depth_write, 0, kN, func,
+                                                    pass);
+                    if (kFastPopcount || before != mask) failed += count_bits(before & ~mask);
+                }
+                if constexpr (Paint) {
+                    std::uint8_t* c = color + static_cast<std::ptrdiff_t>(b) * kN * 4;
+                    simd::store_bytes(c, simd::select(pass, paint_v, simd::load_bytes(c)));
+                    if (kFastPopcount || mask != 0) painted += count_bits(mask);
+                } else {
+                    const std::int32_t m = row * nbk + b;
+                    out_cover[m] = simd::movemask(cover);
+                    out_pass[m] = mask;
+                    simd::store(out_z + m * kN, z);
+                }
             }
-            if constexpr (Paint) {
-                std::uint8_t* c = color + static_cast<std::ptrdiff_t>(b) * kN * 4;
-                simd::store_bytes(c, simd::select(pass, paint_v, simd::load_bytes(c)));
-                if (kFastPopcount || mask != 0) painted += count_bits(mask);
-            } else {
-                const std::int32_t m = row * nb + b;
-                out_cover[m] = simd::movemask(cover);
-                out_pass[m] = mask;
-                simd::store(out_z + m * kN, z);
-            }
+            r0 = r0 + t0;
+            r1 = r1 + t1;
+            r2 = r2 + t2;
+            depth += depth_stride;
+            if constexpr (Paint) color += color_stride;
         }
-        r0 = r0 + t0;
-        r1 = r1 + t1;
-        r2 = r2 + t2;
-        depth += depth_stride;
-        if constexpr (Paint) color += color_stride;
-    }
-    r.painted += painted;
+    };
+    if (nb == 1) run(OneBlock{});
+    else run(nb);
+    sj.painted += painted;
     return failed;
 }
 
 using DepthRowsFn = std::uint64_t (*)(RowBlocks&, RowMasks&);
+using SmallRowsFn = std::uint64_t (*)(SmallJob&, const pr::TriangleRecord&, std::int32_t, std::int32_t, std::int32_t,
+                                      std::int32_t);
 
 // [0]: no live edge, [1]: 1..3 live edges; small: small_rows (null: none, bare metal).
 struct DepthRowsFns {
     DepthRowsFn fn[2];
-    DepthRowsFn small;
+    SmallRowsFn small;
 };
 
 // PIXLIT_RASTER_SMALL_BOXES 0 turns the small-box path off (tests/raster/small_box_test.cpp
@@ -1011,7 +1067,7 @@ void rasterize_tile(const Shader& shader, const pr::TileJob& job, pr::RasterStat
     DepthRowsFns depth_fns;
     if constexpr (kCanPaint) depth_fns = paint ? depth_rows_for<true>(job) : depth_rows_for<false>(job);
     else depth_fns = depth_rows_for<false>(job);
-    const DepthRowsFn small_pass = depth_fns.small;
+    const SmallRowsFn small_pass = depth_fns.small;
     const std::ptrdiff_t cbpp = ::pixlit::bytes_per_pixel(job.color.format);
     const std::ptrdiff_t dbpp = job.has_depth ? ::pixlit::bytes_per_depth(job.depth.format) : 0;
 
@@ -1031,6 +1087,12 @@ void rasterize_tile(const Shader& shader, const pr::TileJob& job, pr::RasterStat
     rb.depth_stride = job.has_depth ? job.depth.stride_bytes : 0;
     rb.paint = paint_color;
     rb.painted = 0;
+    SmallJob sj;
+    sj.job = &job;
+    sj.out = &rm;
+    sj.cbpp = cbpp;
+    sj.dbpp = dbpp;
+    sj.paint = paint_color;
     ShadeRows sr;
     sr.tile_y = job.tile_y;
     sr.color_stride = job.color.stride_bytes;
@@ -1053,14 +1115,38 @@ void rasterize_tile(const Shader& shader, const pr::TileJob& job, pr::RasterStat
         const std::uint8_t* drow = job.has_depth ? job.depth.row(job.y0 - job.depth.origin_y) +
                                                        static_cast<std::ptrdiff_t>(job.x0 - job.depth.origin_x) * dbpp
                                                  : nullptr;
-        for (std::int32_t y = job.y0; y < job.y1; ++y) {
-            for (std::ptrdiff_t o = 0; o < cbytes; o += 64) __builtin_prefetch(crow + o, 1);
-            __builtin_prefetch(crow + cbytes - 1, 1);
-            crow += job.color.stride_bytes;
-            if (drow != nullptr) {
-                for (std::ptrdiff_t o = 0; o < dbytes; o += 64) __builtin_prefetch(drow + o, 1);
-                __builtin_prefetch(drow + dbytes - 1, 1);
-                drow += job.depth.stride_bytes;
+        // A job row of at most 256 bytes (32-bit colour or depth: kTileSize * 4) is reached
+        // by five fixed offsets 0, 64, 128, 192 and its last byte (clamped to it): no gap
+        // exceeds 64, so every line the row touches holds one. No inner loop per row (its
+        // compare and branch per line cost ~50 instructions per small triangle). Wider rows
+        // (rgba_f32) keep the loop.
+        static_assert(pr::kTileSize * 4 <= 4 * 64, "five prefetches reach a 32-bit job row's lines");
+        const auto offsets = [](std::ptrdiff_t bytes, std::ptrdiff_t* o) {
+            for (int i = 0; i < 4; ++i) o[i] = 64 * i < bytes - 1 ? 64 * i : bytes - 1;
+            o[4] = bytes - 1;
+        };
+        std::ptrdiff_t co[5], dof[5];
+        offsets(cbytes, co);
+        offsets(dbytes, dof);
+        const std::ptrdiff_t cstride = job.color.stride_bytes;
+        if (cbytes <= 256) {
+            for (std::int32_t y = job.y0; y < job.y1; ++y) {
+                for (int i = 0; i < 5; ++i) __builtin_prefetch(crow + co[i], 1);
+                crow += cstride;
+            }
+        } else {
+            for (std::int32_t y = job.y0; y < job.y1; ++y) {
+                for (std::ptrdiff_t o = 0; o < cbytes; o += 64) __builtin_prefetch(crow + o, 1);
+                __builtin_prefetch(crow + cbytes - 1, 1);
+                crow += cstride;
+            }
+        }
+        static_assert(pr::kTileSize * 4 <= 256, "a depth job row is at most 256 bytes");
+        if (drow != nullptr) {
+            const std::ptrdiff_t dstride = job.depth.stride_bytes;
+            for (std::int32_t y = job.y0; y < job.y1; ++y) {
+                for (int i = 0; i < 5; ++i) __builtin_prefetch(drow + dof[i], 1);
+                drow += dstride;
             }
         }
     }
@@ -1098,38 +1184,10 @@ void rasterize_tile(const Shader& shader, const pr::TileJob& job, pr::RasterStat
         const std::int32_t o_begin = bx_begin - job.tile_x, o_end = o_begin + nb * kN;
         const std::int32_t vy0 = ry0 - job.color.origin_y;   // view row of the first row
         const pr::PlaneSetup* planes = pr::record_planes(tri);
-        rb.py = ry0;
-        rb.nb = nb;
         const bool small = small_pass != nullptr && tri->small && nb <= kSmallBlocks && bx_begin >= job.x0 &&
                            bx_begin + nb * kN <= job.x1 && (ry1 - ry0) * nb <= kChunkFloats / kN;
         if (small) {
-            // Edge values of block 0's lanes in row ry0, modulo 2^32 (exact: raster.h).
-            const simd::I32 lanes_x = simd::set1_i32(bx_begin) + lane_i;
-            for (int k = 0; k < 3; ++k) {
-                rb.ea[k] = tri->ea[k];
-                rb.eb[k] = tri->eb[k];
-                const std::uint32_t c0 = tri->ec_lo[k] + static_cast<std::uint32_t>(tri->eb[k]) * static_cast<std::uint32_t>(ry0);
-                rb.erow[k] = simd::set1_i32(static_cast<std::int32_t>(c0)) + simd::mullo(simd::set1_i32(tri->ea[k]), lanes_x);
-            }
-            // The z plane of the triangle's first tile was formed at setup (same operations);
-            // other tiles evaluate it here.
-            if ((tri->min_x >> pr::kTileShift) * pr::kTileSize == job.tile_x &&
-                (tri->min_y >> pr::kTileShift) * pr::kTileSize == job.tile_y) {
-                rb.zt = tri->zt;
-                rb.zdx = tri->zdx;
-                rb.zdy = tri->zdy;
-            } else {
-                const TilePlane zp = tile_plane(tri->z, *tri, job.tile_x, job.tile_y);
-                rb.zt = zp.t;
-                rb.zdx = zp.dx;
-                rb.zdy = zp.dy;
-            }
-            rb.o_begin = o_begin;
-            rb.rows = ry1 - ry0;
-            rb.color = job.color.row(vy0) + static_cast<std::ptrdiff_t>(bx_begin - job.color.origin_x) * cbpp;
-            rb.depth = job.has_depth ? job.depth.row(vy0) + static_cast<std::ptrdiff_t>(bx_begin - job.depth.origin_x) * dbpp
-                                     : nullptr;
-            depth_failed += small_pass(rb, rm);
+            depth_failed += small_pass(sj, *tri, bx_begin, nb, ry0, ry1 - ry0);
             if (paint) continue;
         } else {
             // Trivial reject / accept per edge over the rectangle [rx0, rx1) x [ry0, ry1).
@@ -1154,6 +1212,8 @@ void rasterize_tile(const Shader& shader, const pr::TileJob& job, pr::RasterStat
                 ++live;
             }
             if (rejected) continue;
+            rb.py = ry0;
+            rb.nb = nb;
             rb.live = live;
             rb.bx_begin = bx_begin;
             rb.rx0 = rx0;
@@ -1228,7 +1288,7 @@ void rasterize_tile(const Shader& shader, const pr::TileJob& job, pr::RasterStat
             if (!paint) shaded += shade_rows(shader, sr, rm, fb, cb);
         }
     }
-    shaded += rb.painted;
+    shaded += rb.painted + sj.painted;
     PIXLIT_RASTER_STAT(stats, pixels_shaded, shaded);
     PIXLIT_RASTER_STAT(stats, pixels_depth_failed, depth_failed);
     (void)stats;
