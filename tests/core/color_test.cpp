@@ -281,7 +281,8 @@ TEST_CASE("clear writes exactly the view's pixels, every format, padded strides"
     const RgbaF c{0.25f, 0.5f, 0.75f, 1.0f};
     for (PixelFormat f : kAllFormats) {
         const int bpp = bytes_per_pixel(f);
-        for (std::int32_t w : {1, 3, 4, 5, 17}) {
+        // 17 and 300: the first row is written by doubling copies, the last one partial.
+        for (std::int32_t w : {1, 3, 4, 5, 17, 300}) {
             for (std::int32_t pad : {0, 4, 16}) {
                 const std::int32_t h = 3;
                 GuardedBuffer buf(w, h, bpp, w * bpp + pad);
