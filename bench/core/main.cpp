@@ -75,31 +75,29 @@ int main(int argc, char** argv) {
                 if (std::memcmp(p, px, static_cast<std::size_t>(bpp)) != 0) return false;
             return true;
         };
-        for (pixlit::PixelFormat f : colors) {
-            const int bpp = pixlit::bytes_per_pixel(f);
-            const pixlit::ColorView v = pixlit::make_color_view(buf.data(), sz.w, sz.h, sz.w * bpp, f);
+        // Times one clear and memset of the same bytes, and checks every pixel afterwards.
+        auto measure = [&](const char* kind, const char* name, int bpp, auto&& clear_once, const std::uint8_t* px) {
             const std::size_t bytes = static_cast<std::size_t>(sz.w) * static_cast<std::size_t>(sz.h) * static_cast<std::size_t>(bpp);
             bool ok = true;
-            const double tc = best_seconds_per_call(reps, [&] { ok = ok && pixlit::clear(v, color) == pixlit::Status::ok; });
-            std::uint8_t px[16];
-            pixlit::pack_pixel(f, color, px);
+            const double tc = best_seconds_per_call(reps, [&] { ok = ok && clear_once() == pixlit::Status::ok; });
             if (!ok || !check(px, bpp)) ++failures;
             const double tm = best_seconds_per_call(reps, [&] { std::memset(buf.data(), 0x5A, bytes); });
             const double n = static_cast<double>(sz.w) * sz.h;
-            rows.push_back({sz.w, sz.h, "color", pixlit::format_name(f), bpp, tc * 1e9 / n, tm * 1e9 / n});
+            rows.push_back({sz.w, sz.h, kind, name, bpp, tc * 1e9 / n, tm * 1e9 / n});
+        };
+        for (pixlit::PixelFormat f : colors) {
+            const int bpp = pixlit::bytes_per_pixel(f);
+            const pixlit::ColorView v = pixlit::make_color_view(buf.data(), sz.w, sz.h, sz.w * bpp, f);
+            std::uint8_t px[16];
+            pixlit::pack_pixel(f, color, px);
+            measure("color", pixlit::format_name(f), bpp, [&] { return pixlit::clear(v, color); }, px);
         }
         for (pixlit::DepthFormat f : depths) {
             const int bpp = pixlit::bytes_per_depth(f);
             const pixlit::DepthView v = pixlit::make_depth_view(buf.data(), sz.w, sz.h, sz.w * bpp, f);
-            const std::size_t bytes = static_cast<std::size_t>(sz.w) * static_cast<std::size_t>(sz.h) * static_cast<std::size_t>(bpp);
-            bool ok = true;
-            const double tc = best_seconds_per_call(reps, [&] { ok = ok && pixlit::clear(v, depth) == pixlit::Status::ok; });
             std::uint8_t px[4];
-            ok = ok && pixlit::write_depth(pixlit::make_depth_view(px, 1, 1, bpp, f), 0, 0, depth) == pixlit::Status::ok;
-            if (!ok || !check(px, bpp)) ++failures;
-            const double tm = best_seconds_per_call(reps, [&] { std::memset(buf.data(), 0x5A, bytes); });
-            const double n = static_cast<double>(sz.w) * sz.h;
-            rows.push_back({sz.w, sz.h, "depth", pixlit::format_name(f), bpp, tc * 1e9 / n, tm * 1e9 / n});
+            if (pixlit::write_depth(pixlit::make_depth_view(px, 1, 1, bpp, f), 0, 0, depth) != pixlit::Status::ok) ++failures;
+            measure("depth", pixlit::format_name(f), bpp, [&] { return pixlit::clear(v, depth); }, px);
         }
     }
     if (json) {
