@@ -12,6 +12,7 @@
 #include "pixlit/core/color.h"
 #include "pixlit/core/view.h"
 #include "pixlit/platform/clock.h"
+#include "../support/bench_args.h"
 
 namespace {
 
@@ -42,15 +43,9 @@ double best_seconds_per_call(int reps, F&& f) {
 }  // namespace
 
 int main(int argc, char** argv) {
-    bool json = false, quick = false;
-    for (int i = 1; i < argc; ++i) {
-        if (std::strcmp(argv[i], "--json") == 0) json = true;
-        else if (std::strcmp(argv[i], "--quick") == 0) quick = true;
-        else {
-            std::fprintf(stderr, "usage: %s [--quick] [--json]\n", argv[0]);
-            return 2;
-        }
-    }
+    pixlit::bench::BenchArgs args;
+    if (!pixlit::bench::parse_bench_args(argc, argv, &args)) return 2;
+    const bool json = args.json, quick = args.quick;
     const pixlit::PixelFormat colors[] = {pixlit::PixelFormat::rgba8888, pixlit::PixelFormat::bgra8888,
                                           pixlit::PixelFormat::rgb565, pixlit::PixelFormat::l8,
                                           pixlit::PixelFormat::rgba_f32};

@@ -11,6 +11,7 @@
 #include "pixlit/config.h"
 #include "pixlit/platform/clock.h"
 #include "pixlit/platform/cpu.h"
+#include "../support/bench_args.h"
 
 namespace {
 
@@ -33,15 +34,9 @@ std::uint64_t checksum(const void* p, std::size_t bytes) {
 }  // namespace
 
 int main(int argc, char** argv) {
-    bool json = false, quick = false;
-    for (int i = 1; i < argc; ++i) {
-        if (std::strcmp(argv[i], "--json") == 0) json = true;
-        else if (std::strcmp(argv[i], "--quick") == 0) quick = true;
-        else {
-            std::fprintf(stderr, "usage: %s [--quick] [--json]\n", argv[0]);
-            return 2;
-        }
-    }
+    pixlit::bench::BenchArgs args;
+    if (!pixlit::bench::parse_bench_args(argc, argv, &args)) return 2;
+    const bool json = args.json, quick = args.quick;
     const int count = 4096;  // 16 KiB per float array: stays in L1/L2
     const int reps = quick ? 300 : 3000;
     std::vector<float> x(count), y(count), out_f(count);

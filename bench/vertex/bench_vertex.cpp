@@ -12,6 +12,7 @@
 #include "pixlit/lighting/gl_lighting.h"
 #include "pixlit/lighting/vertex_stage.h"
 #include "pixlit/platform/clock.h"
+#include "../support/bench_args.h"
 
 using namespace pixlit;
 using namespace pixlit::gl;
@@ -46,11 +47,9 @@ LightingState make_lights(int count) {
 }  // namespace
 
 int main(int argc, char** argv) {
-    bool json = false, quick = false;
-    for (int i = 1; i < argc; ++i) {
-        if (std::strcmp(argv[i], "--json") == 0) json = true;
-        if (std::strcmp(argv[i], "--quick") == 0) quick = true;
-    }
+    pixlit::bench::BenchArgs args;
+    if (!pixlit::bench::parse_bench_args(argc, argv, &args)) return 2;
+    const bool json = args.json, quick = args.quick;
     const MeshSpec spec = sphere_spec(1.0f, 64, 48);
     const std::uint32_t nv = required_vertices(spec), ni = required_indices(spec);
     std::vector<float> pos(3u * nv), nrm(3u * nv), tan(4u * nv), clip(4u * nv), var(14u * nv);
