@@ -516,7 +516,6 @@ struct PerPixelShader {
         // Texel matrix: the interpolated N row, normalised (n_geom) only when a light's
         // self-shadow term is not saturated on the whole block.
         V3 n_row{splat(0.0f), splat(0.0f), splat(0.0f)};
-        F n_row_len2 = splat(0.0f);
         bool have_n_geom = !kTm;
         V3 p_eye{splat(0.0f), splat(0.0f), splat(0.0f)};
         // The float rungs keep n unnormalised and scale its dot products by n_inv = 1 / |n|:
@@ -525,25 +524,28 @@ struct PerPixelShader {
         // dot(n / |n|, l) this is one rounding moved: <= 2 ulp of the product.
         F n_inv = splat(1.0f);
         if constexpr (kTm) {
+            // Texels first in program order: the frame rows, T', B', N' and S below do not
+            // depend on them, so the core still forms them while the gather is in flight,
+            // but they are not live across it (with paired lanes they were 24 ymm values,
+            // spilled and reloaded on every block).
+            F tx[3];
+            if constexpr (has(pl::kFeatNormalMap)) fetch<3>(uu, uu.normal_map, uu.normal_map_mips, in, tx);
             const V3 t_row = load_v3(in, uu.layout.frame);
             const V3 b_row = load_v3(in, uu.layout.frame + 3);
             n_row = load_v3(in, uu.layout.frame + 6);
-            n_row_len2 = dot(n_row, n_row);
             if constexpr (kNeedsPosition) p_eye = load_v3(in, uu.layout.position);
             n_geom = n_row;
             have_n_geom = K.rung == pl::Rung::none;
             if constexpr (has(pl::kFeatNormalMap)) {
                 // n = T (2 tx - 255) / 255 + B (..) + N (..) as (T' tx0 + B' tx1) + (N' tx2 - S),
-                // T' = T 2/255, S = T + B + N: T', B', N' and S are formed while the texels
-                // are fetched, leaving 3 dependent operations after them (6 in the decode-
-                // then-transform form). Terms are <= 2 |row|: 4 more roundings of <= 2^-23
-                // |row| each, < 1e-6 relative on a normal of length ~1 (0.0003 of an 8-bit
-                // step even after the specular exponent's amplification by 128).
+                // T' = T 2/255, S = T + B + N: T', B', N' and S do not depend on the texels,
+                // leaving 3 dependent operations after them (6 in the decode-then-transform
+                // form). Terms are <= 2 |row|: 4 more roundings of <= 2^-23 |row| each, < 1e-6
+                // relative on a normal of length ~1 (0.0003 of an 8-bit step even after the
+                // specular exponent's amplification by 128).
                 const F k2 = splat(2.0f / 255.0f);
                 const V3 tp = scale(t_row, k2), bp = scale(b_row, k2), np = scale(n_row, k2);
                 const V3 sum = add(add(t_row, b_row), n_row);
-                F tx[3];
-                fetch<3>(uu, uu.normal_map, uu.normal_map_mips, in, tx);
                 n = {(tp.x * tx[0] + bp.x * tx[1]) + (np.x * tx[2] - sum.x),
                      (tp.y * tx[0] + bp.y * tx[1]) + (np.y * tx[2] - sum.y),
                      (tp.z * tx[0] + bp.z * tx[1]) + (np.z * tx[2] - sum.z)};
@@ -625,6 +627,8 @@ struct PerPixelShader {
                 const F scl = splat(uu.self_shadow_scale);
                 bool saturated = false;
                 if (!have_n_geom && uu.self_shadow_scale > 0.0f && uu.self_shadow_scale <= 64.0f) {
+                    // Formed here, not with the rows: it is not live across the fetch.
+                    const F n_row_len2 = dot(n_row, n_row);
                     const F dr = dot(n_row, l);
                     const F t = scl * dr;
                     const M sat = (dr > splat(0.0f)) & (t * t >= n_row_len2 * splat(1.0f + 1.0f / 1024.0f)) &
