@@ -1115,38 +1115,16 @@ void rasterize_tile(const Shader& shader, const pr::TileJob& job, pr::RasterStat
         const std::uint8_t* drow = job.has_depth ? job.depth.row(job.y0 - job.depth.origin_y) +
                                                        static_cast<std::ptrdiff_t>(job.x0 - job.depth.origin_x) * dbpp
                                                  : nullptr;
-        // A job row of at most 256 bytes (32-bit colour or depth: kTileSize * 4) is reached
-        // by five fixed offsets 0, 64, 128, 192 and its last byte (clamped to it): no gap
-        // exceeds 64, so every line the row touches holds one. No inner loop per row (its
-        // compare and branch per line cost ~50 instructions per small triangle). Wider rows
-        // (rgba_f32) keep the loop.
-        static_assert(pr::kTileSize * 4 <= 4 * 64, "five prefetches reach a 32-bit job row's lines");
-        const auto offsets = [](std::ptrdiff_t bytes, std::ptrdiff_t* o) {
-            for (int i = 0; i < 4; ++i) o[i] = 64 * i < bytes - 1 ? 64 * i : bytes - 1;
-            o[4] = bytes - 1;
-        };
-        std::ptrdiff_t co[5], dof[5];
-        offsets(cbytes, co);
-        offsets(dbytes, dof);
-        const std::ptrdiff_t cstride = job.color.stride_bytes;
-        if (cbytes <= 256) {
-            for (std::int32_t y = job.y0; y < job.y1; ++y) {
-                for (int i = 0; i < 5; ++i) __builtin_prefetch(crow + co[i], 1);
-                crow += cstride;
-            }
-        } else {
-            for (std::int32_t y = job.y0; y < job.y1; ++y) {
-                for (std::ptrdiff_t o = 0; o < cbytes; o += 64) __builtin_prefetch(crow + o, 1);
-                __builtin_prefetch(crow + cbytes - 1, 1);
-                crow += cstride;
-            }
-        }
-        static_assert(pr::kTileSize * 4 <= 256, "a depth job row is at most 256 bytes");
-        if (drow != nullptr) {
-            const std::ptrdiff_t dstride = job.depth.stride_bytes;
-            for (std::int32_t y = job.y0; y < job.y1; ++y) {
-                for (int i = 0; i < 5; ++i) __builtin_prefetch(drow + dof[i], 1);
-                drow += dstride;
+        // (Five fixed offsets per row instead of the inner loops: 57 fewer instructions per
+        // small triangle, but 6 % slower while other jobs loaded the memory system; reverted.)
+        for (std::int32_t y = job.y0; y < job.y1; ++y) {
+            for (std::ptrdiff_t o = 0; o < cbytes; o += 64) __builtin_prefetch(crow + o, 1);
+            __builtin_prefetch(crow + cbytes - 1, 1);
+            crow += job.color.stride_bytes;
+            if (drow != nullptr) {
+                for (std::ptrdiff_t o = 0; o < dbytes; o += 64) __builtin_prefetch(drow + o, 1);
+                __builtin_prefetch(drow + dbytes - 1, 1);
+                drow += job.depth.stride_bytes;
             }
         }
     }
