@@ -88,6 +88,17 @@ inline F inv_length(const V3& v) {
 
 #include "kernel_cube.inl"
 
+// The shader's entry points are forced inline into the raster's row loop (shade_rows) in the
+// SIMD kernels: as a call, every block's varyings go through the FragmentBlock in memory and
+// the colours through the ColorBlock. The scalar kernel (bare metal) keeps the call: code size.
+#ifndef PIXLIT_PP_SHADE_INLINE
+#if defined(__GNUC__) && PIXLIT_PP_SIMD_TU
+#define PIXLIT_PP_SHADE_INLINE __attribute__((always_inline))
+#else
+#define PIXLIT_PP_SHADE_INLINE
+#endif
+#endif
+
 template <pl::Rung R>
 inline V3 renorm(const pl::KernelUniforms& u, const V3& v) {
     if constexpr (R == pl::Rung::float_exact || R == pl::Rung::float_fast) return normalize_float<R>(v);
@@ -466,7 +477,7 @@ struct PerPixelShader {
         fetch_float<NC>(t, uu.filter, tu, tv, out);
     }
 
-    void shade(const Block& in, Out& out) const {
+    PIXLIT_PP_SHADE_INLINE void shade(const Block& in, Out& out) const {
         if constexpr (K.path == pl::Path::per_vertex) shade_per_vertex(in, out);
         else if constexpr (K.path == pl::Path::reference) shade_reference(in, out);
         else if constexpr (kInt) shade_combiners<Code>(*u, in, out);
@@ -506,7 +517,7 @@ struct PerPixelShader {
         finish_float(in, pri, sec, out);
     }
 
-    void shade_float(const Block& in, Out& out) const {
+    PIXLIT_PP_SHADE_INLINE void shade_float(const Block& in, Out& out) const {
         constexpr bool kTm = K.path == pl::Path::texel_matrix;
         constexpr bool kDeferN = (K.rung == pl::Rung::float_exact || K.rung == pl::Rung::float_fast) &&
                                  (kTm || has(pl::kFeatNormalMap));

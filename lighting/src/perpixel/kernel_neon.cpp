@@ -24,7 +24,9 @@ namespace simd = ::pixlit::simd::neonx2;
 #else
 namespace simd = ::pixlit::simd::neon;
 #endif
+#define PIXLIT_PP_SIMD_TU 1
 #include "kernel_tu.inl"
+#undef PIXLIT_PP_SIMD_TU
 }  // namespace k_neon (k_neon_p<N> in part N)
 namespace kpart = PIXLIT_PP_PART_NAME(k_neon);
 

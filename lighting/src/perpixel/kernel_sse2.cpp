@@ -24,7 +24,9 @@ namespace simd = ::pixlit::simd::sse2x2;
 #else
 namespace simd = ::pixlit::simd::sse2;
 #endif
+#define PIXLIT_PP_SIMD_TU 1
 #include "kernel_tu.inl"
+#undef PIXLIT_PP_SIMD_TU
 }  // namespace k_sse2 (k_sse2_p<N> in part N)
 namespace kpart = PIXLIT_PP_PART_NAME(k_sse2);
 
