@@ -31,14 +31,6 @@
 #define PIXLIT_RASTER_INLINE inline
 #endif
 #endif
-#ifndef PIXLIT_RASTER_LAMBDA_INLINE
-#if defined(__GNUC__)
-#define PIXLIT_RASTER_LAMBDA_INLINE __attribute__((always_inline))
-#else
-#define PIXLIT_RASTER_LAMBDA_INLINE
-#endif
-#endif
-
 namespace raster_traverse {
 
 namespace pr = ::pixlit::raster;
@@ -797,7 +789,8 @@ inline std::uint64_t small_rows(SmallJob& sj, const pr::TriangleRecord& tri, std
     const std::int32_t j0 = ry0 - job.tile_y;
     // The row loop with the block count nbv: a compile-time 1 (OneBlock, the common case of
     // one block per row: no inner loop, fewer live vectors) or the run-time nb. Forced
-    // inline: outlined (GCC does so for the scalar lanes), the captures live in memory.
+    // inline where PIXLIT_RASTER_SPECIALIZE is on: outlined (GCC does so for the scalar
+    // lanes), the captures live in memory (+200 instructions per small triangle).
     const auto run = [&](auto nbv) PIXLIT_RASTER_LAMBDA_INLINE {
         const std::int32_t nbk = nbv;
         for (std::int32_t row = 0; row < rows; ++row) {
