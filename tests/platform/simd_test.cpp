@@ -44,8 +44,9 @@ const int kVectorsPerOp = vectors_per_op_default();
 // operations, and a wrong one (pack_i16 halves swapped, a wrong mask_from_bits) failed 58-99 %
 // of vectors when injected. A fifth of the vectors (at least 1000) finds those.
 const int kPairVectorsPerOp = kVectorsPerOp / 5 > 1000 ? kVectorsPerOp / 5 : 1000;
-// With PIXLIT_FORCE_ISA set, the non-vacuity test re-runs backends that the uncapped run of
-// the same binary checked in full: it only has to show that they run and pass.
+// With PIXLIT_FORCE_ISA set (ctest's platform_force_* entries), the non-vacuity test re-runs
+// backends whose own test cases were filtered out and which the uncapped `platform` entry of
+// the same binary checks in full: there it only has to show that they run and pass.
 constexpr int kForcedVectorsPerOp = 1000;
 
 struct OpInfo {
@@ -332,7 +333,8 @@ long check_backend(const LaneBackend& be, int vectors_per_op = kVectorsPerOp) {
 unsigned g_ran_mask = 0;
 unsigned g_ran_pair_mask = 0;
 
-void run_backend_test(const LaneBackend& be, Isa isa, int base_lanes = 0) {
+// vectors 0: the full count for the backend (kPairVectorsPerOp for a pair, else kVectorsPerOp).
+void run_backend_test(const LaneBackend& be, Isa isa, int base_lanes = 0, int vectors = 0) {
     if (!pixlit::isa_supported(isa)) {
         MESSAGE(doctest::String(be.name), ": compiled but not run (isa_supported() is false: CPU lacks it or PIXLIT_FORCE_ISA caps it)");
         return;
@@ -340,7 +342,7 @@ void run_backend_test(const LaneBackend& be, Isa isa, int base_lanes = 0) {
     CHECK(be.isa == isa);
     // A pair backend has exactly twice its base's lanes (simd_pair.h).
     if (base_lanes > 0) CHECK(be.lanes == 2 * base_lanes);
-    const int vectors = pixlit::isa_forced() ? kForcedVectorsPerOp : base_lanes > 0 ? kPairVectorsPerOp : kVectorsPerOp;
+    if (vectors == 0) vectors = base_lanes > 0 ? kPairVectorsPerOp : kVectorsPerOp;
     const long bad = check_backend(be, vectors);
     (base_lanes > 0 ? g_ran_pair_mask : g_ran_mask) |= 1u << static_cast<unsigned>(isa);
     MESSAGE(doctest::String(be.name), " lane test ran: ", be.lanes, " lanes, ", kOpCount, " ops x ", vectors,
@@ -399,16 +401,17 @@ TEST_CASE("lanes: every SIMD backend this CPU supports is tested") {
         {Isa::neon, &neon_backend, &neonx2_backend},
 #endif
     };
+    const int vectors = pixlit::isa_forced() ? kForcedVectorsPerOp : 0;
     unsigned expected = 0, expected_pairs = 0;
     for (const auto& entry : compiled) {
         if (!pixlit::isa_supported(entry.isa)) continue;
         const unsigned bit = 1u << static_cast<unsigned>(entry.isa);
         if (entry.isa != Isa::scalar) {
             expected |= bit;
-            if (!(g_ran_mask & bit)) run_backend_test(entry.single(), entry.isa);
+            if (!(g_ran_mask & bit)) run_backend_test(entry.single(), entry.isa, 0, vectors);
         }
         expected_pairs |= bit;
-        if (!(g_ran_pair_mask & bit)) run_backend_test(entry.pair(), entry.isa, entry.single().lanes);
+        if (!(g_ran_pair_mask & bit)) run_backend_test(entry.pair(), entry.isa, entry.single().lanes, vectors);
     }
     CHECK(g_ran_mask == expected);
     CHECK(g_ran_pair_mask == expected_pairs);
