@@ -40,6 +40,11 @@ function(pixlit_add_test_suite module)
     target_link_libraries(${exe} PRIVATE pixlit_board_startup)
   endif()
   pixlit_use_build_flags(${exe})
+  # Under an emulator (qemu-user, QEMU boards) the heaviest randomised sweeps run scaled down
+  # (each still checks its bound on the target); natively they run at full size.
+  if(CMAKE_CROSSCOMPILING OR PIXLIT_TEST_EMULATOR)
+    target_compile_definitions(${exe} PRIVATE PIXLIT_TEST_EMULATED=1)
+  endif()
   pixlit_register_test(${module} ${exe})
   set_tests_properties(${module} PROPERTIES LABELS "${module}")
 endfunction()

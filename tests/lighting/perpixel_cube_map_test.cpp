@@ -109,7 +109,7 @@ TEST_CASE("cube map: max angular error per face size and filter, incl. edges and
     // 2.2 million directions per face size and filter natively. Emulated hosted targets run an
     // eighth (275,000): the lookups are the same IEEE float code on every target, so the host
     // run finds the maximum and the target run checks that its own build stays within it.
-#if defined(PIXLIT_LIGHTING_TEST_EMULATED) && !PIXLIT_BARE_METAL
+#if defined(PIXLIT_TEST_EMULATED) && !PIXLIT_BARE_METAL
     constexpr std::uint32_t kDiv = 8;
 #else
     constexpr std::uint32_t kDiv = pixlit_test::kScaleDiv;

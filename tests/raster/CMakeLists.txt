@@ -9,8 +9,5 @@ pixlit_add_test_suite(raster SOURCES
   ${CMAKE_CURRENT_SOURCE_DIR}/small_box_test.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/fast_setup_test.cpp
 )
-# Under an emulator (qemu-user, QEMU boards) the heaviest randomised loops run scaled down;
+# Emulated runs (PIXLIT_TEST_EMULATED, tests/CMakeLists.txt) scale the heaviest loops down;
 # natively they run at full size (100,000 reference triangles).
-if(CMAKE_CROSSCOMPILING OR PIXLIT_TEST_EMULATOR)
-  target_compile_definitions(pixlit-tests-raster PRIVATE PIXLIT_RASTER_TEST_EMULATED=1)
-endif()

@@ -139,7 +139,7 @@ GenTri generate(Rng& rng, TriClass c, const Rect& vp) {
 }  // namespace
 
 TEST_CASE("raster: coverage and depth match the brute-force reference on seeded triangles") {
-#if defined(PIXLIT_RASTER_TEST_EMULATED)
+#if defined(PIXLIT_TEST_EMULATED)
     const std::int64_t total = scaled_count(20000, 2000);   // qemu-user: 20k; QEMU board: 2k
 #else
     const std::int64_t total = scaled_count(100000, 2000);

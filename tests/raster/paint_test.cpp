@@ -79,7 +79,7 @@ std::uint32_t pack(const pr::FlatUniforms& u) {
 }  // namespace
 
 TEST_CASE("raster: painting uniform-colour shaders gives the bytes of the shade path") {
-#if defined(PIXLIT_RASTER_TEST_EMULATED)
+#if defined(PIXLIT_TEST_EMULATED)
     // qemu-user: a third of the triangles (still four flushes of the 300-triangle arena);
     // every configuration, ISA and thread count is still compared.
     const Mesh m = paint_scene(2024, static_cast<int>(scaled_count(400, 120)));

@@ -101,7 +101,7 @@ TEST_CASE("raster: the small-box path gives the bytes and statistics of the gene
     TestRasterizer ref_r(arena), r(arena);
     int compared = 0;
     std::uint64_t shaded = 0;
-#if defined(PIXLIT_RASTER_TEST_EMULATED)
+#if defined(PIXLIT_TEST_EMULATED)
     // qemu-user: a third of the triangles (still several flushes of the 400-triangle arena);
     // every configuration, ISA and thread count is still compared.
     const int triangles = static_cast<int>(scaled_count(500, 150));
