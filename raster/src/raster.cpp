@@ -5,7 +5,9 @@
 #include <cmath>
 #include <cstring>
 
+#include "pixlit/platform/cpu.h"
 #include "raster_internal.h"
+#include "setup_lanes.h"
 
 namespace pixlit::raster {
 
@@ -756,7 +758,109 @@ int process_fast(const SetupContext& ctx, std::int32_t t, Emit&& emit) noexcept 
     return emit(w3, c3) ? 1 : 0;
 }
 
+// ---- Set-up in lanes (setup_lanes.h) ---------------------------------------------------------
+//
+// Draws without varyings set up groups of kSetupLanes consecutive input triangles at once
+// when all of them pass the fast test and the group surely fits in the record space (so no
+// flush or chunk stop can fall inside it); any other group runs triangle by triangle. The
+// lanes write the one-triangle path's records in the same order with the same statistics,
+// so the output and RasterStats do not depend on which path ran.
+
+// Clip-space vertex pointers of input triangle t; whether they pass the fast test (*).
+inline bool fast_pointers(const SetupContext& ctx, std::int32_t t, const float* out[3]) noexcept {
+    const IndexInput& ix = ctx.call->indices;
+    const auto* pos = reinterpret_cast<const std::uint8_t*>(ctx.call->vertices.positions);
+    const std::size_t pstride = static_cast<std::size_t>(ctx.call->vertices.position_stride_bytes);
+    for (int i = 0; i < 3; ++i)
+        out[i] = reinterpret_cast<const float*>(pos + index_at(ix, 3 * t + i) * pstride);
+    return fast_inside3(out[0], out[1], out[2]);
+}
+
+inline std::uint32_t lane_count(unsigned mask) noexcept {
+    static_assert(detail::kSetupLanes == 4, "four mask bits");
+    return (mask & 1u) + ((mask >> 1) & 1u) + ((mask >> 2) & 1u) + ((mask >> 3) & 1u);
+}
+
+// The lane set-up function for this draw, or null (varyings, or no AVX2 on this CPU or under
+// PIXLIT_FORCE_ISA).
+detail::LaneSetupFn lane_setup_fn(const SetupContext& ctx) noexcept {
+#if PIXLIT_ENABLE_AVX2
+    if (ctx.nv == 0 && ctx.nf == 0 && isa_supported(Isa::avx2)) return &detail::setup_lanes_avx2;
+#else
+    (void)ctx;
+#endif
+    return nullptr;
+}
+
+detail::LaneSetup lane_setup(const SetupContext& ctx) noexcept {
+    detail::LaneSetup s;
+    s.vp_x = ctx.vp_x;
+    s.vp_y = ctx.vp_y;
+    s.vp_hw = ctx.vp_hw;
+    s.vp_hh = ctx.vp_hh;
+    s.depth_n = ctx.depth_n;
+    s.depth_half = ctx.depth_half;
+    s.x0 = ctx.x0;
+    s.y0 = ctx.y0;
+    s.x1 = ctx.x1;
+    s.y1 = ctx.y1;
+    s.cull = static_cast<std::uint32_t>(ctx.call->state.cull);
+    s.front_ccw = ctx.call->state.front_face == FrontFace::ccw ? 1u : 0u;
+    return s;
+}
+
+// Pointers of group [t, t + kSetupLanes); whether every triangle passes the fast test.
+inline bool gather_group(const SetupContext& ctx, std::int32_t t, const float* p[3][detail::kSetupLanes]) noexcept {
+    bool ok = true;
+    for (int l = 0; l < detail::kSetupLanes; ++l) {
+        const float* q[3];
+        ok = fast_pointers(ctx, t + l, q) && ok;
+        for (int i = 0; i < 3; ++i) p[i][l] = q[i];
+    }
+    return ok;
+}
+
+// The lanes' statistics (the one-triangle path counts the same per triangle).
+inline void lane_stats(const detail::LaneResult& r, RasterStats* stats) noexcept {
+    PIXLIT_RASTER_STAT(stats, triangles_in, detail::kSetupLanes);
+    PIXLIT_RASTER_STAT(stats, rejected_zero_area, lane_count(r.zero_area));
+    PIXLIT_RASTER_STAT(stats, triangles_culled, lane_count(r.culled));
+    PIXLIT_RASTER_STAT(stats, triangles_setup, lane_count(r.accepted));
+    (void)r;
+    (void)stats;
+}
+
 }  // namespace
+
+bool detail::probe_lane_setup(const DrawCall& call, std::int32_t t0, bool lanes, std::uint8_t* recs,
+                              std::int32_t* accepted, RasterStats* stats) noexcept {
+    SetupContext ctx;
+    if (recs == nullptr || accepted == nullptr || stats == nullptr || !make_context(call, stats, &ctx)) return false;
+    if (ctx.nv != 0 || ctx.nf != 0 || t0 < 0 || t0 + kSetupLanes > call.indices.count / 3) return false;
+    const float* p[3][kSetupLanes];
+    if (!gather_group(ctx, t0, p)) return false;
+    const std::size_t stride = record_bytes(0, 0);
+    if (lanes) {
+        const LaneSetupFn fn = lane_setup_fn(ctx);
+        if (fn == nullptr) return false;
+        alignas(8) std::uint8_t scratch[sizeof(TriangleRecord)];
+        const LaneResult r = fn(lane_setup(ctx), p, recs, stride, scratch);
+        lane_stats(r, stats);
+        *accepted = static_cast<std::int32_t>(lane_count(r.accepted));
+        return true;
+    }
+    std::int32_t n = 0;
+    for (std::int32_t t = t0; t < t0 + kSetupLanes; ++t)
+        process_fast(ctx, t, [&](const WindowVertex* w3[3], const ClipVertex* c3[3]) {
+            if (setup_triangle(ctx, w3, c3, recs + static_cast<std::size_t>(n) * stride)) {
+                PIXLIT_RASTER_STAT(ctx.stats, triangles_setup, 1);
+                ++n;
+            }
+            return true;
+        });
+    *accepted = n;
+    return true;
+}
 
 Status Rasterizer::snapped_triangles(const DrawCall& call, std::int32_t* xy_out,
                                      std::int32_t max_triangles, std::int32_t* count) noexcept {
@@ -944,7 +1048,22 @@ void setup_chunk(void* p, int c) noexcept {
     ch.records = 0;
     ch.bins = 0;
     ch.t_stop = ch.t_end;
-    for (std::int32_t t = ch.t_begin; t < ch.t_end; ++t) {
+    // Counts the bins of the record at the chunk's next slot; false if they do not fit.
+    const auto count_bins = [&](const std::uint8_t* rec) {
+        const TileRange r = tile_range(reinterpret_cast<const TriangleRecord*>(rec), *ps);
+        const std::size_t n = static_cast<std::size_t>(r.tx1 - r.tx0 + 1) * static_cast<std::size_t>(r.ty1 - r.ty0 + 1);
+        if (ch.bins + n > ps->bin_cap) return false;
+        if (n == 1)
+            ++ch.tile_count[r.ty0 * ps->tiles_x + r.tx0];
+        else
+            for (std::int32_t ty = r.ty0; ty <= r.ty1; ++ty)
+                for (std::int32_t tx = r.tx0; tx <= r.tx1; ++tx) ++ch.tile_count[ty * ps->tiles_x + tx];
+        ch.bins += n;
+        ++ch.records;
+        return true;
+    };
+    // One input triangle; false if the chunk is full (the triangle's work undone, t_stop set).
+    const auto one = [&](std::int32_t t) {
         const std::uint32_t rec0 = ch.records;
         const std::size_t bins0 = ch.bins;
         const RasterStats stats0 = ch.stats;
@@ -956,20 +1075,11 @@ void setup_chunk(void* p, int c) noexcept {
             }
             std::uint8_t* rec = ps->records + static_cast<std::size_t>(ch.slot0 + ch.records) * ps->stride;
             if (!setup_triangle(ctx, w3, c3, rec)) return true;
-            const TileRange r = tile_range(reinterpret_cast<const TriangleRecord*>(rec), *ps);
-            const std::size_t n = static_cast<std::size_t>(r.tx1 - r.tx0 + 1) * static_cast<std::size_t>(r.ty1 - r.ty0 + 1);
-            if (ch.bins + n > ps->bin_cap) {
+            if (!count_bins(rec)) {
                 full = true;
                 return false;
             }
             PIXLIT_RASTER_STAT(ctx.stats, triangles_setup, 1);
-            if (n == 1)
-                ++ch.tile_count[r.ty0 * ps->tiles_x + r.tx0];
-            else
-                for (std::int32_t ty = r.ty0; ty <= r.ty1; ++ty)
-                    for (std::int32_t tx = r.tx0; tx <= r.tx1; ++tx) ++ch.tile_count[ty * ps->tiles_x + tx];
-            ch.bins += n;
-            ++ch.records;
             return true;
         };
         if (process_fast(ctx, t, emit) < 0) process_triangle(ctx, t, emit);
@@ -986,10 +1096,35 @@ void setup_chunk(void* p, int c) noexcept {
             ch.bins = bins0;
             ch.stats = stats0;
             ch.t_stop = t;
-            return;
+            return false;
+        }
+        return true;
+    };
+    std::int32_t t = ch.t_begin;
+    if (const detail::LaneSetupFn lanes = lane_setup_fn(ctx)) {
+        const detail::LaneSetup ls = lane_setup(ctx);
+        alignas(8) std::uint8_t scratch[sizeof(TriangleRecord)];
+        constexpr std::int32_t L = detail::kSetupLanes;
+        for (; t + L <= ch.t_end; t += L) {
+            // No stop inside a group: every triangle of it would have found room.
+            const bool room = ch.records + static_cast<std::uint32_t>(L) <= ps->slot_cap &&
+                              ch.bins + static_cast<std::size_t>(L) * static_cast<std::size_t>(ps->tiles) <= ps->bin_cap;
+            const float* pv[3][detail::kSetupLanes];
+            if (!room || !gather_group(ctx, t, pv)) {
+                for (std::int32_t k = t; k < t + L; ++k)
+                    if (!one(k)) return;
+                continue;
+            }
+            std::uint8_t* rec = ps->records + static_cast<std::size_t>(ch.slot0 + ch.records) * ps->stride;
+            const detail::LaneResult r = lanes(ls, pv, rec, ps->stride, scratch);
+            lane_stats(r, ctx.stats);
+            for (std::uint32_t k = lane_count(r.accepted); k > 0; --k, rec += ps->stride) (void)count_bins(rec);
         }
     }
+    for (; t < ch.t_end; ++t)
+        if (!one(t)) return;
 }
+
 
 // Writes chunk c's bins at its per-tile cursors (tile_count holds them after the prefix sum).
 void bin_chunk(void* p, int c) noexcept {
@@ -1140,33 +1275,57 @@ Status Rasterizer::draw(const DrawCall& call, const TileKernel& kernel) noexcept
     if (draw_parallel(b, call, kernel, ctx)) return Status::ok;
 
     const std::int32_t ntri = call.indices.count / 3;
-    for (std::int32_t t = 0; t < ntri; ++t) {
-        const auto emit = [&](const WindowVertex* w3[3], const ClipVertex* c3[3]) {
-            // Worst case this triangle needs a record and one bin per tile.
-            if (static_cast<std::size_t>(b.record_count + 1) * b.record_stride +
-                    (b.bin_entries + tiles) * sizeof(std::uint32_t) > b.space)
-                flush(b, call, kernel);
-            std::uint8_t* rec = b.records + b.record_count * b.record_stride;
-            if (!setup_triangle(ctx, w3, c3, rec)) return true;
-            PIXLIT_RASTER_STAT(&stats_, triangles_setup, 1);
-            const auto* tri = reinterpret_cast<const TriangleRecord*>(rec);
-            const std::int32_t tx0 = (tri->min_x >> kTileShift) - b.tile_col0;
-            const std::int32_t tx1 = (tri->max_x >> kTileShift) - b.tile_col0;
-            const std::int32_t ty0 = (tri->min_y >> kTileShift) - b.tile_row0;
-            const std::int32_t ty1 = (tri->max_y >> kTileShift) - b.tile_row0;
-            ++b.record_count;
-            if ((tx0 ^ tx1) == 0 && (ty0 ^ ty1) == 0) {   // one tile: most small triangles
-                ++b.tile_count[ty0 * b.tiles_x + tx0];
-                ++b.bin_entries;
-                return true;
+    // Counts the bins of the record just written at slot b.record_count and takes the slot.
+    const auto bin = [&](const std::uint8_t* rec) {
+        const auto* tri = reinterpret_cast<const TriangleRecord*>(rec);
+        const std::int32_t tx0 = (tri->min_x >> kTileShift) - b.tile_col0;
+        const std::int32_t tx1 = (tri->max_x >> kTileShift) - b.tile_col0;
+        const std::int32_t ty0 = (tri->min_y >> kTileShift) - b.tile_row0;
+        const std::int32_t ty1 = (tri->max_y >> kTileShift) - b.tile_row0;
+        ++b.record_count;
+        if ((tx0 ^ tx1) == 0 && (ty0 ^ ty1) == 0) {   // one tile: most small triangles
+            ++b.tile_count[ty0 * b.tiles_x + tx0];
+            ++b.bin_entries;
+            return;
+        }
+        for (std::int32_t ty = ty0; ty <= ty1; ++ty)
+            for (std::int32_t tx = tx0; tx <= tx1; ++tx) ++b.tile_count[ty * b.tiles_x + tx];
+        b.bin_entries += static_cast<std::size_t>(tx1 - tx0 + 1) * static_cast<std::size_t>(ty1 - ty0 + 1);
+    };
+    const auto emit = [&](const WindowVertex* w3[3], const ClipVertex* c3[3]) {
+        // Worst case this triangle needs a record and one bin per tile.
+        if (static_cast<std::size_t>(b.record_count + 1) * b.record_stride +
+                (b.bin_entries + tiles) * sizeof(std::uint32_t) > b.space)
+            flush(b, call, kernel);
+        std::uint8_t* rec = b.records + b.record_count * b.record_stride;
+        if (!setup_triangle(ctx, w3, c3, rec)) return true;
+        PIXLIT_RASTER_STAT(&stats_, triangles_setup, 1);
+        bin(rec);
+        return true;
+    };
+    std::int32_t t = 0;
+    if (const detail::LaneSetupFn lanes = lane_setup_fn(ctx)) {
+        const detail::LaneSetup ls = lane_setup(ctx);
+        alignas(8) std::uint8_t scratch[sizeof(TriangleRecord)];
+        constexpr std::uint32_t L = detail::kSetupLanes;
+        for (; t + static_cast<std::int32_t>(L) <= ntri; t += static_cast<std::int32_t>(L)) {
+            // No flush inside a group: every triangle of it would have found room (emit's test).
+            const bool room = static_cast<std::size_t>(b.record_count + L) * b.record_stride +
+                                  (b.bin_entries + L * tiles) * sizeof(std::uint32_t) <= b.space;
+            const float* p[3][detail::kSetupLanes];
+            if (!room || !gather_group(ctx, t, p)) {
+                for (std::int32_t k = t; k < t + static_cast<std::int32_t>(L); ++k)
+                    if (process_fast(ctx, k, emit) < 0) process_triangle(ctx, k, emit);
+                continue;
             }
-            for (std::int32_t ty = ty0; ty <= ty1; ++ty)
-                for (std::int32_t tx = tx0; tx <= tx1; ++tx) ++b.tile_count[ty * b.tiles_x + tx];
-            b.bin_entries += static_cast<std::size_t>(tx1 - tx0 + 1) * static_cast<std::size_t>(ty1 - ty0 + 1);
-            return true;
-        };
-        if (process_fast(ctx, t, emit) < 0) process_triangle(ctx, t, emit);
+            std::uint8_t* rec = b.records + b.record_count * b.record_stride;
+            const detail::LaneResult r = lanes(ls, p, rec, b.record_stride, scratch);
+            lane_stats(r, &stats_);
+            for (std::uint32_t k = lane_count(r.accepted); k > 0; --k, rec += b.record_stride) bin(rec);
+        }
     }
+    for (; t < ntri; ++t)
+        if (process_fast(ctx, t, emit) < 0) process_triangle(ctx, t, emit);
     flush(b, call, kernel);
     return Status::ok;
 }

@@ -1,0 +1,307 @@
+// Four fast-path triangles set up at once in AVX2 lanes (setup_lanes.h): one lane per
+// triangle, the operations of raster.cpp's fast_vertex and setup_triangle (no varyings) in
+// the same order, so that every double, float and integer is bit-identical:
+//  - IEEE double division, multiply, add and compare, and the double -> float and
+//    int32 -> double conversions, round identically in a lane and in a scalar register;
+//    no FMA (-ffp-contract=off, and no FMA intrinsic here);
+//  - integer edge set-up in 64-bit lanes (vpmuldq: 32 x 32 -> 64 bit signed, exact);
+//  - the area in double: |dX|, |dY| < 2^(kCoordBits + 1) (snapped coordinates are within
+//    +-2^kCoordBits), so each product (< 2^48) and their difference (< 2^49) are exact
+//    doubles, and its sign and value are those of setup_triangle's int64 area2.
+#include "pixlit/config.h"
+
+#if PIXLIT_ENABLE_AVX2
+
+#include <immintrin.h>
+
+#include <cstddef>
+#include <cstring>
+
+#include "setup_lanes.h"
+
+namespace pixlit::raster::detail {
+
+namespace {
+
+// Record byte offsets written below (a change of TriangleRecord breaks the build here).
+static_assert(offsetof(TriangleRecord, min_x) == 0 && offsetof(TriangleRecord, min_y) == 2 &&
+                  offsetof(TriangleRecord, max_x) == 4 && offsetof(TriangleRecord, max_y) == 6,
+              "bounds: 4 int16 at 0");
+static_assert(offsetof(TriangleRecord, ea) == 8 && offsetof(TriangleRecord, eb) == 20 &&
+                  offsetof(TriangleRecord, ec_lo) == 32 && offsetof(TriangleRecord, zt) == 44 &&
+                  offsetof(TriangleRecord, zdx) == 48 && offsetof(TriangleRecord, zdy) == 52,
+              "ea, eb, ec_lo, zt, zdx, zdy: 16 dwords at 8");
+static_assert(offsetof(TriangleRecord, front_facing) == 56 && offsetof(TriangleRecord, small) == 57 &&
+                  offsetof(TriangleRecord, ec_hi) == 58 && sizeof(bool) == 1,
+              "front, small, ec_hi: 8 bytes at 56");
+static_assert(offsetof(TriangleRecord, ref_x) == 64 && offsetof(TriangleRecord, ref_y) == 68, "ref at 64");
+static_assert(offsetof(TriangleRecord, w_min) == 100, "w_min at 100");
+static_assert(offsetof(TriangleRecord, z) == 104 && offsetof(PlaneSetup, dx) == 8 && offsetof(PlaneSetup, dy) == 16,
+              "z plane: 3 doubles at 104");
+
+// Per-lane dword rows r0..r3 -> lane l's 4 dwords (r0[l], r1[l], r2[l], r3[l]).
+inline void transpose4(__m128i& r0, __m128i& r1, __m128i& r2, __m128i& r3) noexcept {
+    const __m128i t0 = _mm_unpacklo_epi32(r0, r1), t1 = _mm_unpackhi_epi32(r0, r1);
+    const __m128i t2 = _mm_unpacklo_epi32(r2, r3), t3 = _mm_unpackhi_epi32(r2, r3);
+    r0 = _mm_unpacklo_epi64(t0, t2);
+    r1 = _mm_unpackhi_epi64(t0, t2);
+    r2 = _mm_unpacklo_epi64(t1, t3);
+    r3 = _mm_unpackhi_epi64(t1, t3);
+}
+
+// Four int32 rows whose values fit int16 -> lane l's 4 int16 (a[l], b[l], c[l], d[l]) in the
+// low 64 bits of lo (lanes 0, 1) and hi (lanes 2, 3).
+inline void pack16x4(__m128i a, __m128i b, __m128i c, __m128i d, __m128i* lo, __m128i* hi) noexcept {
+    const __m128i m0 = _mm_packs_epi32(a, c);   // a0..a3 c0..c3 (exact: every value fits int16)
+    const __m128i m1 = _mm_packs_epi32(b, d);
+    const __m128i u = _mm_unpacklo_epi16(m0, m1);   // (a, b) per lane
+    const __m128i v = _mm_unpackhi_epi16(m0, m1);   // (c, d) per lane
+    *lo = _mm_unpacklo_epi32(u, v);
+    *hi = _mm_unpackhi_epi32(u, v);
+}
+
+inline void store8(std::uint8_t* p, __m128i v) noexcept { _mm_storel_epi64(reinterpret_cast<__m128i*>(p), v); }
+inline void store8h(std::uint8_t* p, __m128i v) noexcept {
+    _mm_storeh_pd(reinterpret_cast<double*>(p), _mm_castsi128_pd(v));
+}
+inline void store16(std::uint8_t* p, __m128i v) noexcept { _mm_storeu_si128(reinterpret_cast<__m128i*>(p), v); }
+
+// Sign-extended int64 lanes of four int32.
+inline __m256i wide(__m128i v) noexcept { return _mm256_cvtepi32_epi64(v); }
+
+// The low (or high) dwords of four int64 lanes.
+inline __m128i low_dwords(__m256i v) noexcept {
+    return _mm256_castsi256_si128(_mm256_permutevar8x32_epi32(v, _mm256_setr_epi32(0, 2, 4, 6, 0, 2, 4, 6)));
+}
+inline __m128i high_dwords(__m256i v) noexcept {
+    return _mm256_castsi256_si128(_mm256_permutevar8x32_epi32(v, _mm256_setr_epi32(1, 3, 5, 7, 1, 3, 5, 7)));
+}
+
+struct LaneVertex {
+    __m128i X, Y;   // snapped Fx24_8
+    __m256d z;      // window depth
+};
+
+// fast_vertex of vertex i of the four triangles.
+inline LaneVertex lane_vertex(const LaneSetup& s, const float* const p[kSetupLanes]) noexcept {
+    __m128 r0 = _mm_loadu_ps(p[0]), r1 = _mm_loadu_ps(p[1]), r2 = _mm_loadu_ps(p[2]), r3 = _mm_loadu_ps(p[3]);
+    _MM_TRANSPOSE4_PS(r0, r1, r2, r3);   // r0 = x, r1 = y, r2 = z, r3 = w of the four
+    const __m256d one = _mm256_set1_pd(1.0);
+    const __m256d rw = _mm256_div_pd(one, _mm256_cvtps_pd(r3));
+    const __m256d nx = _mm256_mul_pd(_mm256_cvtps_pd(r0), rw);
+    const __m256d ny = _mm256_mul_pd(_mm256_cvtps_pd(r1), rw);
+    __m256d nz = _mm256_mul_pd(_mm256_cvtps_pd(r2), rw);
+    // to_window's clamp, on finite nz: max(nz, -1) = (nz < -1 ? -1 : nz), then the upper.
+    nz = _mm256_max_pd(nz, _mm256_set1_pd(-1.0));
+    nz = _mm256_min_pd(nz, one);
+    const __m256d fx = _mm256_add_pd(_mm256_set1_pd(s.vp_x), _mm256_mul_pd(_mm256_add_pd(nx, one), _mm256_set1_pd(s.vp_hw)));
+    const __m256d fy = _mm256_add_pd(_mm256_set1_pd(s.vp_y), _mm256_mul_pd(_mm256_sub_pd(one, ny), _mm256_set1_pd(s.vp_hh)));
+    // round_even: (v + 1.5 2^52) - 1.5 2^52, then an exact conversion of the integer.
+    const __m256d magic = _mm256_set1_pd(6755399441055744.0);
+    const __m256d sub = _mm256_set1_pd(static_cast<double>(kSubpixelOne));
+    const __m256d rx = _mm256_sub_pd(_mm256_add_pd(_mm256_mul_pd(fx, sub), magic), magic);
+    const __m256d ry = _mm256_sub_pd(_mm256_add_pd(_mm256_mul_pd(fy, sub), magic), magic);
+    LaneVertex v;
+    v.X = _mm256_cvttpd_epi32(rx);
+    v.Y = _mm256_cvttpd_epi32(ry);
+    v.z = _mm256_add_pd(_mm256_set1_pd(s.depth_n), _mm256_mul_pd(_mm256_set1_pd(s.depth_half), _mm256_add_pd(nz, one)));
+    return v;
+}
+
+inline __m128i blend32(__m128i a, __m128i b, __m128i mask) noexcept {   // mask ? b : a
+    return _mm_blendv_epi8(a, b, mask);
+}
+
+struct LaneEdge {
+    __m128i A, B;      // int32
+    __m128i lo, hi;    // c = floor(C' / 256): low dword, high dword (fits int16)
+};
+
+// Edge from (Xi, Yi) to (Xj, Yj) as setup_triangle forms it.
+inline LaneEdge lane_edge(__m128i Xi, __m128i Yi, __m128i Xj, __m128i Yj) noexcept {
+    LaneEdge e;
+    e.A = _mm_sub_epi32(Yi, Yj);
+    e.B = _mm_sub_epi32(Xj, Xi);
+    // C = -A Xi - B Yi, exact in int64 (|A|, |B| < 2^25, |Xi|, |Yi| < 2^24).
+    const __m256i C = _mm256_sub_epi64(_mm256_setzero_si256(),
+                                       _mm256_add_epi64(_mm256_mul_epi32(wide(e.A), wide(Xi)),
+                                                        _mm256_mul_epi32(wide(e.B), wide(Yi))));
+    // owned = A > 0 || (A == 0 && B > 0); bias = owned ? 0 : 1 = mask + 1.
+    const __m128i zero = _mm_setzero_si128();
+    const __m128i owned = _mm_or_si128(_mm_cmpgt_epi32(e.A, zero),
+                                       _mm_and_si128(_mm_cmpeq_epi32(e.A, zero), _mm_cmpgt_epi32(e.B, zero)));
+    const __m128i bias = _mm_add_epi32(owned, _mm_set1_epi32(1));
+    // C' = 128 (A + B) + C - bias (A + B fits int32).
+    const __m256i Cp = _mm256_sub_epi64(_mm256_add_epi64(_mm256_slli_epi64(wide(_mm_add_epi32(e.A, e.B)), kSubpixelBits - 1), C),
+                                        wide(bias));
+    // floor(C' / 256) for |C'| < 2^62 without an arithmetic 64-bit shift (AVX2 has none):
+    // (C' + 2^62) >> 8 (logical, of a non-negative value) - 2^54.
+    const __m256i q = _mm256_sub_epi64(
+        _mm256_srli_epi64(_mm256_add_epi64(Cp, _mm256_set1_epi64x(std::int64_t{1} << 62)), kSubpixelBits),
+        _mm256_set1_epi64x(std::int64_t{1} << (62 - kSubpixelBits)));
+    e.lo = low_dwords(q);
+    e.hi = high_dwords(q);
+    return e;
+}
+
+}  // namespace
+
+// |C'| < 2^(2 kCoordBits + 2) (raster.h's set-up bound) is well inside lane_edge's 2^62.
+static_assert(2 * kCoordBits + 2 < 62, "edge C' range of the lanes' floor");
+
+LaneResult setup_lanes_avx2(const LaneSetup& s, const float* const p[3][kSetupLanes], std::uint8_t* rec0,
+                            std::size_t stride, std::uint8_t* scratch) noexcept {
+    const LaneVertex v0 = lane_vertex(s, p[0]);
+    LaneVertex v1 = lane_vertex(s, p[1]);
+    LaneVertex v2 = lane_vertex(s, p[2]);
+
+    __m256d fdX1 = _mm256_cvtepi32_pd(_mm_sub_epi32(v1.X, v0.X));
+    __m256d fdY1 = _mm256_cvtepi32_pd(_mm_sub_epi32(v1.Y, v0.Y));
+    __m256d fdX2 = _mm256_cvtepi32_pd(_mm_sub_epi32(v2.X, v0.X));
+    __m256d fdY2 = _mm256_cvtepi32_pd(_mm_sub_epi32(v2.Y, v0.Y));
+    const __m256d area = _mm256_sub_pd(_mm256_mul_pd(fdX1, fdY2), _mm256_mul_pd(fdX2, fdY1));
+    const __m256d zero_d = _mm256_setzero_pd();
+    const unsigned zero_area = static_cast<unsigned>(_mm256_movemask_pd(_mm256_cmp_pd(area, zero_d, _CMP_EQ_OQ)));
+    const __m256d neg_d = _mm256_cmp_pd(area, zero_d, _CMP_LT_OQ);
+    const unsigned ccw = static_cast<unsigned>(_mm256_movemask_pd(neg_d));
+    const unsigned front = s.front_ccw != 0 ? ccw : ~ccw & 0xFu;
+    unsigned culled = 0;
+    if (s.cull == static_cast<std::uint32_t>(CullMode::back)) culled = ~front & 0xFu;
+    if (s.cull == static_cast<std::uint32_t>(CullMode::front)) culled = front;
+    culled &= ~zero_area;
+
+    // Bounds (independent of the vertex order).
+    const __m128i min_X = _mm_min_epi32(v0.X, _mm_min_epi32(v1.X, v2.X));
+    const __m128i max_X = _mm_max_epi32(v0.X, _mm_max_epi32(v1.X, v2.X));
+    const __m128i min_Y = _mm_min_epi32(v0.Y, _mm_min_epi32(v1.Y, v2.Y));
+    const __m128i max_Y = _mm_max_epi32(v0.Y, _mm_max_epi32(v1.Y, v2.Y));
+    const __m128i half_up = _mm_set1_epi32(kSubpixelOne / 2 - 1), half = _mm_set1_epi32(kSubpixelOne / 2);
+    const __m128i px0 = _mm_max_epi32(_mm_srai_epi32(_mm_add_epi32(min_X, half_up), kSubpixelBits), _mm_set1_epi32(s.x0));
+    const __m128i py0 = _mm_max_epi32(_mm_srai_epi32(_mm_add_epi32(min_Y, half_up), kSubpixelBits), _mm_set1_epi32(s.y0));
+    const __m128i px1 = _mm_min_epi32(_mm_srai_epi32(_mm_sub_epi32(max_X, half), kSubpixelBits), _mm_set1_epi32(s.x1 - 1));
+    const __m128i py1 = _mm_min_epi32(_mm_srai_epi32(_mm_sub_epi32(max_Y, half), kSubpixelBits), _mm_set1_epi32(s.y1 - 1));
+    const unsigned empty = static_cast<unsigned>(
+        _mm_movemask_ps(_mm_castsi128_ps(_mm_or_si128(_mm_cmpgt_epi32(px0, px1), _mm_cmpgt_epi32(py0, py1)))));
+    const unsigned accepted = ~(zero_area | culled | empty) & 0xFu;
+    if (accepted == 0) return LaneResult{0, zero_area, culled};
+    const __m128i small_lim = _mm_set1_epi32(kSmallExtent + 1);
+    const __m128i small = _mm_and_si128(_mm_cmpgt_epi32(small_lim, _mm_sub_epi32(max_X, min_X)),
+                                        _mm_cmpgt_epi32(small_lim, _mm_sub_epi32(max_Y, min_Y)));
+
+    // Order so that the area is positive: swap vertices 1 and 2 where it is negative.
+    const __m128i neg = low_dwords(_mm256_castpd_si256(neg_d));
+    {
+        const __m128i X1 = v1.X, Y1 = v1.Y;
+        const __m256d z1 = v1.z;
+        v1.X = blend32(v1.X, v2.X, neg);
+        v1.Y = blend32(v1.Y, v2.Y, neg);
+        v1.z = _mm256_blendv_pd(v1.z, v2.z, neg_d);
+        v2.X = blend32(v2.X, X1, neg);
+        v2.Y = blend32(v2.Y, Y1, neg);
+        v2.z = _mm256_blendv_pd(v2.z, z1, neg_d);
+        const __m256d tX = fdX1, tY = fdY1;
+        fdX1 = _mm256_blendv_pd(fdX1, fdX2, neg_d);
+        fdY1 = _mm256_blendv_pd(fdY1, fdY2, neg_d);
+        fdX2 = _mm256_blendv_pd(fdX2, tX, neg_d);
+        fdY2 = _mm256_blendv_pd(fdY2, tY, neg_d);
+    }
+    // |area2| as a double: exact (see the top of the file).
+    const __m256d area_abs = _mm256_andnot_pd(_mm256_set1_pd(-0.0), area);
+
+    const LaneEdge e0 = lane_edge(v0.X, v0.Y, v1.X, v1.Y);
+    const LaneEdge e1 = lane_edge(v1.X, v1.Y, v2.X, v2.Y);
+    const LaneEdge e2 = lane_edge(v2.X, v2.Y, v0.X, v0.Y);
+
+    // z plane through the snapped vertices, then traverse.inl's tile_plane for the tile that
+    // holds (min_x, min_y), as setup_triangle does.
+    const __m256d inv_area = _mm256_div_pd(_mm256_set1_pd(1.0), area_abs);
+    const __m256d d1 = _mm256_sub_pd(v1.z, v0.z), d2 = _mm256_sub_pd(v2.z, v0.z);
+    const __m256d zdx = _mm256_mul_pd(_mm256_sub_pd(_mm256_mul_pd(d1, fdY2), _mm256_mul_pd(d2, fdY1)), inv_area);
+    const __m256d zdy = _mm256_mul_pd(_mm256_sub_pd(_mm256_mul_pd(d2, fdX1), _mm256_mul_pd(d1, fdX2)), inv_area);
+    const __m128i tile_mask = _mm_set1_epi32(~(kTileSize - 1));   // (v >> kTileShift) * kTileSize
+    const __m128i centre = _mm_set1_epi32(kSubpixelOne / 2);
+    const __m256d TX = _mm256_cvtepi32_pd(_mm_sub_epi32(
+        _mm_add_epi32(_mm_slli_epi32(_mm_and_si128(px0, tile_mask), kSubpixelBits), centre), v0.X));
+    const __m256d TY = _mm256_cvtepi32_pd(_mm_sub_epi32(
+        _mm_add_epi32(_mm_slli_epi32(_mm_and_si128(py0, tile_mask), kSubpixelBits), centre), v0.Y));
+    const __m256d zt = _mm256_add_pd(_mm256_add_pd(v0.z, _mm256_mul_pd(zdx, TX)), _mm256_mul_pd(zdy, TY));
+    const __m256d sub = _mm256_set1_pd(static_cast<double>(kSubpixelOne));
+    const __m128i zt_f = _mm_castps_si128(_mm256_cvtpd_ps(zt));
+    const __m128i zdx_f = _mm_castps_si128(_mm256_cvtpd_ps(_mm256_mul_pd(zdx, sub)));
+    const __m128i zdy_f = _mm_castps_si128(_mm256_cvtpd_ps(_mm256_mul_pd(zdy, sub)));
+
+    // Lane l's record: rec0 + rank * stride, or scratch.
+    std::uint8_t* dst[kSetupLanes];
+    {
+        std::size_t k = 0;
+        for (int l = 0; l < kSetupLanes; ++l) {
+            const bool a = ((accepted >> l) & 1u) != 0;
+            dst[l] = a ? rec0 + k * stride : scratch;
+            k += a ? 1u : 0u;
+        }
+    }
+
+    __m128i lo, hi;
+    pack16x4(px0, py0, px1, py1, &lo, &hi);
+    store8(dst[0], lo);
+    store8h(dst[1], lo);
+    store8(dst[2], hi);
+    store8h(dst[3], hi);
+
+    __m128i r0 = e0.A, r1 = e1.A, r2 = e2.A, r3 = e0.B;
+    transpose4(r0, r1, r2, r3);
+    store16(dst[0] + 8, r0);
+    store16(dst[1] + 8, r1);
+    store16(dst[2] + 8, r2);
+    store16(dst[3] + 8, r3);
+    r0 = e1.B, r1 = e2.B, r2 = e0.lo, r3 = e1.lo;
+    transpose4(r0, r1, r2, r3);
+    store16(dst[0] + 24, r0);
+    store16(dst[1] + 24, r1);
+    store16(dst[2] + 24, r2);
+    store16(dst[3] + 24, r3);
+    r0 = e2.lo, r1 = zt_f, r2 = zdx_f, r3 = zdy_f;
+    transpose4(r0, r1, r2, r3);
+    store16(dst[0] + 40, r0);
+    store16(dst[1] + 40, r1);
+    store16(dst[2] + 40, r2);
+    store16(dst[3] + 40, r3);
+
+    // front_facing and small as bytes 0 / 1, then ec_hi[0..2].
+    const __m128i bits = _mm_setr_epi32(1, 2, 4, 8);
+    const __m128i front_b = _mm_cmpeq_epi32(_mm_and_si128(_mm_set1_epi32(static_cast<int>(front)), bits), bits);
+    const __m128i flags = _mm_or_si128(_mm_and_si128(front_b, _mm_set1_epi32(1)), _mm_and_si128(small, _mm_set1_epi32(0x100)));
+    pack16x4(flags, e0.hi, e1.hi, e2.hi, &lo, &hi);
+    store8(dst[0] + 56, lo);
+    store8h(dst[1] + 56, lo);
+    store8(dst[2] + 56, hi);
+    store8h(dst[3] + 56, hi);
+
+    lo = _mm_unpacklo_epi32(v0.X, v0.Y);
+    hi = _mm_unpackhi_epi32(v0.X, v0.Y);
+    store8(dst[0] + 64, lo);
+    store8h(dst[1] + 64, lo);
+    store8(dst[2] + 64, hi);
+    store8h(dst[3] + 64, hi);
+
+    const float w_min = 1.0f;   // nothing reads 1/w without varyings (setup_triangle)
+    for (int l = 0; l < kSetupLanes; ++l) std::memcpy(dst[l] + 100, &w_min, sizeof w_min);
+
+    const __m256d pd_lo = _mm256_unpacklo_pd(v0.z, zdx);   // (p0, dx) of lanes 0, 2
+    const __m256d pd_hi = _mm256_unpackhi_pd(v0.z, zdx);   // lanes 1, 3
+    _mm_storeu_pd(reinterpret_cast<double*>(dst[0] + 104), _mm256_castpd256_pd128(pd_lo));
+    _mm_storeu_pd(reinterpret_cast<double*>(dst[1] + 104), _mm256_castpd256_pd128(pd_hi));
+    _mm_storeu_pd(reinterpret_cast<double*>(dst[2] + 104), _mm256_extractf128_pd(pd_lo, 1));
+    _mm_storeu_pd(reinterpret_cast<double*>(dst[3] + 104), _mm256_extractf128_pd(pd_hi, 1));
+    const __m128d dy_lo = _mm256_castpd256_pd128(zdy), dy_hi = _mm256_extractf128_pd(zdy, 1);
+    _mm_storel_pd(reinterpret_cast<double*>(dst[0] + 120), dy_lo);
+    _mm_storeh_pd(reinterpret_cast<double*>(dst[1] + 120), dy_lo);
+    _mm_storel_pd(reinterpret_cast<double*>(dst[2] + 120), dy_hi);
+    _mm_storeh_pd(reinterpret_cast<double*>(dst[3] + 120), dy_hi);
+
+    return LaneResult{accepted, zero_area, culled};
+}
+
+}  // namespace pixlit::raster::detail
+
+#endif  // PIXLIT_ENABLE_AVX2
