@@ -208,14 +208,33 @@ Status Rasterizer::set_threads(int count) noexcept {
 }
 
 namespace {
+template <class Index>
+std::uint32_t max_of(const Index* p, std::int32_t count) noexcept {
+    std::uint32_t m = 0;
+    for (std::int32_t i = 0; i < count; ++i) m = p[i] > m ? p[i] : m;
+    return m;
+}
 // Whether any of p[0..count) is >= n: the largest decides (no branch per index).
 template <class Index>
 bool any_index_at_least(const Index* p, std::int32_t count, std::uint32_t n) noexcept {
-    std::uint32_t m = 0;
-    for (std::int32_t i = 0; i < count; ++i) m = p[i] > m ? p[i] : m;
-    return count > 0 && m >= n;
+    return count > 0 && detail::max_index(p, count) >= n;
 }
 }  // namespace
+
+std::uint32_t detail::max_index_scalar(const std::uint32_t* p, std::int32_t count) noexcept { return max_of(p, count); }
+std::uint32_t detail::max_index_scalar(const std::uint16_t* p, std::int32_t count) noexcept { return max_of(p, count); }
+std::uint32_t detail::max_index(const std::uint32_t* p, std::int32_t count) noexcept {
+#if PIXLIT_ENABLE_AVX2
+    if (isa_supported(Isa::avx2)) return max_index_avx2(p, count);
+#endif
+    return max_of(p, count);
+}
+std::uint32_t detail::max_index(const std::uint16_t* p, std::int32_t count) noexcept {
+#if PIXLIT_ENABLE_AVX2
+    if (isa_supported(Isa::avx2)) return max_index_avx2(p, count);
+#endif
+    return max_of(p, count);
+}
 
 Status Rasterizer::validate(const DrawCall& c) const noexcept {
     Status s = ::pixlit::validate(c.color);
@@ -666,6 +685,7 @@ bool process_triangle(const SetupContext& ctx, std::int32_t t, Emit&& emit) noex
 // kFastNdc is a power of two, so fl(|x| / kFastNdc) <= w decides |x| <= kFastNdc w exactly for
 // w >= 2^-126 (the quotient is exact unless |x| < 2^-124, and then both hold).
 constexpr float kFastNdc = 4.0f;
+static_assert(kFastNdc == detail::kLaneFastNdc, "the lanes test the same bound");
 constexpr double kGuardNdc = 2.0 * (kGuardBandPixels - 2.0 * kMaxViewDimension) / kMaxViewDimension + 1.0;
 static_assert(kGuardNdc > static_cast<double>(kFastNdc) + 0.5, "the fast path's bound must be well inside the guard band");
 static_assert((2.0 * kMaxViewDimension + (static_cast<double>(kFastNdc) - 1.0) * kMaxViewDimension / 2.0 + 1.0) * kSubpixelOne <
@@ -820,6 +840,24 @@ inline bool gather_group(const SetupContext& ctx, std::int32_t t, const float* p
     return ok;
 }
 
+// The vertex pointers of group [t, t + kSetupLanes) (the lanes run the fast test).
+template <class Index>
+inline void group_pointers_of(const Index* ix, const std::uint8_t* pos, std::size_t pstride,
+                              const float* p[3][detail::kSetupLanes]) noexcept {
+    for (int l = 0; l < detail::kSetupLanes; ++l)
+        for (int i = 0; i < 3; ++i)
+            p[i][l] = reinterpret_cast<const float*>(pos + static_cast<std::size_t>(ix[3 * l + i]) * pstride);
+}
+inline void group_pointers(const SetupContext& ctx, std::int32_t t, const float* p[3][detail::kSetupLanes]) noexcept {
+    const IndexInput& ix = ctx.call->indices;
+    const auto* pos = reinterpret_cast<const std::uint8_t*>(ctx.call->vertices.positions);
+    const std::size_t pstride = static_cast<std::size_t>(ctx.call->vertices.position_stride_bytes);
+    if (ix.type == IndexType::u16)
+        group_pointers_of(static_cast<const std::uint16_t*>(ix.indices) + 3 * t, pos, pstride, p);
+    else
+        group_pointers_of(static_cast<const std::uint32_t*>(ix.indices) + 3 * t, pos, pstride, p);
+}
+
 // The lanes' statistics (the one-triangle path counts the same per triangle).
 inline void lane_stats(const detail::LaneResult& r, RasterStats* stats) noexcept {
     PIXLIT_RASTER_STAT(stats, triangles_in, detail::kSetupLanes);
@@ -838,17 +876,20 @@ bool detail::probe_lane_setup(const DrawCall& call, std::int32_t t0, bool lanes,
     if (recs == nullptr || accepted == nullptr || stats == nullptr || !make_context(call, stats, &ctx)) return false;
     if (ctx.nv != 0 || ctx.nf != 0 || t0 < 0 || t0 + kSetupLanes > call.indices.count / 3) return false;
     const float* p[3][kSetupLanes];
-    if (!gather_group(ctx, t0, p)) return false;
     const std::size_t stride = record_bytes(0, 0);
     if (lanes) {
+        // The lanes' own fast test decides (the scalar branch below uses fast_inside3).
         const LaneSetupFn fn = lane_setup_fn(ctx);
         if (fn == nullptr) return false;
+        group_pointers(ctx, t0, p);
         alignas(8) std::uint8_t scratch[sizeof(TriangleRecord)];
         const LaneResult r = fn(lane_setup(ctx), p, recs, stride, scratch);
+        if (!r.fast) return false;
         lane_stats(r, stats);
         *accepted = static_cast<std::int32_t>(lane_count(r.accepted));
         return true;
     }
+    if (!gather_group(ctx, t0, p)) return false;
     std::int32_t n = 0;
     for (std::int32_t t = t0; t < t0 + kSetupLanes; ++t)
         process_fast(ctx, t, [&](const WindowVertex* w3[3], const ClipVertex* c3[3]) {
@@ -1109,14 +1150,18 @@ void setup_chunk(void* p, int c) noexcept {
             // No stop inside a group: every triangle of it would have found room.
             const bool room = ch.records + static_cast<std::uint32_t>(L) <= ps->slot_cap &&
                               ch.bins + static_cast<std::size_t>(L) * static_cast<std::size_t>(ps->tiles) <= ps->bin_cap;
-            const float* pv[3][detail::kSetupLanes];
-            if (!room || !gather_group(ctx, t, pv)) {
+            detail::LaneResult r{false, 0, 0, 0};
+            std::uint8_t* rec = ps->records + static_cast<std::size_t>(ch.slot0 + ch.records) * ps->stride;
+            if (room) {
+                const float* pv[3][detail::kSetupLanes];
+                group_pointers(ctx, t, pv);
+                r = lanes(ls, pv, rec, ps->stride, scratch);
+            }
+            if (!r.fast) {
                 for (std::int32_t k = t; k < t + L; ++k)
                     if (!one(k)) return;
                 continue;
             }
-            std::uint8_t* rec = ps->records + static_cast<std::size_t>(ch.slot0 + ch.records) * ps->stride;
-            const detail::LaneResult r = lanes(ls, pv, rec, ps->stride, scratch);
             lane_stats(r, ctx.stats);
             for (std::uint32_t k = lane_count(r.accepted); k > 0; --k, rec += ps->stride) (void)count_bins(rec);
         }
@@ -1312,14 +1357,18 @@ Status Rasterizer::draw(const DrawCall& call, const TileKernel& kernel) noexcept
             // No flush inside a group: every triangle of it would have found room (emit's test).
             const bool room = static_cast<std::size_t>(b.record_count + L) * b.record_stride +
                                   (b.bin_entries + L * tiles) * sizeof(std::uint32_t) <= b.space;
-            const float* p[3][detail::kSetupLanes];
-            if (!room || !gather_group(ctx, t, p)) {
+            detail::LaneResult r{false, 0, 0, 0};
+            std::uint8_t* rec = b.records + b.record_count * b.record_stride;
+            if (room) {
+                const float* p[3][detail::kSetupLanes];
+                group_pointers(ctx, t, p);
+                r = lanes(ls, p, rec, b.record_stride, scratch);
+            }
+            if (!r.fast) {
                 for (std::int32_t k = t; k < t + static_cast<std::int32_t>(L); ++k)
                     if (process_fast(ctx, k, emit) < 0) process_triangle(ctx, k, emit);
                 continue;
             }
-            std::uint8_t* rec = b.records + b.record_count * b.record_stride;
-            const detail::LaneResult r = lanes(ls, p, rec, b.record_stride, scratch);
             lane_stats(r, &stats_);
             for (std::uint32_t k = lane_count(r.accepted); k > 0; --k, rec += b.record_stride) bin(rec);
         }

@@ -80,12 +80,32 @@ inline __m128i high_dwords(__m256i v) noexcept {
 struct LaneVertex {
     __m128i X, Y;   // snapped Fx24_8
     __m256d z;      // window depth
+    __m128i fast;   // all ones where the vertex passes raster.cpp's fast test (*)
 };
+
+// raster.cpp's fast_inside on x, y, z, w of four vertices, the same IEEE comparisons:
+// fl(|x| / kFastNdc) <= w, fl(|y| / kFastNdc) <= w, |z| <= w, and w's bits in
+// [bits(2^-126), bits(FLT_MAX)] (as an unsigned range test: (b - lo) <= hi - lo).
+inline __m128i lane_fast(__m128 x, __m128 y, __m128 z, __m128 w) noexcept {
+    const __m128 abs_mask = _mm_castsi128_ps(_mm_set1_epi32(0x7FFFFFFF));
+    const __m128 inv = _mm_set1_ps(0.25f);
+    static_assert(kLaneFastNdc == 4.0f, "the lanes' fast test scales by 1 / 4");
+    const __m128 xy = _mm_and_ps(_mm_cmple_ps(_mm_mul_ps(_mm_and_ps(x, abs_mask), inv), w),
+                                 _mm_cmple_ps(_mm_mul_ps(_mm_and_ps(y, abs_mask), inv), w));
+    const __m128 zr = _mm_cmple_ps(_mm_and_ps(z, abs_mask), w);
+    // Unsigned d <= K (K < 2^31) as signed: 0 <= d <= K.
+    const __m128i d = _mm_sub_epi32(_mm_castps_si128(w), _mm_set1_epi32(0x00800000));
+    const __m128i out = _mm_or_si128(_mm_cmpgt_epi32(_mm_setzero_si128(), d),
+                                     _mm_cmpgt_epi32(d, _mm_set1_epi32(0x7F7FFFFF - 0x00800000)));
+    return _mm_andnot_si128(out, _mm_castps_si128(_mm_and_ps(xy, zr)));
+}
 
 // fast_vertex of vertex i of the four triangles.
 inline LaneVertex lane_vertex(const LaneSetup& s, const float* const p[kSetupLanes]) noexcept {
     __m128 r0 = _mm_loadu_ps(p[0]), r1 = _mm_loadu_ps(p[1]), r2 = _mm_loadu_ps(p[2]), r3 = _mm_loadu_ps(p[3]);
     _MM_TRANSPOSE4_PS(r0, r1, r2, r3);   // r0 = x, r1 = y, r2 = z, r3 = w of the four
+    LaneVertex v;
+    v.fast = lane_fast(r0, r1, r2, r3);
     const __m256d one = _mm256_set1_pd(1.0);
     const __m256d rw = _mm256_div_pd(one, _mm256_cvtps_pd(r3));
     const __m256d nx = _mm256_mul_pd(_mm256_cvtps_pd(r0), rw);
@@ -101,7 +121,6 @@ inline LaneVertex lane_vertex(const LaneSetup& s, const float* const p[kSetupLan
     const __m256d sub = _mm256_set1_pd(static_cast<double>(kSubpixelOne));
     const __m256d rx = _mm256_sub_pd(_mm256_add_pd(_mm256_mul_pd(fx, sub), magic), magic);
     const __m256d ry = _mm256_sub_pd(_mm256_add_pd(_mm256_mul_pd(fy, sub), magic), magic);
-    LaneVertex v;
     v.X = _mm256_cvttpd_epi32(rx);
     v.Y = _mm256_cvttpd_epi32(ry);
     v.z = _mm256_add_pd(_mm256_set1_pd(s.depth_n), _mm256_mul_pd(_mm256_set1_pd(s.depth_half), _mm256_add_pd(nz, one)));
@@ -154,6 +173,9 @@ LaneResult setup_lanes_avx2(const LaneSetup& s, const float* const p[3][kSetupLa
     const LaneVertex v0 = lane_vertex(s, p[0]);
     LaneVertex v1 = lane_vertex(s, p[1]);
     LaneVertex v2 = lane_vertex(s, p[2]);
+    // Values of a vertex past the fast test are not used: nothing is written then.
+    if (_mm_movemask_ps(_mm_castsi128_ps(_mm_and_si128(v0.fast, _mm_and_si128(v1.fast, v2.fast)))) != 0xF)
+        return LaneResult{false, 0, 0, 0};
 
     __m256d fdX1 = _mm256_cvtepi32_pd(_mm_sub_epi32(v1.X, v0.X));
     __m256d fdY1 = _mm256_cvtepi32_pd(_mm_sub_epi32(v1.Y, v0.Y));
@@ -183,7 +205,7 @@ LaneResult setup_lanes_avx2(const LaneSetup& s, const float* const p[3][kSetupLa
     const unsigned empty = static_cast<unsigned>(
         _mm_movemask_ps(_mm_castsi128_ps(_mm_or_si128(_mm_cmpgt_epi32(px0, px1), _mm_cmpgt_epi32(py0, py1)))));
     const unsigned accepted = ~(zero_area | culled | empty) & 0xFu;
-    if (accepted == 0) return LaneResult{0, zero_area, culled};
+    if (accepted == 0) return LaneResult{true, 0, zero_area, culled};
     const __m128i small_lim = _mm_set1_epi32(kSmallExtent + 1);
     const __m128i small = _mm_and_si128(_mm_cmpgt_epi32(small_lim, _mm_sub_epi32(max_X, min_X)),
                                         _mm_cmpgt_epi32(small_lim, _mm_sub_epi32(max_Y, min_Y)));
@@ -299,7 +321,34 @@ LaneResult setup_lanes_avx2(const LaneSetup& s, const float* const p[3][kSetupLa
     _mm_storel_pd(reinterpret_cast<double*>(dst[2] + 120), dy_hi);
     _mm_storeh_pd(reinterpret_cast<double*>(dst[3] + 120), dy_hi);
 
-    return LaneResult{accepted, zero_area, culled};
+    return LaneResult{true, accepted, zero_area, culled};
+}
+
+// The largest of p[0..count) (0 if count <= 0): raster.cpp's any_index_at_least scan, eight
+// (or sixteen) indices an instruction. An unsigned maximum is exact in any order.
+std::uint32_t max_index_avx2(const std::uint32_t* p, std::int32_t count) noexcept {
+    __m256i m = _mm256_setzero_si256();
+    std::int32_t i = 0;
+    for (; i + 8 <= count; i += 8) m = _mm256_max_epu32(m, _mm256_loadu_si256(reinterpret_cast<const __m256i*>(p + i)));
+    __m128i h = _mm_max_epu32(_mm256_castsi256_si128(m), _mm256_extracti128_si256(m, 1));
+    h = _mm_max_epu32(h, _mm_shuffle_epi32(h, 0x4E));
+    h = _mm_max_epu32(h, _mm_shuffle_epi32(h, 0xB1));
+    std::uint32_t r = static_cast<std::uint32_t>(_mm_cvtsi128_si32(h));
+    for (; i < count; ++i) r = p[i] > r ? p[i] : r;
+    return r;
+}
+
+std::uint32_t max_index_avx2(const std::uint16_t* p, std::int32_t count) noexcept {
+    __m256i m = _mm256_setzero_si256();
+    std::int32_t i = 0;
+    for (; i + 16 <= count; i += 16) m = _mm256_max_epu16(m, _mm256_loadu_si256(reinterpret_cast<const __m256i*>(p + i)));
+    __m128i h = _mm_max_epu16(_mm256_castsi256_si128(m), _mm256_extracti128_si256(m, 1));
+    h = _mm_max_epu16(h, _mm_shuffle_epi32(h, 0x4E));
+    h = _mm_max_epu16(h, _mm_shuffle_epi32(h, 0xB1));
+    h = _mm_max_epu16(h, _mm_srli_epi32(h, 16));
+    std::uint32_t r = static_cast<std::uint32_t>(_mm_cvtsi128_si32(h)) & 0xFFFFu;
+    for (; i < count; ++i) r = p[i] > r ? p[i] : r;
+    return r;
 }
 
 }  // namespace pixlit::raster::detail

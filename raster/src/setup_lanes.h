@@ -24,15 +24,19 @@ struct LaneSetup {
     std::uint32_t front_ccw;             // 1 if FrontFace::ccw
 };
 
+// raster.cpp's kFastNdc (static_assert there): the fast test's bound |x|, |y| <= 4 w.
+inline constexpr float kLaneFastNdc = 4.0f;
+
 // Lane bit masks of one group (bit l = triangle l of the group).
 struct LaneResult {
+    bool fast;            // every vertex passed the fast test; else nothing was done
     unsigned accepted;    // records written, in lane order, at rec0, rec0 + stride, ...
     unsigned zero_area;   // RasterStats::rejected_zero_area
     unsigned culled;      // RasterStats::triangles_culled
 };
 
-// p[i][l]: clip-space vertex i (x, y, z, w floats) of triangle l, every one having passed
-// raster.cpp's fast test (*). Records of accepted triangles go to rec0 + k * stride, k their
+// p[i][l]: clip-space vertex i (x, y, z, w floats) of triangle l. If a vertex fails
+// raster.cpp's fast test (*), returns fast = false having written nothing. Records of accepted triangles go to rec0 + k * stride, k their
 // rank among the accepted; the other lanes' stores go to scratch (one record, 128 bytes).
 using LaneSetupFn = LaneResult (*)(const LaneSetup& s, const float* const p[3][kSetupLanes],
                                    std::uint8_t* rec0, std::size_t stride, std::uint8_t* scratch);
@@ -40,14 +44,24 @@ using LaneSetupFn = LaneResult (*)(const LaneSetup& s, const float* const p[3][k
 #if PIXLIT_ENABLE_AVX2
 LaneResult setup_lanes_avx2(const LaneSetup& s, const float* const p[3][kSetupLanes], std::uint8_t* rec0,
                             std::size_t stride, std::uint8_t* scratch) noexcept;
+// The largest index of p[0..count), 0 for count <= 0 (validate()'s range check; scalar twin:
+// max_index_scalar).
+std::uint32_t max_index_avx2(const std::uint32_t* p, std::int32_t count) noexcept;
+std::uint32_t max_index_avx2(const std::uint16_t* p, std::int32_t count) noexcept;
 #endif
 
-// Test hook: sets up input triangles [t0, t0 + kSetupLanes) of `call` (which validates, has no
-// varyings and whose triangles all pass the fast test) through the lanes (lanes = true,
-// where compiled and supported by the CPU) or through the one-triangle fast path, writing
-// the accepted records compacted at recs (kSetupLanes * record_bytes(0, 0) bytes) and adding
-// the statistics to *stats. Returns false (nothing done) if the group cannot take the
-// requested path.
+// The largest index of p[0..count), 0 for count <= 0: scalar, or AVX2 where the CPU has it.
+std::uint32_t max_index(const std::uint32_t* p, std::int32_t count) noexcept;
+std::uint32_t max_index(const std::uint16_t* p, std::int32_t count) noexcept;
+std::uint32_t max_index_scalar(const std::uint32_t* p, std::int32_t count) noexcept;
+std::uint32_t max_index_scalar(const std::uint16_t* p, std::int32_t count) noexcept;
+
+// Test hook: sets up input triangles [t0, t0 + kSetupLanes) of `call` (which validates and
+// has no varyings) through the lanes (lanes = true, where compiled and supported by the
+// CPU) or through the one-triangle fast path, writing the accepted records compacted at
+// recs (kSetupLanes * record_bytes(0, 0) bytes) and adding the statistics to *stats.
+// Returns false (nothing done) if the group cannot take the requested path: no lanes, or
+// a vertex fails the fast test (the lanes' test, or fast_inside3 for the scalar path).
 bool probe_lane_setup(const DrawCall& call, std::int32_t t0, bool lanes, std::uint8_t* recs,
                       std::int32_t* accepted, RasterStats* stats) noexcept;
 

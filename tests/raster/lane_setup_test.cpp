@@ -1,14 +1,17 @@
 // Set-up in lanes (raster/src/setup_lanes.h: four fast-path triangles at once, AVX2) against
-// its scalar twin, the one-triangle fast path: the same record bytes, the same accepted,
-// culled and zero-area triangles, the same statistics, on seeded groups of small, large,
-// degenerate, off-view and near-bound triangles under every cull mode and winding; then
+// its scalar twin, the one-triangle fast path: the same fast-test decision, the same record
+// bytes, the same accepted, culled and zero-area triangles, the same statistics, on seeded
+// groups of small, large, degenerate, off-view, near-bound and past-bound triangles under
+// every cull mode and winding; then
 // whole draws through the lanes against the same triangles drawn one per call (which never
 // forms a group): identical colour, depth and statistics, at 1 and 2 threads.
 #include <doctest/doctest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdint>
 #include <cstring>
+#include <limits>
 #include <vector>
 
 #include "raster_test_util.h"
@@ -69,6 +72,25 @@ void make_triangle(Rng& rng, int cls, const Rect& vp, const ColorView& cv, float
         out[i][1] = y * w;
         out[i][2] = z * w;
         out[i][3] = w;
+        if (cls == 6 && rng.next_u32() % 3u == 0) {
+            // At and past the fast test's edges (the lanes must decline exactly when the
+            // one-triangle test does): |x| = 4 w one float either side, |z| = w + 1 ulp,
+            // w at 2^-126 and below, FLT_MAX, 0, negative, Inf, NaN.
+            const float inf = std::numeric_limits<float>::infinity();
+            const float ws[] = {0x1p-126f, std::nextafter(0x1p-126f, 0.0f), 0x1p-149f, std::numeric_limits<float>::max(),
+                                0.0f, -0.0f, -1.0f, inf, std::numeric_limits<float>::quiet_NaN()};
+            switch (rng.next_u32() % 4u) {
+                case 0: out[i][0] = std::nextafter(4.0f * w, (rng.next_u32() & 1u) != 0 ? inf : 0.0f); break;
+                case 1: out[i][1] = -std::nextafter(4.0f * w, (rng.next_u32() & 1u) != 0 ? inf : 0.0f); break;
+                case 2: out[i][2] = std::nextafter(w, (rng.next_u32() & 1u) != 0 ? inf : 0.0f); break;
+                default: {
+                    const float wn = ws[rng.next_u32() % 9u];
+                    out[i][3] = wn;
+                    out[i][0] = out[i][1] = out[i][2] = 0.5f * wn;
+                    break;
+                }
+            }
+        }
     }
 }
 
@@ -112,7 +134,7 @@ TEST_CASE("raster: set-up in lanes writes the one-triangle fast path's records")
     Rng rng(0x1a9e5u);
     Image img(96, 64);
     const std::int64_t groups = scaled_count(40000, 400);
-    constexpr int kClasses = 6;
+    constexpr int kClasses = 7;
     const std::size_t stride = pr::record_bytes(0, 0);
     std::int64_t ran = 0, mismatches = 0, accepted = 0, culled = 0, zero = 0, dropped = 0;
     std::vector<std::uint8_t> a(stride * kLanes), b(stride * kLanes);
@@ -143,7 +165,7 @@ TEST_CASE("raster: set-up in lanes writes the one-triangle fast path's records")
         // Where the CPU (or PIXLIT_FORCE_ISA) has no AVX2 the lanes do not run at all.
         CHECK(lanes_ok == (scalar_ok && lanes_here));
         if (!scalar_ok) {
-            ++dropped;   // a vertex past the fast test (float rounding at the bound)
+            ++dropped;   // a vertex past the fast test
             continue;
         }
         if (!lanes_ok) continue;
@@ -155,7 +177,9 @@ TEST_CASE("raster: set-up in lanes writes the one-triangle fast path's records")
         zero += static_cast<std::int64_t>(sb.rejected_zero_area);
     }
     CHECK(mismatches == 0);
-    CHECK(dropped < groups / 10);
+    // Groups past the fast test: class 6's (about 1 in 7 groups) and no others.
+    CHECK(dropped > groups / 50);
+    CHECK(dropped < groups / 4);
     if (lanes_here) {
         CHECK(ran > groups / 2);
         // Every outcome occurs: records written, culled, zero area, and off-view (the rest).
@@ -183,7 +207,7 @@ TEST_CASE("raster: draws through the lanes equal the same triangles one per draw
             for (int t = 0; t < tris; ++t) {
                 float v[3][4];
                 // Some triangles past the fast bound (the general path between groups).
-                make_triangle(rng, static_cast<int>(rng.next_u32() % 6u), vp, cv, v);
+                make_triangle(rng, static_cast<int>(rng.next_u32() % 7u), vp, cv, v);
                 if (rng.next_u32() % 16u == 0) v[0][0] = 5.0f * v[0][3];
                 std::uint32_t id[3];
                 for (int i = 0; i < 3; ++i) id[i] = m.add(v[i][0], v[i][1], v[i][2], v[i][3]);
@@ -210,4 +234,41 @@ TEST_CASE("raster: draws through the lanes equal the same triangles one per draw
             CHECK(rb.r.stats().triangles_setup > 0);
         }
     }
+}
+
+TEST_CASE("raster: the index range scan in lanes finds the scalar maximum") {
+    Rng rng(0x3d11u);
+    std::vector<std::uint32_t> a32(300);
+    std::vector<std::uint16_t> a16(300);
+    std::int64_t checked = 0;
+    for (int round = 0; round < 2000; ++round) {
+        // Lengths around the 8- and 16-lane steps, start offsets 0..3 (unaligned loads),
+        // values small, at the type's top, or one large index at a random place.
+        const std::int32_t n = static_cast<std::int32_t>(rng.next_u32() % 70u) - 1;
+        const std::size_t off = rng.next_u32() % 4u;
+        const std::uint32_t top = (rng.next_u32() & 1u) != 0 ? 0xFFFFFFFFu : 1000u;
+        for (std::size_t i = 0; i < a32.size(); ++i) {
+            a32[i] = rng.next_u32() % top;
+            a16[i] = static_cast<std::uint16_t>(rng.next_u32() % (top > 0xFFFFu ? 0x10000u : top));
+        }
+        if (n > 0 && (round & 3) == 0) {
+            const std::size_t at = off + rng.next_u32() % static_cast<std::uint32_t>(n);
+            a32[at] = 0xFFFFFFFFu - (rng.next_u32() & 1u);
+            a16[at] = static_cast<std::uint16_t>(0xFFFFu - (rng.next_u32() & 1u));
+        }
+        const std::uint32_t s32 = pr::detail::max_index_scalar(a32.data() + off, n);
+        const std::uint32_t s16 = pr::detail::max_index_scalar(a16.data() + off, n);
+        std::uint32_t e32 = 0, e16 = 0;
+        for (std::int32_t i = 0; i < n; ++i) {
+            e32 = std::max(e32, a32[off + static_cast<std::size_t>(i)]);
+            e16 = std::max<std::uint32_t>(e16, a16[off + static_cast<std::size_t>(i)]);
+        }
+        CHECK(s32 == e32);
+        CHECK(s16 == e16);
+        // The dispatching form (AVX2 where the CPU has it) equals the scalar one.
+        CHECK(pr::detail::max_index(a32.data() + off, n) == s32);
+        CHECK(pr::detail::max_index(a16.data() + off, n) == s16);
+        ++checked;
+    }
+    CHECK(checked == 2000);
 }
