@@ -1141,35 +1141,35 @@ void setup_chunk(void* p, int c) noexcept {
         }
         return true;
     };
-    std::int32_t t = ch.t_begin;
-    if (const detail::LaneSetupFn lanes = lane_setup_fn(ctx)) {
-        const detail::LaneSetup ls = lane_setup(ctx);
-        alignas(8) std::uint8_t scratch[sizeof(TriangleRecord)];
-        constexpr std::int32_t L = detail::kSetupLanes;
+    const detail::LaneSetupFn lanes = lane_setup_fn(ctx);
+    detail::LaneSetup ls{};
+    if (lanes != nullptr) ls = lane_setup(ctx);
+    alignas(8) std::uint8_t scratch[sizeof(TriangleRecord)];
+    constexpr std::int32_t L = detail::kSetupLanes;
+    // Groups in lanes from t while they surely fit (no stop inside a group) and pass the
+    // fast test; returns the first triangle not set up.
+    const auto lane_run = [&](std::int32_t t) {
         for (; t + L <= ch.t_end; t += L) {
-            // No stop inside a group: every triangle of it would have found room.
-            const bool room = ch.records + static_cast<std::uint32_t>(L) <= ps->slot_cap &&
-                              ch.bins + static_cast<std::size_t>(L) * static_cast<std::size_t>(ps->tiles) <= ps->bin_cap;
-            detail::LaneResult r{false, 0, 0, 0};
+            if (ch.records + static_cast<std::uint32_t>(L) > ps->slot_cap ||
+                ch.bins + static_cast<std::size_t>(L) * static_cast<std::size_t>(ps->tiles) > ps->bin_cap)
+                break;
+            const float* pv[3][detail::kSetupLanes];
+            group_pointers(ctx, t, pv);
             std::uint8_t* rec = ps->records + static_cast<std::size_t>(ch.slot0 + ch.records) * ps->stride;
-            if (room) {
-                const float* pv[3][detail::kSetupLanes];
-                group_pointers(ctx, t, pv);
-                r = lanes(ls, pv, rec, ps->stride, scratch);
-            }
-            if (!r.fast) {
-                for (std::int32_t k = t; k < t + L; ++k)
-                    if (!one(k)) return;
-                continue;
-            }
+            const detail::LaneResult r = lanes(ls, pv, rec, ps->stride, scratch);
+            if (!r.fast) break;
             lane_stats(r, ctx.stats);
             for (std::uint32_t k = lane_count(r.accepted); k > 0; --k, rec += ps->stride) (void)count_bins(rec);
         }
+        return t;
+    };
+    for (std::int32_t t = ch.t_begin; t < ch.t_end;) {
+        if (lanes != nullptr) t = lane_run(t);
+        const std::int32_t end = lanes == nullptr || t + L > ch.t_end ? ch.t_end : t + L;
+        for (; t < end; ++t)
+            if (!one(t)) return;
     }
-    for (; t < ch.t_end; ++t)
-        if (!one(t)) return;
 }
-
 
 // Writes chunk c's bins at its per-tile cursors (tile_count holds them after the prefix sum).
 void bin_chunk(void* p, int c) noexcept {
@@ -1348,33 +1348,36 @@ Status Rasterizer::draw(const DrawCall& call, const TileKernel& kernel) noexcept
         bin(rec);
         return true;
     };
-    std::int32_t t = 0;
-    if (const detail::LaneSetupFn lanes = lane_setup_fn(ctx)) {
-        const detail::LaneSetup ls = lane_setup(ctx);
-        alignas(8) std::uint8_t scratch[sizeof(TriangleRecord)];
-        constexpr std::uint32_t L = detail::kSetupLanes;
+    const detail::LaneSetupFn lanes = lane_setup_fn(ctx);
+    detail::LaneSetup ls{};
+    if (lanes != nullptr) ls = lane_setup(ctx);
+    alignas(8) std::uint8_t scratch[sizeof(TriangleRecord)];
+    constexpr std::uint32_t L = detail::kSetupLanes;
+    // Groups in lanes from t while they surely fit (no flush inside a group: every triangle
+    // of it would have found room by emit's test) and pass the fast test; returns the first
+    // triangle not set up.
+    const auto lane_run = [&](std::int32_t t) {
         for (; t + static_cast<std::int32_t>(L) <= ntri; t += static_cast<std::int32_t>(L)) {
-            // No flush inside a group: every triangle of it would have found room (emit's test).
-            const bool room = static_cast<std::size_t>(b.record_count + L) * b.record_stride +
-                                  (b.bin_entries + L * tiles) * sizeof(std::uint32_t) <= b.space;
-            detail::LaneResult r{false, 0, 0, 0};
+            if (static_cast<std::size_t>(b.record_count + L) * b.record_stride +
+                    (b.bin_entries + L * tiles) * sizeof(std::uint32_t) > b.space)
+                break;
+            const float* p[3][detail::kSetupLanes];
+            group_pointers(ctx, t, p);
             std::uint8_t* rec = b.records + b.record_count * b.record_stride;
-            if (room) {
-                const float* p[3][detail::kSetupLanes];
-                group_pointers(ctx, t, p);
-                r = lanes(ls, p, rec, b.record_stride, scratch);
-            }
-            if (!r.fast) {
-                for (std::int32_t k = t; k < t + static_cast<std::int32_t>(L); ++k)
-                    if (process_fast(ctx, k, emit) < 0) process_triangle(ctx, k, emit);
-                continue;
-            }
+            const detail::LaneResult r = lanes(ls, p, rec, b.record_stride, scratch);
+            if (!r.fast) break;
             lane_stats(r, &stats_);
             for (std::uint32_t k = lane_count(r.accepted); k > 0; --k, rec += b.record_stride) bin(rec);
         }
+        return t;
+    };
+    for (std::int32_t t = 0; t < ntri;) {
+        if (lanes != nullptr) t = lane_run(t);
+        // One triangle at a time: the group the lanes declined, or (without lanes) all.
+        const std::int32_t end = lanes == nullptr || t + static_cast<std::int32_t>(L) > ntri ? ntri : t + static_cast<std::int32_t>(L);
+        for (; t < end; ++t)
+            if (process_fast(ctx, t, emit) < 0) process_triangle(ctx, t, emit);
     }
-    for (; t < ntri; ++t)
-        if (process_fast(ctx, t, emit) < 0) process_triangle(ctx, t, emit);
     flush(b, call, kernel);
     return Status::ok;
 }
