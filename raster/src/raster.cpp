@@ -786,16 +786,6 @@ int process_fast(const SetupContext& ctx, std::int32_t t, Emit&& emit) noexcept 
 // lanes write the one-triangle path's records in the same order with the same statistics,
 // so the output and RasterStats do not depend on which path ran.
 
-// Clip-space vertex pointers of input triangle t; whether they pass the fast test (*).
-inline bool fast_pointers(const SetupContext& ctx, std::int32_t t, const float* out[3]) noexcept {
-    const IndexInput& ix = ctx.call->indices;
-    const auto* pos = reinterpret_cast<const std::uint8_t*>(ctx.call->vertices.positions);
-    const std::size_t pstride = static_cast<std::size_t>(ctx.call->vertices.position_stride_bytes);
-    for (int i = 0; i < 3; ++i)
-        out[i] = reinterpret_cast<const float*>(pos + index_at(ix, 3 * t + i) * pstride);
-    return fast_inside3(out[0], out[1], out[2]);
-}
-
 inline std::uint32_t lane_count(unsigned mask) noexcept {
     static_assert(detail::kSetupLanes == 4, "four mask bits");
     return (mask & 1u) + ((mask >> 1) & 1u) + ((mask >> 2) & 1u) + ((mask >> 3) & 1u);
@@ -829,6 +819,18 @@ detail::LaneSetup lane_setup(const SetupContext& ctx) noexcept {
     return s;
 }
 
+#if PIXLIT_ENABLE_AVX2
+// (Only the test hook needs these: draw() lets the lanes run the fast test.)
+// Clip-space vertex pointers of input triangle t; whether they pass the fast test (*).
+inline bool fast_pointers(const SetupContext& ctx, std::int32_t t, const float* out[3]) noexcept {
+    const IndexInput& ix = ctx.call->indices;
+    const auto* pos = reinterpret_cast<const std::uint8_t*>(ctx.call->vertices.positions);
+    const std::size_t pstride = static_cast<std::size_t>(ctx.call->vertices.position_stride_bytes);
+    for (int i = 0; i < 3; ++i)
+        out[i] = reinterpret_cast<const float*>(pos + index_at(ix, 3 * t + i) * pstride);
+    return fast_inside3(out[0], out[1], out[2]);
+}
+
 // Pointers of group [t, t + kSetupLanes); whether every triangle passes the fast test.
 inline bool gather_group(const SetupContext& ctx, std::int32_t t, const float* p[3][detail::kSetupLanes]) noexcept {
     bool ok = true;
@@ -839,6 +841,8 @@ inline bool gather_group(const SetupContext& ctx, std::int32_t t, const float* p
     }
     return ok;
 }
+
+#endif
 
 // The vertex pointers of group [t, t + kSetupLanes) (the lanes run the fast test).
 template <class Index>
@@ -870,6 +874,7 @@ inline void lane_stats(const detail::LaneResult& r, RasterStats* stats) noexcept
 
 }  // namespace
 
+#if PIXLIT_ENABLE_AVX2
 bool detail::probe_lane_setup(const DrawCall& call, std::int32_t t0, bool lanes, std::uint8_t* recs,
                               std::int32_t* accepted, RasterStats* stats) noexcept {
     SetupContext ctx;
@@ -902,6 +907,7 @@ bool detail::probe_lane_setup(const DrawCall& call, std::int32_t t0, bool lanes,
     *accepted = n;
     return true;
 }
+#endif
 
 Status Rasterizer::snapped_triangles(const DrawCall& call, std::int32_t* xy_out,
                                      std::int32_t max_triangles, std::int32_t* count) noexcept {

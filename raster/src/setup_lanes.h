@@ -62,8 +62,11 @@ std::uint32_t max_index_scalar(const std::uint16_t* p, std::int32_t count) noexc
 // recs (kSetupLanes * record_bytes(0, 0) bytes) and adding the statistics to *stats.
 // Returns false (nothing done) if the group cannot take the requested path: no lanes, or
 // a vertex fails the fast test (the lanes' test, or fast_inside3 for the scalar path).
+// Compiled where the lanes are (not in bare-metal builds).
+#if PIXLIT_ENABLE_AVX2
 bool probe_lane_setup(const DrawCall& call, std::int32_t t0, bool lanes, std::uint8_t* recs,
                       std::int32_t* accepted, RasterStats* stats) noexcept;
+#endif
 
 }  // namespace pixlit::raster::detail
 

@@ -129,6 +129,8 @@ bool same_stats(const pr::RasterStats& a, const pr::RasterStats& b) {
 
 }  // namespace
 
+// Where the build has no AVX2 lanes there is nothing to compare (and no probe).
+#if PIXLIT_ENABLE_AVX2
 TEST_CASE("raster: set-up in lanes writes the one-triangle fast path's records") {
     const bool lanes_here = PIXLIT_ENABLE_AVX2 != 0 && isa_supported(Isa::avx2);
     Rng rng(0x1a9e5u);
@@ -190,6 +192,7 @@ TEST_CASE("raster: set-up in lanes writes the one-triangle fast path's records")
     }
     MESSAGE("lane groups compared: ", ran, ", records ", accepted, ", culled ", culled, ", zero area ", zero);
 }
+#endif
 
 TEST_CASE("raster: draws through the lanes equal the same triangles one per draw") {
     Rng rng(0x2b7c1u);
