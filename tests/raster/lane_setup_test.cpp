@@ -104,7 +104,7 @@ pr::RasterState make_state(Rng& rng, const Rect& vp) {
     return st;
 }
 
-Rect make_viewport(Rng& rng) {
+[[maybe_unused]] Rect make_viewport(Rng& rng) {   // only the lane comparison uses it
     const std::int32_t D = kMaxViewDimension;
     switch (rng.next_u32() % 4u) {
         case 0: return Rect{0, 0, 1920, 1080};
