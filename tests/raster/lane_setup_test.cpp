@@ -217,10 +217,10 @@ TEST_CASE("raster: draws through the lanes equal the same triangles one per draw
                 m.tri(id[0], id[1], id[2]);
             }
             const DepthView dva = img_a.depth_view(), dvb = img_b.depth_view();
-            // A small arena in half the rounds: flushes between groups (6 KB: about 40
+            // A small arena in half the rounds: flushes between groups (2 KB: about 12
             // records); else one flush natively (3,000 records), a few on the emulated Cortex-M.
             const std::size_t big = PIXLIT_BARE_METAL ? std::size_t{96} << 10 : std::size_t{1} << 20;
-            TestRasterizer ra((round & 1) != 0 ? std::size_t{6} << 10 : big), rb(std::size_t{32} << 10);
+            TestRasterizer ra((round & 1) != 0 ? std::size_t{2} << 10 : big), rb(std::size_t{32} << 10);
 #if PIXLIT_HAVE_THREADS
             REQUIRE(ra.r.set_threads(threads) == Status::ok);
 #else
@@ -237,7 +237,10 @@ TEST_CASE("raster: draws through the lanes equal the same triangles one per draw
             CHECK(std::memcmp(img_a.depth.data(), img_b.depth.data(), img_a.depth.size() * sizeof(float)) == 0);
             CHECK(same_stats(ra.r.stats(), rb.r.stats()));
             CHECK(rb.r.stats().triangles_setup > 0);
-            if ((round & 1) != 0) CHECK(ra.r.stats().flushes > 1);
+            if ((round & 1) != 0) {
+                CAPTURE(rb.r.stats().triangles_setup);
+                CHECK(ra.r.stats().flushes > 1);
+            }
         }
     }
 }
