@@ -55,6 +55,10 @@ inline V3 load_v3(const Block& in, std::int32_t slot) {
 inline F load_v(const Block& in, std::int32_t slot) {
     return simd::load_f32(in.v[static_cast<std::size_t>(slot)]);
 }
+// The raster's LazyBlock (traverse.inl): each varying formed where it is read.
+using Lazy = raster_traverse::LazyBlock;
+PIXLIT_SIMD_INLINE V3 load_v3(const Lazy& in, std::int32_t slot) { return {in.v(slot), in.v(slot + 1), in.v(slot + 2)}; }
+PIXLIT_SIMD_INLINE F load_v(const Lazy& in, std::int32_t slot) { return in.v(slot); }
 
 // ---- renormalisation rungs (float) -------------------------------------------------------
 
@@ -429,6 +433,19 @@ struct PerPixelShader {
     // Only uv needs derivatives (mip level selection).
     static constexpr std::int32_t kDerivativeVaryings = pl::uv_slot(K.path) + 2;
     static constexpr pr::ColorOutput kOutput = kInt ? pr::ColorOutput::rgba8 : pr::ColorOutput::float_rgba;
+    // The variant's varying slots, as render.cpp lays them out (draw_variant checks that the
+    // draw's uniforms carry this layout): constant offsets into the FragmentBlock, and the
+    // count lets the raster unroll its per-varying loop. No kernel reads fb.z or fb.w.
+    static constexpr pl::VaryingLayout kLay = pl::detail::layout_for(K);
+    static constexpr std::int32_t kVaryingCount = kLay.count;
+    static constexpr bool kReadsDepthW = false;
+    static constexpr std::int32_t kFixedCount = 0;
+    // finish_float stores clamp01 of every channel (to_u8's clamp: the raster skips its own).
+    static constexpr bool kOutputClamped = !kInt && K.path != pl::Path::reference;
+    // The float paths read their varyings from a LazyBlock (formed where read: not live
+    // across the normal-map fetch); the trilinear kernels keep the FragmentBlock.
+    static constexpr bool kLazyVaryings =
+        !kInt && !Deriv && (K.path == pl::Path::texel_matrix || K.path == pl::Path::surface_local);
     static constexpr bool has(std::uint16_t f) { return (K.features & f) != 0; }
     static constexpr bool positional(int i) { return ((K.positional_mask >> i) & 1) != 0; }
     // p_eye is a varying only where a light is positional or the viewer is local.
@@ -464,19 +481,23 @@ struct PerPixelShader {
         }
     }
 
-    template <int NC>
+    template <int NC, class B>
     static void fetch(const pl::KernelUniforms& uu, const pl::KernelTexture& t, const pl::KernelMips& m,
-                      const Block& in, F* out) {
-        const F tu = load_v(in, uu.layout.uv), tv = load_v(in, uu.layout.uv + 1);
+                      const B& in, F* out) {
+        const F tu = load_v(in, kLay.uv), tv = load_v(in, kLay.uv + 1);
         if constexpr (Deriv) {
             if (uu.filter == pl::TexFilter::trilinear) {
-                fetch_float_mip<NC>(m, in, uu.layout.uv, tu, tv, out);
+                fetch_float_mip<NC>(m, in, kLay.uv, tu, tv, out);
                 return;
             }
         }
         fetch_float<NC>(t, uu.filter, tu, tv, out);
     }
 
+    // A LazyBlock reaches only the float texel-matrix and surface-local paths (kLazyVaryings).
+    PIXLIT_PP_SHADE_INLINE void shade(const Lazy& in, Out& out) const {
+        if constexpr (kLazyVaryings) shade_float(in, out);
+    }
     PIXLIT_PP_SHADE_INLINE void shade(const Block& in, Out& out) const {
         if constexpr (K.path == pl::Path::per_vertex) shade_per_vertex(in, out);
         else if constexpr (K.path == pl::Path::reference) shade_reference(in, out);
@@ -484,7 +505,8 @@ struct PerPixelShader {
         else shade_float(in, out);
     }
 
-    void finish_float(const Block& in, F pri[3], F sec[3], Out& out) const {
+    template <class B>
+    void finish_float(const B& in, F pri[3], F sec[3], Out& out) const {
         F alpha = splat(u->alpha);
         for (int c = 0; c < 3; ++c) {
             pri[c] = clamp01(pri[c]);
@@ -511,13 +533,14 @@ struct PerPixelShader {
     void shade_per_vertex(const Block& in, Out& out) const {
         F pri[3], sec[3];
         for (int c = 0; c < 3; ++c) {
-            pri[c] = load_v(in, u->layout.primary + c);
-            sec[c] = u->layout.secondary >= 0 ? load_v(in, u->layout.secondary + c) : splat(0.0f);
+            pri[c] = load_v(in, kLay.primary + c);
+            sec[c] = kLay.secondary >= 0 ? load_v(in, kLay.secondary + c) : splat(0.0f);
         }
         finish_float(in, pri, sec, out);
     }
 
-    PIXLIT_PP_SHADE_INLINE void shade_float(const Block& in, Out& out) const {
+    template <class B>
+    PIXLIT_PP_SHADE_INLINE void shade_float(const B& in, Out& out) const {
         constexpr bool kTm = K.path == pl::Path::texel_matrix;
         constexpr bool kDeferN = (K.rung == pl::Rung::float_exact || K.rung == pl::Rung::float_fast) &&
                                  (kTm || has(pl::kFeatNormalMap));
@@ -541,10 +564,10 @@ struct PerPixelShader {
             // spilled and reloaded on every block).
             F tx[3];
             if constexpr (has(pl::kFeatNormalMap)) fetch<3>(uu, uu.normal_map, uu.normal_map_mips, in, tx);
-            const V3 t_row = load_v3(in, uu.layout.frame);
-            const V3 b_row = load_v3(in, uu.layout.frame + 3);
-            n_row = load_v3(in, uu.layout.frame + 6);
-            if constexpr (kNeedsPosition) p_eye = load_v3(in, uu.layout.position);
+            const V3 t_row = load_v3(in, kLay.frame);
+            const V3 b_row = load_v3(in, kLay.frame + 3);
+            n_row = load_v3(in, kLay.frame + 6);
+            if constexpr (kNeedsPosition) p_eye = load_v3(in, kLay.position);
             n_geom = n_row;
             have_n_geom = K.rung == pl::Rung::none;
             if constexpr (has(pl::kFeatNormalMap)) {
@@ -583,7 +606,7 @@ struct PerPixelShader {
             } else {
                 n = n_geom;
             }
-            view = renorm<K.rung>(uu, load_v3(in, uu.layout.view));
+            view = renorm<K.rung>(uu, load_v3(in, kLay.view));
         }
 
         F pri[3] = {splat(uu.base[0]), splat(uu.base[1]), splat(uu.base[2])};
@@ -616,15 +639,15 @@ struct PerPixelShader {
                                 att = att * simd::select(c >= splat(lt.cos_cutoff), sp, splat(0.0f));
                             }
                         }
-                    } else if (uu.layout.atten[i] >= 0) {
-                        att = load_v(in, uu.layout.atten[i]);
+                    } else if (kLay.atten[i] >= 0) {
+                        att = load_v(in, kLay.atten[i]);
                     }
                 } else {
                     l = {splat(lt.position_eye[0]), splat(lt.position_eye[1]), splat(lt.position_eye[2])};
                 }
             } else {
-                l = renorm<K.rung>(uu, load_v3(in, uu.layout.light[i]));
-                if (positional(i) && uu.layout.atten[i] >= 0) att = load_v(in, uu.layout.atten[i]);
+                l = renorm<K.rung>(uu, load_v3(in, kLay.light[i]));
+                if (positional(i) && kLay.atten[i] >= 0) att = load_v(in, kLay.atten[i]);
             }
             const F ndl = kDeferN ? dot(n, l) * n_inv : dot(n, l);
             F lit = simd::max(ndl, splat(0.0f));
@@ -707,7 +730,7 @@ struct PerPixelShader {
     static double fetch_ref(const pl::KernelUniforms& uu, const pl::KernelTexture& t, const pl::KernelMips& m,
                             const Block& in, int lane, int c) {
         const std::size_t li = static_cast<std::size_t>(lane);
-        const std::size_t s = static_cast<std::size_t>(uu.layout.uv);
+        const std::size_t s = static_cast<std::size_t>(kLay.uv);
         const double tu = static_cast<double>(in.v[s][li]), tv = static_cast<double>(in.v[s + 1][li]);
         if (!Deriv || uu.filter != pl::TexFilter::trilinear || m.count <= 1)
             return fetch_channel_ref(t, uu.filter == pl::TexFilter::nearest ? pl::TexFilter::nearest : pl::TexFilter::bilinear,

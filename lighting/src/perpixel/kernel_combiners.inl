@@ -575,6 +575,10 @@ struct CombinerShader {
     static constexpr bool kWantsDerivatives = Deriv;
     static constexpr std::int32_t kDerivativeVaryings = pl::uv_slot(K.path) + 2;
     static constexpr pr::ColorOutput kOutput = pr::ColorOutput::rgba8;
+    // As PerPixelShader's (draw_variant checks the draw's layout).
+    static constexpr std::int32_t kVaryingCount = pl::detail::layout_for(K).count;
+    static constexpr bool kReadsDepthW = false;
+    static constexpr std::int32_t kFixedCount = 0;
     const pl::KernelUniforms* u;
     RcDraw dc;
     void shade(const Block& in, Out& out) const { shade_combiners<Code, Deriv>(*u, dc, in, out); }

@@ -14,6 +14,57 @@ namespace detail {
 
 using DrawFn = Status (*)(raster::Rasterizer& r, const raster::DrawCall& call, const KernelUniforms& u);
 
+// The varying slots of a variant: a function of its key only, so the kernel of a variant
+// knows them at compile time (PerPixelShader::kLay) and render.cpp writes the same layout.
+constexpr VaryingLayout layout_for(const VariantKey& k) {
+    VaryingLayout l;
+    std::int32_t n = 0;
+    const bool textured = (k.features & (kFeatNormalMap | kFeatBaseTexture)) != 0;
+    switch (k.path) {
+        case Path::per_vertex:
+            l.primary = n;
+            n += 3;
+            l.secondary = n;
+            n += 3;
+            if (textured) {
+                l.uv = uv_slot(k.path);
+                n = l.uv + 2;
+            }
+            break;
+        case Path::surface_local:
+            l.uv = uv_slot(k.path);
+            n = l.uv + 2;
+            l.view = n;
+            n += 3;
+            for (int i = 0; i < k.light_count; ++i) {
+                l.light[i] = n;
+                n += 3;
+            }
+            for (int i = 0; i < k.light_count; ++i)
+                if ((k.positional_mask >> i) & 1) l.atten[i] = n++;
+            break;
+        case Path::texel_matrix:
+        case Path::reference:
+            l.uv = uv_slot(k.path);
+            n = l.uv + 2;
+            // p_eye only feeds light and view vectors of positional lights / a local viewer
+            // (the float kernel's kNeedsPosition; the integer texel-matrix kernel of
+            // kernel_combiners.inl reads it unconditionally, so it keeps the slot).
+            if (k.positional_mask != 0 || (k.features & kFeatLocalViewer) != 0 || is_integer_rung(k.rung)) {
+                l.position = n;
+                n += 3;
+            }
+            l.frame = n;
+            n += 9;
+            if (!(k.features & kFeatPerPixelAttenuation))
+                for (int i = 0; i < k.light_count; ++i)
+                    if ((k.positional_mask >> i) & 1) l.atten[i] = n++;
+            break;
+    }
+    l.count = n;
+    return l;
+}
+
 struct VariantEntry {
     VariantCode code;
     DrawFn draw;

@@ -12,6 +12,16 @@ template <::pixlit::lighting::VariantCode C>
                               const ::pixlit::lighting::KernelUniforms& u) {
     namespace pl = ::pixlit::lighting;
     using Plain = pp_kernel::PerPixelShader<C, false>;
+    // The kernels read the variant's layout as compile-time slots (PerPixelShader::kLay):
+    // a draw laid out otherwise is refused rather than read at the wrong slots.
+    constexpr pl::VaryingLayout kLay = Plain::kLay;
+    const pl::VaryingLayout& lay = u.layout;
+    bool same = lay.count == kLay.count && lay.uv == kLay.uv && lay.view == kLay.view &&
+                lay.position == kLay.position && lay.frame == kLay.frame && lay.primary == kLay.primary &&
+                lay.secondary == kLay.secondary && call.vertices.varying_count == kLay.count;
+    for (int i = 0; i < pl::kMaxPerPixelLights; ++i)
+        same = same && lay.light[i] == kLay.light[i] && lay.atten[i] == kLay.atten[i];
+    if (!same) return ::pixlit::Status::invalid_value;
     pl::KernelUniforms local = u;
     Plain::prepare(local);
     constexpr bool kTextured = (Plain::K.features & (pl::kFeatNormalMap | pl::kFeatBaseTexture)) != 0;

@@ -32,55 +32,6 @@ bool finite(const glm::mat4& m) {
 
 bool is_positional(const SceneLight& l) { return l.position_world.w != 0.0f; }
 
-VaryingLayout layout_for(const VariantKey& k) {
-    VaryingLayout l;
-    std::int32_t n = 0;
-    const bool textured = (k.features & (kFeatNormalMap | kFeatBaseTexture)) != 0;
-    switch (k.path) {
-        case Path::per_vertex:
-            l.primary = n;
-            n += 3;
-            l.secondary = n;
-            n += 3;
-            if (textured) {
-                l.uv = uv_slot(k.path);
-                n = l.uv + 2;
-            }
-            break;
-        case Path::surface_local:
-            l.uv = uv_slot(k.path);
-            n = l.uv + 2;
-            l.view = n;
-            n += 3;
-            for (int i = 0; i < k.light_count; ++i) {
-                l.light[i] = n;
-                n += 3;
-            }
-            for (int i = 0; i < k.light_count; ++i)
-                if ((k.positional_mask >> i) & 1) l.atten[i] = n++;
-            break;
-        case Path::texel_matrix:
-        case Path::reference:
-            l.uv = uv_slot(k.path);
-            n = l.uv + 2;
-            // p_eye only feeds light and view vectors of positional lights / a local viewer
-            // (the float kernel's kNeedsPosition; the integer texel-matrix kernel of
-            // kernel_combiners.inl reads it unconditionally, so it keeps the slot).
-            if (k.positional_mask != 0 || (k.features & kFeatLocalViewer) != 0 || is_integer_rung(k.rung)) {
-                l.position = n;
-                n += 3;
-            }
-            l.frame = n;
-            n += 9;
-            if (!(k.features & kFeatPerPixelAttenuation))
-                for (int i = 0; i < k.light_count; ++i)
-                    if ((k.positional_mask >> i) & 1) l.atten[i] = n++;
-            break;
-    }
-    l.count = n;
-    return l;
-}
-
 struct EyeLight {
     glm::vec4 position;    // eye space; w = 0: unit direction to the light
     glm::vec3 spot_dir;    // unit
@@ -385,7 +336,7 @@ WorkspaceLayout workspace_layout(const Scene& scene, const RenderOptions& opt, s
         const SceneObject& o = scene.objects[i];
         if (o.mesh == nullptr) continue;
         if (o.mesh->vertex_count > vertices) vertices = o.mesh->vertex_count;
-        const std::int32_t n = layout_for(variant_for(scene, o, opt)).count;
+        const std::int32_t n = detail::layout_for(variant_for(scene, o, opt)).count;
         if (n > varyings) varyings = n;
     }
     if (varyings > raster::kMaxVaryings) varyings = raster::kMaxVaryings;   // render() rejects it
@@ -498,7 +449,7 @@ Status render(const Scene& scene, const RenderOptions& opt, const ColorView& col
             if (missing_key != nullptr) *missing_key = k;
             return Status::variant_not_compiled;
         }
-        if (layout_for(k).count > raster::kMaxVaryings) return Status::too_many_varyings;
+        if (detail::layout_for(k).count > raster::kMaxVaryings) return Status::too_many_varyings;
     }
     const WorkspaceLayout wl = workspace_layout(scene, opt, color.width, color.height);
     if (workspace_bytes < wl.total) return Status::buffer_too_small;
@@ -528,7 +479,7 @@ Status render(const Scene& scene, const RenderOptions& opt, const ColorView& col
         const SceneObject& o = scene.objects[oi];
         const Mesh& mesh = *o.mesh;
         const VariantKey k = variant_for(scene, o, opt);
-        const VaryingLayout lay = layout_for(k);
+        const VaryingLayout lay = detail::layout_for(k);
         const SceneMaterial& mat = o.material;
 
         KernelUniforms u;

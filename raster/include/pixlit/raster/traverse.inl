@@ -120,10 +120,36 @@ PIXLIT_RASTER_INLINE simd::I32 to_u8(simd::F32 c) {
     return simd::trunc_i32(cl * simd::set1_f32(255.0f) + simd::set1_f32(0.5f));
 }
 
+// Optional: static constexpr bool kOutputClamped = true; declares that shade() stores every
+// float channel as simd::min(simd::max(x, 0), 1) already (to_u8's clamp, same operations,
+// same operand order). Clamping such a value again returns it unchanged whatever the ISA
+// does with NaN (a NaN that survived the first clamp survives the second, a number in
+// [0, 1] is kept; -0 and +0 pack alike), so the pack skips it: the same bytes.
+template <class Shader, class = void>
+struct OutputClamped {
+    static constexpr bool value = false;
+};
+template <class Shader>
+struct OutputClamped<Shader, decltype(void(Shader::kOutputClamped))> {
+    static constexpr bool value = Shader::kOutputClamped;
+};
+
+// to_u8 of a value already clamped by to_u8's clamp.
+PIXLIT_RASTER_INLINE simd::I32 clamped_to_u8(simd::F32 c) {
+    return simd::trunc_i32(c * simd::set1_f32(255.0f) + simd::set1_f32(0.5f));
+}
+
 template <class Shader>
 PIXLIT_RASTER_INLINE void pack_rgba8(const pr::ColorBlock<kN>& c, std::uint32_t* out) {
     if constexpr (Shader::kOutput == pr::ColorOutput::rgba8) {
         for (int i = 0; i < kN; ++i) out[i] = c.rgba8[i];
+    } else if constexpr (OutputClamped<Shader>::value) {
+        const simd::I32 r = clamped_to_u8(simd::load_f32(c.r));
+        const simd::I32 g = clamped_to_u8(simd::load_f32(c.g));
+        const simd::I32 b = clamped_to_u8(simd::load_f32(c.b));
+        const simd::I32 a = clamped_to_u8(simd::load_f32(c.a));
+        const simd::I32 v = r | simd::sll<8>(g) | simd::sll<16>(b) | simd::sll<24>(a);
+        simd::store(reinterpret_cast<std::int32_t*>(out), v);
     } else {
         const simd::I32 r = to_u8(simd::load_f32(c.r));
         const simd::I32 g = to_u8(simd::load_f32(c.g));
@@ -951,24 +977,98 @@ constexpr std::int32_t derivative_varyings() {
     return DerivativeVaryings<Shader>::value;
 }
 
+// Optional compile-time facts a shader may declare about its inputs (pass 2 then does less):
+//     static constexpr std::int32_t kVaryingCount = 11;   // every draw has exactly 11 varyings
+//     static constexpr bool kReadsDepthW = false;         // shade() reads neither fb.z nor fb.w
+//     static constexpr std::int32_t kFixedCount = 0;      // every draw has no fixed varyings
+// With kVaryingCount, pass 2's per-varying loop has a constant trip count (unrolled: no loop
+// control per varying and constant offsets); a job with another varying count is not drawn
+// (a programming error of the shader's caller, which lighting's draw_variant checks). With
+// kReadsDepthW false, fb.z and fb.w are not written. With kVaryingCount and kFixedCount 0
+// (jobs with fixed varyings are then not drawn either), the FragmentBlock and ColorBlock are
+// locals of each block, which GCC keeps in registers once shade() is inlined (no store and
+// reload of every varying); their fields the traversal does not write (v past
+// kVaryingCount, dvdx/dvdy past kDerivativeVaryings, vfixed, and z, w without kReadsDepthW)
+// are then indeterminate, and shade() must not read them.
+template <class Shader, class = void>
+struct VaryingCount {
+    static constexpr std::int32_t value = -1;
+};
+template <class Shader>
+struct VaryingCount<Shader, decltype(void(Shader::kVaryingCount))> {
+    // A count the raster cannot draw (draw() refuses it) keeps the run-time loop.
+    static constexpr std::int32_t value =
+        Shader::kVaryingCount >= 0 && Shader::kVaryingCount <= pr::kMaxVaryings ? Shader::kVaryingCount : -1;
+};
+template <class Shader, class = void>
+struct FixedCount {
+    static constexpr std::int32_t value = -1;
+};
+template <class Shader>
+struct FixedCount<Shader, decltype(void(Shader::kFixedCount))> {
+    static constexpr std::int32_t value = Shader::kFixedCount;
+};
+template <class Shader>
+constexpr bool local_blocks() {
+    return VaryingCount<Shader>::value >= 0 && FixedCount<Shader>::value == 0;
+}
+// Optional, with local_blocks(): static constexpr bool kLazyVaryings = true; and a shade()
+// template that also takes a LazyBlock (no derivatives): the varyings are then formed where
+// shade() reads them (LazyBlock::v: the operations pass 2 would run, in the same order, so
+// the same bits) instead of all of them before it, where they were live across the
+// shader's texture fetch (spilled to the stack and reloaded, on x86).
+template <class Shader, class = void>
+struct LazyVaryings {
+    static constexpr bool value = false;
+};
+template <class Shader>
+struct LazyVaryings<Shader, decltype(void(Shader::kLazyVaryings))> {
+    static constexpr bool value = Shader::kLazyVaryings && local_blocks<Shader>() && !Shader::kWantsDerivatives;
+};
+struct LazyBlock {
+    static constexpr int kLanes = kN;
+    std::int32_t x0 = 0, y = 0;
+    std::uint32_t mask = 0;
+    bool front_facing = true;
+    simd::F32 w;                                      // 1 / q (the clip w over w_min)
+    const float* vrow = nullptr;                      // the row terms t + dy fl(j)
+    const float (*vx)[pr::kTileSize] = nullptr;       // the column products, block at ox
+    std::int32_t ox = 0;
+    PIXLIT_RASTER_INLINE simd::F32 v(std::int32_t k) const {
+        return (simd::set1_f32(vrow[k]) + simd::load_f32(vx[k] + ox)) * w;
+    }
+};
+template <class Shader, class = void>
+struct ReadsDepthW {
+    static constexpr bool value = true;
+};
+template <class Shader>
+struct ReadsDepthW<Shader, decltype(void(Shader::kReadsDepthW))> {
+    static constexpr bool value = Shader::kReadsDepthW;
+};
+
 // Pass 2 for the rows of one chunk: varyings, shader, colour for every block with a passing
 // lane. fb.front_facing is set by the caller. Returns the lanes shaded.
 template <class Shader>
 inline std::uint64_t shade_rows(const Shader& shader, ShadeRows& r, const RowMasks& rm,
-                                                pr::FragmentBlock<kN>& fb, pr::ColorBlock<kN>& cb) {
+                                                pr::FragmentBlock<kN>& fb_shared, pr::ColorBlock<kN>& cb_shared) {
+    constexpr bool kLocal = local_blocks<Shader>();
+    constexpr bool kLazy = LazyVaryings<Shader>::value;
     const std::int32_t bx_begin = r.bx_begin, nb = r.nb, full_b0 = r.full_b0, full_b1 = r.full_b1;
     const std::int32_t py0 = r.py, rows = r.rows, tile_y = r.tile_y;
     std::uint8_t* crow = r.crow;
     const std::ptrdiff_t color_stride = r.color_stride;
     const std::int32_t vx_begin = r.vx_begin;
     const ::pixlit::PixelFormat format = r.format;
-    const std::int32_t nvary = r.nvary, fixed_count = r.fixed_count;
+    constexpr std::int32_t kNV = VaryingCount<Shader>::value;
+    constexpr bool kZW = ReadsDepthW<Shader>::value;
+    const std::int32_t nvary = kNV >= 0 ? kNV : r.nvary, fixed_count = r.fixed_count;
     std::uint64_t shaded = 0;
     float vrow[pr::kMaxVaryings];
     float qrow = 0.0f;
     for (std::int32_t row = 0; row < rows; ++row) {
         const std::int32_t py = py0 + row;
-        fb.y = py;
+        fb_shared.y = py;
         if (nvary > 0) {
             const float fj = static_cast<float>(py - tile_y);
             qrow = r.qp->t + r.qp->dy * fj;
@@ -979,9 +1079,42 @@ inline std::uint64_t shade_rows(const Shader& shader, ShadeRows& r, const RowMas
             const std::uint32_t mask = rm.pass[m];
             if (mask == 0) continue;
             const std::int32_t bx = bx_begin + b * kN;
+            // local_blocks(): this block's own FragmentBlock and ColorBlock (see VaryingCount).
+            alignas(32) pr::FragmentBlock<kN> lfb;
+            alignas(32) pr::ColorBlock<kN> lcb;
+            pr::FragmentBlock<kN>& fb = kLocal ? lfb : fb_shared;
+            pr::ColorBlock<kN>& cb = kLocal ? lcb : cb_shared;
+            (void)lfb;
+            (void)lcb;
+            if constexpr (kLocal) {
+                fb.y = py;
+                fb.front_facing = fb_shared.front_facing;
+                fb.varying_count = fb_shared.varying_count;
+                fb.fixed_count = 0;
+            }
             fb.x0 = bx;
             fb.mask = mask;
-            simd::store(fb.z, simd::load_f32(rm.z + m * kN));
+            if constexpr (kZW) simd::store(fb.z, simd::load_f32(rm.z + m * kN));
+            if constexpr (kLazy) {
+                LazyBlock lb;
+                lb.x0 = bx;
+                lb.y = py;
+                lb.mask = mask;
+                lb.front_facing = fb_shared.front_facing;
+                lb.w = simd::set1_f32(1.0f);
+                lb.vrow = vrow;
+                lb.vx = r.vx;
+                lb.ox = b * kN;
+                if (nvary > 0) {
+                    const simd::F32 q = simd::set1_f32(qrow) + simd::load_f32(r.qx + lb.ox);
+                    const simd::F32 qs = simd::select(simd::mask_from_bits(rm.cover[m]), q, simd::set1_f32(1.0f));
+                    lb.w = simd::set1_f32(1.0f) / qs;
+                }
+                shader.shade(lb, cb);
+                write_color_row<Shader>(format, crow, vx_begin + b * kN, mask, b >= full_b0 && b < full_b1, cb);
+                shaded += count_bits(mask);
+                continue;
+            }
             if (nvary > 0) {
                 const std::int32_t ox = b * kN;
                 const simd::F32 q = simd::set1_f32(qrow) + simd::load_f32(r.qx + ox);
@@ -991,7 +1124,10 @@ inline std::uint64_t shade_rows(const Shader& shader, ShadeRows& r, const RowMas
                 const simd::F32 w = simd::set1_f32(1.0f) / qs;
                 // The 1/w planes are scaled by 1/w_min (so their values stay <= 1 for any
                 // clip w); the true clip w is w * w_min.
-                simd::store(fb.w, w * simd::set1_f32(r.w_min));
+                if constexpr (kZW) simd::store(fb.w, w * simd::set1_f32(r.w_min));
+#if defined(__GNUC__) && !defined(__clang__)
+#pragma GCC unroll 16
+#endif
                 for (std::int32_t k = 0; k < nvary; ++k) {
                     const simd::F32 v = (simd::set1_f32(vrow[k]) + simd::load_f32(r.vx[k] + ox)) * w;
                     simd::store(fb.v[k], v);
@@ -1004,7 +1140,10 @@ inline std::uint64_t shade_rows(const Shader& shader, ShadeRows& r, const RowMas
                     }
                 }
             }
-            if (fixed_count > 0) interpolate_fixed(*r.tri, r.fixed, fixed_count, bx, py, mask, fb);
+            (void)fixed_count;
+            if constexpr (!kLocal) {
+                if (fixed_count > 0) interpolate_fixed(*r.tri, r.fixed, fixed_count, bx, py, mask, fb);
+            }
 
             shader.shade(fb, cb);
             write_color_row<Shader>(format, crow, vx_begin + b * kN, mask, b >= full_b0 && b < full_b1, cb);
@@ -1030,6 +1169,7 @@ void rasterize_tile(const Shader& shader, const pr::TileJob& job, pr::RasterStat
             fb.dvdy[k][i] = 0.0f;
         }
     for (int i = 0; i < kN; ++i) {
+        fb.z[i] = 0.0f;
         fb.w[i] = 1.0f;
         cb.r[i] = cb.g[i] = cb.b[i] = 0.0f;
         cb.a[i] = 1.0f;
@@ -1057,6 +1197,12 @@ void rasterize_tile(const Shader& shader, const pr::TileJob& job, pr::RasterStat
     }
     // A painting kernel reads no varying.
     const std::int32_t nvary = paint ? 0 : job.varying_count;
+    if constexpr (VaryingCount<Shader>::value >= 0) {
+        if (!paint && nvary != VaryingCount<Shader>::value) return;   // see VaryingCount
+    }
+    if constexpr (FixedCount<Shader>::value >= 0) {
+        if (!paint && job.fixed_count != FixedCount<Shader>::value) return;
+    }
     DepthRowsFns depth_fns;
     if constexpr (kCanPaint) depth_fns = paint ? depth_rows_for<true>(job) : depth_rows_for<false>(job);
     else depth_fns = depth_rows_for<false>(job);
