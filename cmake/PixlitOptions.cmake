@@ -44,6 +44,11 @@ set(PIXLIT_SANITIZE "" CACHE STRING "Sanitizers for every pixlit target, e.g. ad
 # takes 44 s at -O0, and ASan checks every access at -O0 too. Only these: the raster shaders
 # and the lane tests at -O0 made the raster and platform suites ten times slower.
 set(PIXLIT_PERPIXEL_KERNEL_OPTIONS "" CACHE STRING "Extra compile options for the per-pixel kernel translation units, e.g. -O0")
+# Extra options for the SIMD ones among them (kernel_sse2/avx2/neon and their parts), after
+# PIXLIT_PERPIXEL_KERNEL_OPTIONS. Under ASan GCC 12 compiled an AVX2 kernel TU in 72 s at -O0
+# and 42 s at -Og (-O1: 72), but the scalar kernel TU in 59 s at -O0 and 108 s at -Og: so the
+# sanitize preset gives the SIMD kernels -Og and leaves the scalar ones at -O0.
+set(PIXLIT_PERPIXEL_SIMD_KERNEL_OPTIONS "" CACHE STRING "Extra compile options for the SIMD per-pixel kernel translation units only, e.g. -Og")
 
 # How the test suites run. A cross build runs them through CMAKE_CROSSCOMPILING_EMULATOR (set
 # by the toolchain files in cmake/toolchains/); PIXLIT_TEST_EMULATOR does the same for a
