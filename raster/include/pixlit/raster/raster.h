@@ -23,6 +23,8 @@
 //       static constexpr bool kWantsDerivatives = true;   // fill dvdx/dvdy (else left 0)
 //       static constexpr ColorOutput kOutput = ColorOutput::float_rgba;
 //       void shade(const FragmentBlock<simd::kLanes>& in, ColorBlock<simd::kLanes>& out) const;
+//       // Optional facts that let pass 2 do less (traverse.inl, "Optional compile-time
+//       // facts"): kVaryingCount, kFixedCount, kReadsDepthW, kOutputClamped, kLazyVaryings.
 //   };
 //   // my_shader_avx2.cpp : compiled with pixlit_isa_source(<target> avx2 ...)
 //   #include "pixlit/platform/simd_avx2.h"
