@@ -578,7 +578,7 @@ inline std::uint64_t depth_rows(RowBlocks& r, RowMasks& out) {
     std::uint64_t painted = 0;
     // Paint: passing lanes of block b get the colour (pass: the passing lanes as a vector,
     // valid when the block is inside the job rectangle).
-    const auto paint_block = [&](std::int32_t b, std::uint32_t mask, simd::M32 pass, bool full) PIXLIT_RASTER_LAMBDA_INLINE {
+    const auto paint_lanes = [&](std::int32_t b, std::uint32_t mask, simd::M32 pass, bool full) PIXLIT_RASTER_LAMBDA_INLINE {
         std::uint8_t* c = color + static_cast<std::ptrdiff_t>(b) * kN * 4;
         if (full) {
             // No branch on the mask (see depth_block); the load costs no extra traffic (the
@@ -594,6 +594,9 @@ inline std::uint64_t depth_rows(RowBlocks& r, RowMasks& out) {
                 d[3] = static_cast<std::uint8_t>(paint >> 24);
             }
         }
+    };
+    const auto paint_block = [&](std::int32_t b, std::uint32_t mask, simd::M32 pass, bool full) PIXLIT_RASTER_LAMBDA_INLINE {
+        paint_lanes(b, mask, pass, full);
         painted += count_bits(mask);
     };
     (void)paint_block;
@@ -665,6 +668,11 @@ inline std::uint64_t depth_rows(RowBlocks& r, RowMasks& out) {
                 pas[b] = mask;
             }
         };
+        // Without live edges every lane of [f0, f1) is covered, so the failed and painted
+        // counts of the row follow from one sum of passing lanes (one popcount a block in
+        // place of two, and no complement).
+        constexpr bool kSumPassed = !Edges && (Paint || kFastPopcount);
+        std::uint64_t passed = 0;
         std::int32_t b = 0;
         for (; b < f0; ++b) general(b);
         for (; b < f1; ++b) {
@@ -693,14 +701,26 @@ inline std::uint64_t depth_rows(RowBlocks& r, RowMasks& out) {
                 const std::uint32_t before = mask;
                 mask = depth_block<DK, F, true>(depth + b * kN * kDepthBytes, cover, mask, z, depth_write, 0, kN, func,
                                                 pass);
-                if (kFastPopcount || before != mask) failed += count_bits(before & ~mask);
+                if constexpr (!kSumPassed) {
+                    if (kFastPopcount || before != mask) failed += count_bits(before & ~mask);
+                } else {
+                    (void)before;
+                }
             }
+            if constexpr (kSumPassed) passed += count_bits(mask);
             if constexpr (Paint) {
-                paint_block(b, mask, pass, true);
+                if constexpr (kSumPassed) paint_lanes(b, mask, pass, true);
+                else paint_block(b, mask, pass, true);
             } else {
                 pas[b] = mask;
             }
         }
+        if constexpr (kSumPassed) {
+            const std::uint64_t lanes = static_cast<std::uint64_t>(f1 - f0) * static_cast<std::uint64_t>(kN);
+            if constexpr (DK != DepthKind::none) failed += lanes - passed;
+            if constexpr (Paint) painted += passed;
+        }
+        (void)passed;
         for (; b < nb; ++b) general(b);
         if constexpr (Edges) {
             r0 = r0 + t0;
