@@ -141,12 +141,22 @@ int main(int argc, char** argv) {
     const char* only_isa = nullptr;
     const char* only_test = nullptr;
     int only_threads = 0;
+    // Anything else (a misspelt option, a missing value) prints the usage line and exits
+    // with status 2, as the other benchmarks do: never a silent full-length run.
     for (int i = 1; i < argc; ++i) {
+        const bool has_value = i + 1 < argc;
         if (std::strcmp(argv[i], "--json") == 0) json = true;
-        if (std::strcmp(argv[i], "--quick") == 0) quick = true;
-        if (std::strcmp(argv[i], "--isa") == 0 && i + 1 < argc) only_isa = argv[++i];
-        if (std::strcmp(argv[i], "--test") == 0 && i + 1 < argc) only_test = argv[++i];
-        if (std::strcmp(argv[i], "--threads") == 0 && i + 1 < argc) only_threads = std::atoi(argv[++i]);
+        else if (std::strcmp(argv[i], "--quick") == 0) quick = true;
+        else if (std::strcmp(argv[i], "--isa") == 0 && has_value) only_isa = argv[++i];
+        else if (std::strcmp(argv[i], "--test") == 0 && has_value) only_test = argv[++i];
+        else if (std::strcmp(argv[i], "--threads") == 0 && has_value) only_threads = std::atoi(argv[++i]);
+        else {
+            std::fprintf(stderr,
+                         "usage: %s [--json] [--quick] [--isa scalar|sse2|avx2|neon] [--test small|fill|vary16] "
+                         "[--threads 1|2]\n",
+                         argv[0]);
+            return 2;
+        }
     }
     const auto want = [&](const char* test) { return only_test == nullptr || std::strcmp(only_test, test) == 0; };
     const int reps = quick ? 2 : 10;
