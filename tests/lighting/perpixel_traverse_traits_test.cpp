@@ -177,10 +177,12 @@ TEST_CASE("traverse traits: kVaryingCount / kFixedCount / kReadsDepthW give the 
         REQUIRE(tt::draw<tt::Plain>(a.r, call(s, tt::kVar, false, plain)) == Status::ok);
         REQUIRE(tt::draw<tt::CountOnly>(a.r, call(s, tt::kVar, false, count_only)) == Status::ok);
         REQUIRE(tt::draw<tt::Local>(a.r, call(s, tt::kVar, false, local)) == Status::ok);
-        // Not vacuous: the draw wrote pixels (a colour that is not the clear value).
+        // Not vacuous: the draw wrote pixels (a colour that is not the clear value). The
+        // bare-metal scenes' 12 triangles cover less of the frame (seed 1: 1,561 of 27,200
+        // pixels; the scene is the same on every target) than the hosted scenes' 60.
         std::size_t written = 0;
         for (std::size_t i = 0; i < plain.color.size(); i += 4) written += plain.color[i] != -1.0f ? 1u : 0u;
-        CHECK(written > static_cast<std::size_t>(kW * kH / 4));
+        CHECK(written > static_cast<std::size_t>(kW * kH / (PIXLIT_BARE_METAL ? 20 : 4)));
         CHECK(same_bits(plain, count_only));
         CHECK(same_bits(plain, local));
         Target plain_nd, lazy_nd;
