@@ -1145,19 +1145,28 @@ inline std::uint64_t shade_rows(const Shader& shader, ShadeRows& r, const RowMas
                 // The 1/w planes are scaled by 1/w_min (so their values stay <= 1 for any
                 // clip w); the true clip w is w * w_min.
                 if constexpr (kZW) simd::store(fb.w, w * simd::set1_f32(r.w_min));
-#if defined(__GNUC__) && !defined(__clang__)
-#pragma GCC unroll 16
-#endif
-                for (std::int32_t k = 0; k < nvary; ++k) {
+                const auto varying = [&](std::int32_t k) PIXLIT_RASTER_LAMBDA_INLINE {
                     const simd::F32 v = (simd::set1_f32(vrow[k]) + simd::load_f32(r.vx[k] + ox)) * w;
                     simd::store(fb.v[k], v);
                     if constexpr (Shader::kWantsDerivatives) {
-                        if (k >= derivative_varyings<Shader>()) continue;
+                        if (k >= derivative_varyings<Shader>()) return;
                         const simd::F32 ddx = (simd::set1_f32(r.vp[k].dx) - v * simd::set1_f32(r.qp->dx)) * w;
                         const simd::F32 ddy = (simd::set1_f32(r.vp[k].dy) - v * simd::set1_f32(r.qp->dy)) * w;
                         simd::store(fb.dvdx[k], ddx);
                         simd::store(fb.dvdy[k], ddy);
                     }
+                };
+                // Unrolled only for a compile-time count: GCC also unrolls a run-time count
+                // by 16 under the pragma, which made the raster's own shaders' pass 2 twice
+                // as large on bare metal (shade_rows<VaryingColorShader> 4,384 -> 8,646
+                // bytes at -Os on Cortex-M4F).
+                if constexpr (kNV >= 0) {
+#if defined(__GNUC__) && !defined(__clang__)
+#pragma GCC unroll 16
+#endif
+                    for (std::int32_t k = 0; k < kNV; ++k) varying(k);
+                } else {
+                    for (std::int32_t k = 0; k < nvary; ++k) varying(k);
                 }
             }
             (void)fixed_count;
