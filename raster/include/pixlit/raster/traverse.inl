@@ -772,17 +772,72 @@ struct SmallJob {
     std::ptrdiff_t cbpp = 0, dbpp = 0;   // colour and depth bytes per pixel (dbpp 0: no depth)
     std::uint32_t paint = 0;             // paint passes: the packed colour as stored
     std::uint64_t painted = 0;           // paint passes: lanes painted so far
+    std::uint64_t failed = 0;            // small_paint_run: lanes that failed the depth test
 };
+
+// The job's values that small_box reads, as locals (formed once per small_rows call, or once
+// per run of triangles in small_paint_run, where they stay in registers or the stack frame
+// across triangles: stores through the SIMD types may alias any field read through a pointer).
+template <DepthKind DK>
+struct SmallCtx {
+    std::int32_t tile_x = 0, tile_y = 0;
+    simd::F32 zmin, zmax;
+    simd::I32 paint_v;
+    // Byte offsets of frame pixel (0, 0) from the views' data (integers: the pointer itself
+    // may lie outside the buffer), and the strides.
+    std::uint8_t* color = nullptr;
+    std::ptrdiff_t color_origin = 0, color_stride = 0;
+    std::uint8_t* depth = nullptr;
+    std::ptrdiff_t depth_origin = 0, depth_stride = 0;
+    bool depth_write = true;
+    pr::DepthFunc func = pr::DepthFunc::less;
+    std::uint32_t* out_cover = nullptr;
+    std::uint32_t* out_pass = nullptr;
+    float* out_z = nullptr;
+};
+
+template <DepthKind DK, bool Paint>
+PIXLIT_RASTER_INLINE SmallCtx<DK> small_ctx(const SmallJob& sj) {
+    constexpr std::ptrdiff_t kDepthBytes = DK == DepthKind::d16 ? 2 : 4;
+    const pr::TileJob& job = *sj.job;
+    SmallCtx<DK> c;
+    c.tile_x = job.tile_x;
+    c.tile_y = job.tile_y;
+    c.zmin = simd::set1_f32(job.depth_min);
+    c.zmax = simd::set1_f32(job.depth_max);
+    c.paint_v = simd::set1_i32(static_cast<std::int32_t>(sj.paint));
+    // Depth rows are addressed with the colour view's origin, as rasterize_tile does (the
+    // two views have the same origin: validate()).
+    if constexpr (Paint) {
+        c.color = static_cast<std::uint8_t*>(job.color.data);
+        c.color_stride = job.color.stride_bytes;
+        c.color_origin = -static_cast<std::ptrdiff_t>(job.color.origin_y) * c.color_stride -
+                         static_cast<std::ptrdiff_t>(job.color.origin_x) * 4;
+    }
+    if constexpr (DK != DepthKind::none) {
+        c.depth = static_cast<std::uint8_t*>(job.depth.data);
+        c.depth_stride = job.depth.stride_bytes;
+        c.depth_origin = -static_cast<std::ptrdiff_t>(job.color.origin_y) * c.depth_stride -
+                         static_cast<std::ptrdiff_t>(job.depth.origin_x) * kDepthBytes;
+    }
+    c.depth_write = job.depth_write;
+    c.func = job.depth_func;
+    c.out_cover = sj.out->cover;
+    c.out_pass = sj.out->pass;
+    c.out_z = sj.out->z;
+    return c;
+}
 
 // The whole small-box pass of one triangle in one tile: its edge start values, z plane and
 // row pointers are formed here from the record (the operations rasterize_tile forms them
 // with for depth_rows), so that they stay in registers (no RowBlocks round trip, no spills
 // in rasterize_tile's loop). Box: blocks [bx_begin, bx_begin + nb kN) x rows [ry0, ry0 + rows).
+// Paint: 32-bit colour (4 bytes a pixel). Adds to failed and painted.
 template <DepthKind DK, int F, bool Paint>
-inline std::uint64_t small_rows(SmallJob& sj, const pr::TriangleRecord& tri, std::int32_t bx_begin, std::int32_t nb,
-                                std::int32_t ry0, std::int32_t rows) {
+PIXLIT_RASTER_INLINE void small_box(const SmallCtx<DK>& c, const pr::TriangleRecord& tri, std::int32_t bx_begin,
+                                    std::int32_t nb, std::int32_t ry0, std::int32_t rows, std::uint64_t& failed_out,
+                                    std::uint64_t& painted_out) {
     constexpr std::ptrdiff_t kDepthBytes = DK == DepthKind::d16 ? 2 : 4;
-    const pr::TileJob& job = *sj.job;
     const simd::I32 minus1 = simd::set1_i32(-1);
     // Edge values of block 0's lanes in row ry0, modulo 2^32 (exact: raster.h).
     const simd::I32 lanes_x = simd::set1_i32(bx_begin) + simd::iota_i32(0);
@@ -799,40 +854,44 @@ inline std::uint64_t small_rows(SmallJob& sj, const pr::TriangleRecord& tri, std
     // The z plane of the triangle's first tile was formed at setup (same operations); other
     // tiles evaluate it here.
     float zt, zdx, zdy;
-    if ((tri.min_x >> pr::kTileShift) * pr::kTileSize == job.tile_x &&
-        (tri.min_y >> pr::kTileShift) * pr::kTileSize == job.tile_y) {
+    if ((tri.min_x >> pr::kTileShift) * pr::kTileSize == c.tile_x &&
+        (tri.min_y >> pr::kTileShift) * pr::kTileSize == c.tile_y) {
         zt = tri.zt;
         zdx = tri.zdx;
         zdy = tri.zdy;
     } else {
-        const TilePlane zp = tile_plane(tri.z, tri, job.tile_x, job.tile_y);
+        const TilePlane zp = tile_plane(tri.z, tri, c.tile_x, c.tile_y);
         zt = zp.t;
         zdx = zp.dx;
         zdy = zp.dy;
     }
-    const simd::F32 zmin = simd::set1_f32(job.depth_min), zmax = simd::set1_f32(job.depth_max);
+    const simd::F32 zmin = c.zmin, zmax = c.zmax;
     simd::F32 zx[kSmallBlocks];
     {
         const simd::F32 lane_f = simd::iota_f32(0.0f);
         const simd::F32 d = simd::set1_f32(zdx);
-        const std::int32_t o_begin = bx_begin - job.tile_x;
+        const std::int32_t o_begin = bx_begin - c.tile_x;
         for (std::int32_t b = 0; b < nb; ++b)
             zx[b] = d * (simd::set1_f32(static_cast<float>(o_begin + b * kN)) + lane_f);
     }
-    const std::int32_t vy0 = ry0 - job.color.origin_y;   // view row of the first row
-    std::uint8_t* depth = sj.dbpp != 0 ? job.depth.row(vy0) + static_cast<std::ptrdiff_t>(bx_begin - job.depth.origin_x) * sj.dbpp
-                                       : nullptr;
-    const std::ptrdiff_t depth_stride = sj.dbpp != 0 ? job.depth.stride_bytes : 0;
-    const bool depth_write = job.depth_write;
-    const pr::DepthFunc func = job.depth_func;
-    std::uint8_t* color = job.color.row(vy0) + static_cast<std::ptrdiff_t>(bx_begin - job.color.origin_x) * sj.cbpp;
-    const std::ptrdiff_t color_stride = job.color.stride_bytes;
-    const simd::I32 paint_v = simd::set1_i32(static_cast<std::int32_t>(sj.paint));
-    std::uint32_t* const out_cover = sj.out->cover;
-    std::uint32_t* const out_pass = sj.out->pass;
-    float* const out_z = sj.out->z;
+    std::uint8_t* depth = nullptr;
+    if constexpr (DK != DepthKind::none)
+        depth = c.depth + (c.depth_origin + static_cast<std::ptrdiff_t>(ry0) * c.depth_stride +
+                           static_cast<std::ptrdiff_t>(bx_begin) * kDepthBytes);
+    const std::ptrdiff_t depth_stride = c.depth_stride;
+    const bool depth_write = c.depth_write;
+    const pr::DepthFunc func = c.func;
+    std::uint8_t* color = nullptr;
+    if constexpr (Paint)
+        color = c.color + (c.color_origin + static_cast<std::ptrdiff_t>(ry0) * c.color_stride +
+                           static_cast<std::ptrdiff_t>(bx_begin) * 4);
+    const std::ptrdiff_t color_stride = c.color_stride;
+    const simd::I32 paint_v = c.paint_v;
+    std::uint32_t* const out_cover = c.out_cover;
+    std::uint32_t* const out_pass = c.out_pass;
+    float* const out_z = c.out_z;
     std::uint64_t failed = 0, painted = 0;
-    const std::int32_t j0 = ry0 - job.tile_y;
+    const std::int32_t j0 = ry0 - c.tile_y;
     // The row loop with the block count nbv: a compile-time 1 (OneBlock, the common case of
     // one block per row: no inner loop, fewer live vectors) or the run-time nb. Forced
     // inline where PIXLIT_RASTER_SPECIALIZE is on: outlined (GCC does so for the scalar
@@ -858,8 +917,8 @@ inline std::uint64_t small_rows(SmallJob& sj, const pr::TriangleRecord& tri, std
                     if (kFastPopcount || before != mask) failed += count_bits(before & ~mask);
                 }
                 if constexpr (Paint) {
-                    std::uint8_t* c = color + static_cast<std::ptrdiff_t>(b) * kN * 4;
-                    simd::store_bytes(c, simd::select(pass, paint_v, simd::load_bytes(c)));
+                    std::uint8_t* cp = color + static_cast<std::ptrdiff_t>(b) * kN * 4;
+                    simd::store_bytes(cp, simd::select(pass, paint_v, simd::load_bytes(cp)));
                     if (kFastPopcount || mask != 0) painted += count_bits(mask);
                 } else {
                     const std::int32_t m = row * nbk + b;
@@ -871,24 +930,93 @@ inline std::uint64_t small_rows(SmallJob& sj, const pr::TriangleRecord& tri, std
             r0 = r0 + t0;
             r1 = r1 + t1;
             r2 = r2 + t2;
-            depth += depth_stride;
+            if constexpr (DK != DepthKind::none) depth += depth_stride;
             if constexpr (Paint) color += color_stride;
         }
     };
     if (nb == 1) run(OneBlock{});
     else run(nb);
-    sj.painted += painted;
+    (void)depth_stride;
+    (void)color_stride;
+    (void)depth_write;
+    (void)func;
+    (void)paint_v;
+    (void)out_cover;
+    (void)out_pass;
+    (void)out_z;
+    failed_out += failed;
+    painted_out += painted;
+}
+
+template <DepthKind DK, int F, bool Paint>
+inline std::uint64_t small_rows(SmallJob& sj, const pr::TriangleRecord& tri, std::int32_t bx_begin, std::int32_t nb,
+                                std::int32_t ry0, std::int32_t rows) {
+    const SmallCtx<DK> c = small_ctx<DK, Paint>(sj);
+    std::uint64_t failed = 0;
+    small_box<DK, F, Paint>(c, tri, bx_begin, nb, ry0, rows, failed, sj.painted);
     return failed;
+}
+
+// Record ti of a job.
+PIXLIT_RASTER_INLINE const pr::TriangleRecord* job_record(const pr::TileJob& job, std::int32_t ti) {
+    return reinterpret_cast<const pr::TriangleRecord*>(job.records + static_cast<std::size_t>(job.triangles[ti]) *
+                                                                         static_cast<std::size_t>(job.record_stride));
+}
+
+// Whether rasterize_tile gives triangle tri, box [rx0, rx1) x [ry0, ry1) (not empty), blocks
+// [bx_begin, bx_begin + nb kN), to the small-box pass (small_pass: it has one).
+PIXLIT_RASTER_INLINE bool small_box_fits(const pr::TileJob& job, const pr::TriangleRecord& tri, std::int32_t bx_begin,
+                                         std::int32_t nb, std::int32_t ry0, std::int32_t ry1) {
+    return tri.small && nb <= kSmallBlocks && bx_begin >= job.x0 && bx_begin + nb * kN <= job.x1 &&
+           (ry1 - ry0) * nb <= kChunkFloats / kN;
+}
+
+// Paint passes: the triangles of the job from ti on, as long as each is a small box or has an
+// empty box (skipped, as rasterize_tile skips it), all in this one loop: no call per
+// triangle, and the job's values formed once. Returns the index of the first other triangle
+// (job.triangle_count if none), which rasterize_tile's general path takes; the same
+// triangles in the same order get the same operations as through small_rows.
+template <DepthKind DK, int F>
+inline std::int32_t small_paint_run(SmallJob& sj, std::int32_t ti) {
+    const pr::TileJob& job = *sj.job;
+    const SmallCtx<DK> c = small_ctx<DK, true>(sj);
+    const std::int32_t count = job.triangle_count;
+    const std::int32_t x0 = job.x0, y0 = job.y0, x1 = job.x1, y1 = job.y1;
+    std::uint64_t failed = 0, painted = 0;
+    for (; ti < count; ++ti) {
+        const pr::TriangleRecord* tri = job_record(job, ti);
+#if defined(__GNUC__)
+        // Records are visited in bin order, scattered over the arena: fetch ahead (the first
+        // line only: a painting kernel reads no plane).
+        if (ti + kPrefetchRecords < count) __builtin_prefetch(job_record(job, ti + kPrefetchRecords));
+#endif
+        const std::int32_t rx0 = tri->min_x > x0 ? tri->min_x : x0;
+        const std::int32_t ry0 = tri->min_y > y0 ? tri->min_y : y0;
+        const std::int32_t rx1 = tri->max_x + 1 < x1 ? tri->max_x + 1 : x1;
+        const std::int32_t ry1 = tri->max_y + 1 < y1 ? tri->max_y + 1 : y1;
+        if (rx0 >= rx1 || ry0 >= ry1) continue;
+        const std::int32_t bx_begin =
+            c.tile_x + static_cast<std::int32_t>(static_cast<std::uint32_t>(rx0 - c.tile_x) / kN) * kN;
+        const std::int32_t nb = static_cast<std::int32_t>(static_cast<std::uint32_t>(rx1 - bx_begin + kN - 1) / kN);
+        if (!small_box_fits(job, *tri, bx_begin, nb, ry0, ry1)) break;
+        small_box<DK, F, true>(c, *tri, bx_begin, nb, ry0, ry1 - ry0, failed, painted);
+    }
+    sj.failed += failed;
+    sj.painted += painted;
+    return ti;
 }
 
 using DepthRowsFn = std::uint64_t (*)(RowBlocks&, RowMasks&);
 using SmallRowsFn = std::uint64_t (*)(SmallJob&, const pr::TriangleRecord&, std::int32_t, std::int32_t, std::int32_t,
                                       std::int32_t);
+using SmallRunFn = std::int32_t (*)(SmallJob&, std::int32_t);
 
-// [0]: no live edge, [1]: 1..3 live edges; small: small_rows (null: none, bare metal).
+// [0]: no live edge, [1]: 1..3 live edges; small: small_rows (null: none, bare metal);
+// small_run: small_paint_run (paint passes only, else null).
 struct DepthRowsFns {
     DepthRowsFn fn[2];
     SmallRowsFn small;
+    SmallRunFn small_run;
 };
 
 // PIXLIT_RASTER_SMALL_BOXES 0 turns the small-box path off (tests/raster/small_box_test.cpp
@@ -900,12 +1028,14 @@ struct DepthRowsFns {
 template <DepthKind DK, int F, bool Paint>
 inline DepthRowsFns depth_rows_fns() {
 #if PIXLIT_RASTER_SPECIALIZE && PIXLIT_RASTER_SMALL_BOXES
-    return DepthRowsFns{{&depth_rows<DK, F, false, Paint>, &depth_rows<DK, F, true, Paint>}, &small_rows<DK, F, Paint>};
+    SmallRunFn run = nullptr;
+    if constexpr (Paint) run = &small_paint_run<DK, F>;
+    return DepthRowsFns{{&depth_rows<DK, F, false, Paint>, &depth_rows<DK, F, true, Paint>}, &small_rows<DK, F, Paint>, run};
 #elif PIXLIT_RASTER_SPECIALIZE
-    return DepthRowsFns{{&depth_rows<DK, F, false, Paint>, &depth_rows<DK, F, true, Paint>}, nullptr};
+    return DepthRowsFns{{&depth_rows<DK, F, false, Paint>, &depth_rows<DK, F, true, Paint>}, nullptr, nullptr};
 #else
     // One copy: the edge-testing pass also serves triangles with no live edge and small ones.
-    return DepthRowsFns{{&depth_rows<DK, F, true, Paint>, &depth_rows<DK, F, true, Paint>}, nullptr};
+    return DepthRowsFns{{&depth_rows<DK, F, true, Paint>, &depth_rows<DK, F, true, Paint>}, nullptr, nullptr};
 #endif
 }
 
@@ -1236,6 +1366,7 @@ void rasterize_tile(const Shader& shader, const pr::TileJob& job, pr::RasterStat
     if constexpr (kCanPaint) depth_fns = paint ? depth_rows_for<true>(job) : depth_rows_for<false>(job);
     else depth_fns = depth_rows_for<false>(job);
     const SmallRowsFn small_pass = depth_fns.small;
+    const SmallRunFn small_run = depth_fns.small_run;
     const std::ptrdiff_t cbpp = ::pixlit::bytes_per_pixel(job.color.format);
     const std::ptrdiff_t dbpp = job.has_depth ? ::pixlit::bytes_per_depth(job.depth.format) : 0;
 
@@ -1300,8 +1431,13 @@ void rasterize_tile(const Shader& shader, const pr::TileJob& job, pr::RasterStat
     // Planes (and fixed data) are read per triangle only with varyings.
     const bool prefetch_whole_records = nvary > 0 || job.fixed_count > 0;
     for (std::int32_t ti = 0; ti < job.triangle_count; ++ti) {
-        const auto* tri = reinterpret_cast<const pr::TriangleRecord*>(
-            job.records + static_cast<std::size_t>(job.triangles[ti]) * static_cast<std::size_t>(job.record_stride));
+        // Paint passes: the small boxes from ti on in one loop; it stops at the first triangle
+        // that is not one, which the code below takes.
+        if (small_run != nullptr) {
+            ti = small_run(sj, ti);
+            if (ti >= job.triangle_count) break;
+        }
+        const pr::TriangleRecord* tri = job_record(job, ti);
 #if defined(__GNUC__)
         // Records are visited in bin order, scattered over the arena: fetch ahead.
         if (ti + kPrefetchRecords < job.triangle_count) {
@@ -1330,8 +1466,7 @@ void rasterize_tile(const Shader& shader, const pr::TileJob& job, pr::RasterStat
         const std::int32_t o_begin = bx_begin - job.tile_x, o_end = o_begin + nb * kN;
         const std::int32_t vy0 = ry0 - job.color.origin_y;   // view row of the first row
         const pr::PlaneSetup* planes = pr::record_planes(tri);
-        const bool small = small_pass != nullptr && tri->small && nb <= kSmallBlocks && bx_begin >= job.x0 &&
-                           bx_begin + nb * kN <= job.x1 && (ry1 - ry0) * nb <= kChunkFloats / kN;
+        const bool small = small_pass != nullptr && small_box_fits(job, *tri, bx_begin, nb, ry0, ry1);
         if (small) {
             depth_failed += small_pass(sj, *tri, bx_begin, nb, ry0, ry1 - ry0);
             if (paint) continue;
@@ -1435,6 +1570,7 @@ void rasterize_tile(const Shader& shader, const pr::TileJob& job, pr::RasterStat
         }
     }
     shaded += rb.painted + sj.painted;
+    depth_failed += sj.failed;
     PIXLIT_RASTER_STAT(stats, pixels_shaded, shaded);
     PIXLIT_RASTER_STAT(stats, pixels_depth_failed, depth_failed);
     (void)stats;
