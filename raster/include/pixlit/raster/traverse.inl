@@ -967,9 +967,12 @@ PIXLIT_RASTER_INLINE const pr::TriangleRecord* job_record(const pr::TileJob& job
 // [bx_begin, bx_begin + nb kN), to the small-box pass (small_pass: it has one).
 PIXLIT_RASTER_INLINE bool small_box_fits(const pr::TileJob& job, const pr::TriangleRecord& tri, std::int32_t bx_begin,
                                          std::int32_t nb, std::int32_t ry0, std::int32_t ry1) {
-    return tri.small && nb <= kSmallBlocks && bx_begin >= job.x0 && bx_begin + nb * kN <= job.x1 &&
-           (ry1 - ry0) * nb <= kChunkFloats / kN;
+    (void)ry0;
+    (void)ry1;
+    return tri.small && nb <= kSmallBlocks && bx_begin >= job.x0 && bx_begin + nb * kN <= job.x1;
 }
+// A small box is one chunk: its rows are in one tile.
+static_assert(pr::kTileSize * kSmallBlocks <= kChunkFloats / kN, "a small box fits one chunk");
 
 // Paint passes: the triangles of the job from ti on, as long as each is a small box or has an
 // empty box (skipped, as rasterize_tile skips it), all in this one loop: no call per
@@ -995,10 +998,15 @@ inline std::int32_t small_paint_run(SmallJob& sj, std::int32_t ti) {
         const std::int32_t rx1 = tri->max_x + 1 < x1 ? tri->max_x + 1 : x1;
         const std::int32_t ry1 = tri->max_y + 1 < y1 ? tri->max_y + 1 : y1;
         if (rx0 >= rx1 || ry0 >= ry1) continue;
-        const std::int32_t bx_begin =
-            c.tile_x + static_cast<std::int32_t>(static_cast<std::uint32_t>(rx0 - c.tile_x) / kN) * kN;
-        const std::int32_t nb = static_cast<std::int32_t>(static_cast<std::uint32_t>(rx1 - bx_begin + kN - 1) / kN);
-        if (!small_box_fits(job, *tri, bx_begin, nb, ry0, ry1)) break;
+        // Blocks start at the box (not at a multiple of kN in the tile: fewer blocks, e.g. one
+        // for a box of at most kN columns), moved left as far as needed to end inside the job
+        // rectangle. Same bytes: every lane of [bx_begin, bx_begin + nb kN) is inside the job
+        // rectangle (written by this thread only: whole-vector blends) and in the tile, where
+        // the int32 edge values are exact (raster.h), and z is (t + dy j) + dx fl(o + i) with
+        // o + i the lane's offset in the tile, as for aligned blocks.
+        const std::int32_t nb = static_cast<std::int32_t>(static_cast<std::uint32_t>(rx1 - rx0 + kN - 1) / kN);
+        const std::int32_t bx_begin = rx0 + nb * kN <= x1 ? rx0 : x1 - nb * kN;
+        if (!tri->small || nb > kSmallBlocks || bx_begin < x0) break;
         small_box<DK, F, true>(c, *tri, bx_begin, nb, ry0, ry1 - ry0, failed, painted);
     }
     sj.failed += failed;
