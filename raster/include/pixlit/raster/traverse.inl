@@ -832,8 +832,10 @@ PIXLIT_RASTER_INLINE SmallCtx<DK> small_ctx(const SmallJob& sj) {
 // row pointers are formed here from the record (the operations rasterize_tile forms them
 // with for depth_rows), so that they stay in registers (no RowBlocks round trip, no spills
 // in rasterize_tile's loop). Box: blocks [bx_begin, bx_begin + nb kN) x rows [ry0, ry0 + rows).
-// Paint: 32-bit colour (4 bytes a pixel). Adds to failed and painted.
-template <DepthKind DK, int F, bool Paint>
+// Paint: 32-bit colour (4 bytes a pixel). OneRow: nb is 1 (compiled apart from the other
+// block counts: no values for the second block live across the row loop). Adds to failed and
+// painted.
+template <DepthKind DK, int F, bool Paint, bool OneRow = false>
 PIXLIT_RASTER_INLINE void small_box(const SmallCtx<DK>& c, const pr::TriangleRecord& tri, std::int32_t bx_begin,
                                     std::int32_t nb, std::int32_t ry0, std::int32_t rows, std::uint64_t& failed_out,
                                     std::uint64_t& painted_out) {
@@ -890,7 +892,11 @@ PIXLIT_RASTER_INLINE void small_box(const SmallCtx<DK>& c, const pr::TriangleRec
     std::uint32_t* const out_cover = c.out_cover;
     std::uint32_t* const out_pass = c.out_pass;
     float* const out_z = c.out_z;
-    std::uint64_t failed = 0, painted = 0;
+    // With a popcount instruction, the failed lanes are the covered ones less the passing
+    // ones (two popcounts a block, where popcount(covered & ~passed) took four instructions);
+    // without one, only blocks where some lane failed are counted.
+    constexpr bool kCountCovered = kFastPopcount && DK != DepthKind::none;
+    std::uint64_t failed = 0, painted = 0, covered = 0, passed = 0;
     const std::int32_t j0 = ry0 - c.tile_y;
     // The row loop with the block count nbv: a compile-time 1 (OneBlock, the common case of
     // one block per row: no inner loop, fewer live vectors) or the run-time nb. Forced
@@ -914,7 +920,8 @@ PIXLIT_RASTER_INLINE void small_box(const SmallCtx<DK>& c, const pr::TriangleRec
                     const std::uint32_t before = mask;
                     mask = depth_block<DK, F, true>(depth + b * kN * kDepthBytes, cover, mask, z, depth_write, 0, kN, func,
                                                     pass);
-                    if (kFastPopcount || before != mask) failed += count_bits(before & ~mask);
+                    if constexpr (kCountCovered) covered += count_bits(before);
+                    else if (before != mask) failed += count_bits(before & ~mask);
                 }
                 if constexpr (Paint) {
                     std::uint8_t* cp = color + static_cast<std::ptrdiff_t>(b) * kN * 4;
@@ -925,6 +932,7 @@ PIXLIT_RASTER_INLINE void small_box(const SmallCtx<DK>& c, const pr::TriangleRec
                     out_cover[m] = simd::movemask(cover);
                     out_pass[m] = mask;
                     simd::store(out_z + m * kN, z);
+                    if constexpr (kCountCovered) passed += count_bits(mask);
                 }
             }
             r0 = r0 + t0;
@@ -934,7 +942,7 @@ PIXLIT_RASTER_INLINE void small_box(const SmallCtx<DK>& c, const pr::TriangleRec
             if constexpr (Paint) color += color_stride;
         }
     };
-    if (nb == 1) run(OneBlock{});
+    if (OneRow || nb == 1) run(OneBlock{});
     else run(nb);
     (void)depth_stride;
     (void)color_stride;
@@ -944,6 +952,7 @@ PIXLIT_RASTER_INLINE void small_box(const SmallCtx<DK>& c, const pr::TriangleRec
     (void)out_cover;
     (void)out_pass;
     (void)out_z;
+    if constexpr (kCountCovered) failed = covered - (Paint ? painted : passed);
     failed_out += failed;
     painted_out += painted;
 }
@@ -1007,7 +1016,8 @@ inline std::int32_t small_paint_run(SmallJob& sj, std::int32_t ti) {
         const std::int32_t nb = static_cast<std::int32_t>(static_cast<std::uint32_t>(rx1 - rx0 + kN - 1) / kN);
         const std::int32_t bx_begin = rx0 + nb * kN <= x1 ? rx0 : x1 - nb * kN;
         if (!tri->small || nb > kSmallBlocks || bx_begin < x0) break;
-        small_box<DK, F, true>(c, *tri, bx_begin, nb, ry0, ry1 - ry0, failed, painted);
+        if (nb == 1) small_box<DK, F, true, true>(c, *tri, bx_begin, 1, ry0, ry1 - ry0, failed, painted);
+        else small_box<DK, F, true>(c, *tri, bx_begin, nb, ry0, ry1 - ry0, failed, painted);
     }
     sj.failed += failed;
     sj.painted += painted;
