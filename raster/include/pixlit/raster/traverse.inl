@@ -783,12 +783,12 @@ struct SmallCtx {
     std::int32_t tile_x = 0, tile_y = 0;
     simd::F32 zmin, zmax;
     simd::I32 paint_v;
-    // Byte offsets of frame pixel (0, 0) from the views' data (integers: the pointer itself
-    // may lie outside the buffer), and the strides.
-    std::uint8_t* color = nullptr;
-    std::ptrdiff_t color_origin = 0, color_stride = 0;
-    std::uint8_t* depth = nullptr;
-    std::ptrdiff_t depth_origin = 0, depth_stride = 0;
+    // Addresses of frame pixel (0, 0) of the views as integers (that address may lie outside
+    // the buffer, so it is never a pointer; wrapping unsigned arithmetic), and the strides.
+    std::uintptr_t color = 0;
+    std::ptrdiff_t color_stride = 0;
+    std::uintptr_t depth = 0;
+    std::ptrdiff_t depth_stride = 0;
     bool depth_write = true;
     pr::DepthFunc func = pr::DepthFunc::less;
     std::uint32_t* out_cover = nullptr;
@@ -809,16 +809,16 @@ PIXLIT_RASTER_INLINE SmallCtx<DK> small_ctx(const SmallJob& sj) {
     // Depth rows are addressed with the colour view's origin, as rasterize_tile does (the
     // two views have the same origin: validate()).
     if constexpr (Paint) {
-        c.color = static_cast<std::uint8_t*>(job.color.data);
         c.color_stride = job.color.stride_bytes;
-        c.color_origin = -static_cast<std::ptrdiff_t>(job.color.origin_y) * c.color_stride -
-                         static_cast<std::ptrdiff_t>(job.color.origin_x) * 4;
+        c.color = reinterpret_cast<std::uintptr_t>(job.color.data) -
+                  static_cast<std::uintptr_t>(static_cast<std::ptrdiff_t>(job.color.origin_y) * c.color_stride +
+                                              static_cast<std::ptrdiff_t>(job.color.origin_x) * 4);
     }
     if constexpr (DK != DepthKind::none) {
-        c.depth = static_cast<std::uint8_t*>(job.depth.data);
         c.depth_stride = job.depth.stride_bytes;
-        c.depth_origin = -static_cast<std::ptrdiff_t>(job.color.origin_y) * c.depth_stride -
-                         static_cast<std::ptrdiff_t>(job.depth.origin_x) * kDepthBytes;
+        c.depth = reinterpret_cast<std::uintptr_t>(job.depth.data) -
+                  static_cast<std::uintptr_t>(static_cast<std::ptrdiff_t>(job.color.origin_y) * c.depth_stride +
+                                              static_cast<std::ptrdiff_t>(job.depth.origin_x) * kDepthBytes);
     }
     c.depth_write = job.depth_write;
     c.func = job.depth_func;
@@ -856,8 +856,9 @@ PIXLIT_RASTER_INLINE void small_box(const SmallCtx<DK>& c, const pr::TriangleRec
     // The z plane of the triangle's first tile was formed at setup (same operations); other
     // tiles evaluate it here.
     float zt, zdx, zdy;
-    if ((tri.min_x >> pr::kTileShift) * pr::kTileSize == c.tile_x &&
-        (tri.min_y >> pr::kTileShift) * pr::kTileSize == c.tile_y) {
+    // (tri.min_x >> kTileShift) * kTileSize == tile_x, tile_x a multiple of kTileSize.
+    if (static_cast<std::uint32_t>(tri.min_x - c.tile_x) < static_cast<std::uint32_t>(pr::kTileSize) &&
+        static_cast<std::uint32_t>(tri.min_y - c.tile_y) < static_cast<std::uint32_t>(pr::kTileSize)) {
         zt = tri.zt;
         zdx = tri.zdx;
         zdy = tri.zdy;
@@ -878,15 +879,17 @@ PIXLIT_RASTER_INLINE void small_box(const SmallCtx<DK>& c, const pr::TriangleRec
     }
     std::uint8_t* depth = nullptr;
     if constexpr (DK != DepthKind::none)
-        depth = c.depth + (c.depth_origin + static_cast<std::ptrdiff_t>(ry0) * c.depth_stride +
-                           static_cast<std::ptrdiff_t>(bx_begin) * kDepthBytes);
+        depth = reinterpret_cast<std::uint8_t*>(
+            c.depth + static_cast<std::uintptr_t>(static_cast<std::ptrdiff_t>(ry0) * c.depth_stride +
+                                                  static_cast<std::ptrdiff_t>(bx_begin) * kDepthBytes));
     const std::ptrdiff_t depth_stride = c.depth_stride;
     const bool depth_write = c.depth_write;
     const pr::DepthFunc func = c.func;
     std::uint8_t* color = nullptr;
     if constexpr (Paint)
-        color = c.color + (c.color_origin + static_cast<std::ptrdiff_t>(ry0) * c.color_stride +
-                           static_cast<std::ptrdiff_t>(bx_begin) * 4);
+        color = reinterpret_cast<std::uint8_t*>(
+            c.color + static_cast<std::uintptr_t>(static_cast<std::ptrdiff_t>(ry0) * c.color_stride +
+                                                  static_cast<std::ptrdiff_t>(bx_begin) * 4));
     const std::ptrdiff_t color_stride = c.color_stride;
     const simd::I32 paint_v = c.paint_v;
     std::uint32_t* const out_cover = c.out_cover;
@@ -904,9 +907,11 @@ PIXLIT_RASTER_INLINE void small_box(const SmallCtx<DK>& c, const pr::TriangleRec
     // lanes), the captures live in memory (+200 instructions per small triangle).
     const auto run = [&](auto nbv) PIXLIT_RASTER_LAMBDA_INLINE {
         const std::int32_t nbk = nbv;
+        float fj = static_cast<float>(j0);   // fl(j0 + row), exact (|j| < kTileSize)
         for (std::int32_t row = 0; row < rows; ++row) {
             // The row term as depth_rows forms it: zt + zdy * fl(py - tile_y).
-            const simd::F32 zrow = simd::set1_f32(zt + zdy * static_cast<float>(j0 + row));
+            const simd::F32 zrow = simd::set1_f32(zt + zdy * fj);
+            fj += 1.0f;
             simd::I32 e0 = r0, e1 = r1, e2 = r2;
             for (std::int32_t b = 0; b < nbk; ++b) {
                 const simd::M32 cover = (e0 | e1 | e2) > minus1;   // every e >= 0: no sign bit in the OR
@@ -993,14 +998,17 @@ inline std::int32_t small_paint_run(SmallJob& sj, std::int32_t ti) {
     const pr::TileJob& job = *sj.job;
     const SmallCtx<DK> c = small_ctx<DK, true>(sj);
     const std::int32_t count = job.triangle_count;
+    const std::uint8_t* const records = job.records;
+    const std::uint32_t* const bins = job.triangles;
+    const std::size_t stride = static_cast<std::size_t>(job.record_stride);
     const std::int32_t x0 = job.x0, y0 = job.y0, x1 = job.x1, y1 = job.y1;
     std::uint64_t failed = 0, painted = 0;
     for (; ti < count; ++ti) {
-        const pr::TriangleRecord* tri = job_record(job, ti);
+        const auto* tri = reinterpret_cast<const pr::TriangleRecord*>(records + bins[ti] * stride);
 #if defined(__GNUC__)
         // Records are visited in bin order, scattered over the arena: fetch ahead (the first
         // line only: a painting kernel reads no plane).
-        if (ti + kPrefetchRecords < count) __builtin_prefetch(job_record(job, ti + kPrefetchRecords));
+        if (ti + kPrefetchRecords < count) __builtin_prefetch(records + bins[ti + kPrefetchRecords] * stride);
 #endif
         const std::int32_t rx0 = tri->min_x > x0 ? tri->min_x : x0;
         const std::int32_t ry0 = tri->min_y > y0 ? tri->min_y : y0;
