@@ -788,7 +788,8 @@ int process_fast(const SetupContext& ctx, std::int32_t t, Emit&& emit) noexcept 
 
 inline std::uint32_t lane_count(unsigned mask) noexcept {
     static_assert(detail::kSetupLanes == 4, "four mask bits");
-    return (mask & 1u) + ((mask >> 1) & 1u) + ((mask >> 2) & 1u) + ((mask >> 3) & 1u);
+    // Nibble m of the constant is the bit count of m (no popcount instruction needed).
+    return static_cast<std::uint32_t>((std::uint64_t{0x4332322132212110} >> ((mask & 15u) * 4u)) & 15u);
 }
 
 // The lane set-up function for this draw, or null (varyings, or no AVX2 on this CPU or under
