@@ -983,18 +983,25 @@ void Rasterizer::flush(Batch& b, const DrawCall& call, const TileKernel& kernel)
         b.tile_offset[i] = run;
         run += b.tile_count[i];
     }
-    for (std::uint32_t r = 0; r < b.record_count; ++r) {
-        const auto* tri = reinterpret_cast<const TriangleRecord*>(b.records + r * b.record_stride);
-        const std::int32_t tx0 = (tri->min_x >> kTileShift) - b.tile_col0;
-        const std::int32_t tx1 = (tri->max_x >> kTileShift) - b.tile_col0;
-        const std::int32_t ty0 = (tri->min_y >> kTileShift) - b.tile_row0;
-        const std::int32_t ty1 = (tri->max_y >> kTileShift) - b.tile_row0;
+    // Locals: the stores to bins and tile_offset (uint32) may alias any uint32 field of b, so
+    // fields read in the loop would be reloaded per record.
+    const std::uint32_t count = b.record_count;
+    const std::uint8_t* const records = b.records;
+    const std::size_t stride = b.record_stride;
+    const std::int32_t col0 = b.tile_col0, row0 = b.tile_row0, tiles_x = b.tiles_x;
+    std::uint32_t* const offset = b.tile_offset;
+    for (std::uint32_t r = 0; r < count; ++r) {
+        const auto* tri = reinterpret_cast<const TriangleRecord*>(records + r * stride);
+        const std::int32_t tx0 = (tri->min_x >> kTileShift) - col0;
+        const std::int32_t tx1 = (tri->max_x >> kTileShift) - col0;
+        const std::int32_t ty0 = (tri->min_y >> kTileShift) - row0;
+        const std::int32_t ty1 = (tri->max_y >> kTileShift) - row0;
         if ((tx0 ^ tx1) == 0 && (ty0 ^ ty1) == 0) {   // one tile: most small triangles
-            bins[b.tile_offset[ty0 * b.tiles_x + tx0]++] = r;
+            bins[offset[ty0 * tiles_x + tx0]++] = r;
             continue;
         }
         for (std::int32_t ty = ty0; ty <= ty1; ++ty)
-            for (std::int32_t tx = tx0; tx <= tx1; ++tx) bins[b.tile_offset[ty * b.tiles_x + tx]++] = r;
+            for (std::int32_t tx = tx0; tx <= tx1; ++tx) bins[offset[ty * tiles_x + tx]++] = r;
     }
     // tile_offset now points at each tile's end.
     render_tiles(b, call, kernel, bins);
