@@ -977,14 +977,6 @@ PIXLIT_RASTER_INLINE const pr::TriangleRecord* job_record(const pr::TileJob& job
                                                                          static_cast<std::size_t>(job.record_stride));
 }
 
-// Whether rasterize_tile gives triangle tri, box [rx0, rx1) x [ry0, ry1) (not empty), blocks
-// [bx_begin, bx_begin + nb kN), to the small-box pass (small_pass: it has one).
-PIXLIT_RASTER_INLINE bool small_box_fits(const pr::TileJob& job, const pr::TriangleRecord& tri, std::int32_t bx_begin,
-                                         std::int32_t nb, std::int32_t ry0, std::int32_t ry1) {
-    (void)ry0;
-    (void)ry1;
-    return tri.small && nb <= kSmallBlocks && bx_begin >= job.x0 && bx_begin + nb * kN <= job.x1;
-}
 // A small box is one chunk: its rows are in one tile.
 static_assert(pr::kTileSize * kSmallBlocks <= kChunkFloats / kN, "a small box fits one chunk");
 
@@ -1341,6 +1333,42 @@ inline std::uint64_t shade_rows(const Shader& shader, ShadeRows& r, const RowMas
     return shaded;
 }
 
+#if defined(__GNUC__)
+// rasterize_tile's whole-tile prefetch, out of line: its loops get registers of their own
+// (inline, their allocation moved with every change of rasterize_tile's loop: 24 to 32
+// instructions a row). GCC's noipa: with noinline alone GCC found the function free of side
+// effects and dropped the call (prefetches are hints).
+#if defined(__clang__)
+#define PIXLIT_RASTER_OUT_OF_LINE __attribute__((noinline))
+#else
+#define PIXLIT_RASTER_OUT_OF_LINE __attribute__((noipa))
+#endif
+PIXLIT_RASTER_INLINE void prefetch_job_rows(const pr::TileJob& job, std::ptrdiff_t cbpp, std::ptrdiff_t dbpp) {
+    const std::ptrdiff_t cbytes = static_cast<std::ptrdiff_t>(job.x1 - job.x0) * cbpp;
+    const std::ptrdiff_t dbytes = static_cast<std::ptrdiff_t>(job.x1 - job.x0) * dbpp;
+    const std::uint8_t* crow = job.color.row(job.y0 - job.color.origin_y) +
+                               static_cast<std::ptrdiff_t>(job.x0 - job.color.origin_x) * cbpp;
+    const std::uint8_t* drow = job.has_depth ? job.depth.row(job.y0 - job.depth.origin_y) +
+                                                   static_cast<std::ptrdiff_t>(job.x0 - job.depth.origin_x) * dbpp
+                                             : nullptr;
+    // (Five fixed offsets per row instead of the inner loops: 57 fewer instructions per
+    // small triangle, but 6 % slower while other jobs loaded the memory system; reverted.)
+    for (std::int32_t y = job.y0; y < job.y1; ++y) {
+        for (std::ptrdiff_t o = 0; o < cbytes; o += 64) __builtin_prefetch(crow + o, 1);
+        __builtin_prefetch(crow + cbytes - 1, 1);
+        crow += job.color.stride_bytes;
+        if (drow != nullptr) {
+            for (std::ptrdiff_t o = 0; o < dbytes; o += 64) __builtin_prefetch(drow + o, 1);
+            __builtin_prefetch(drow + dbytes - 1, 1);
+            drow += job.depth.stride_bytes;
+        }
+    }
+}
+PIXLIT_RASTER_OUT_OF_LINE inline void prefetch_job(const pr::TileJob& job, std::ptrdiff_t cbpp, std::ptrdiff_t dbpp) {
+    prefetch_job_rows(job, cbpp, dbpp);
+}
+#endif
+
 template <class Shader>
 void rasterize_tile(const Shader& shader, const pr::TileJob& job, pr::RasterStats* stats) {
     alignas(32) pr::FragmentBlock<kN> fb;
@@ -1393,6 +1421,7 @@ void rasterize_tile(const Shader& shader, const pr::TileJob& job, pr::RasterStat
     else depth_fns = depth_rows_for<false>(job);
     const SmallRowsFn small_pass = depth_fns.small;
     const SmallRunFn small_run = depth_fns.small_run;
+    (void)small_run;
     const std::ptrdiff_t cbpp = ::pixlit::bytes_per_pixel(job.color.format);
     const std::ptrdiff_t dbpp = job.has_depth ? ::pixlit::bytes_per_depth(job.depth.format) : 0;
 
@@ -1432,26 +1461,11 @@ void rasterize_tile(const Shader& shader, const pr::TileJob& job, pr::RasterStat
     // first touch a miss that the row prefetch of small boxes cannot hide: fetch the whole
     // job rectangle up front (32 KiB at most for 32-bit colour and depth; a few hundred
     // instructions against thousands per tile).
+    // (Out of line where the kernel can paint, i.e. runs small_paint_run; inline in the others,
+    // whose pass-2 registers GCC allocated worse with the call: +0.45 % vary16 instructions.)
     if (job.triangle_count >= kPrefetchTileTriangles) {
-        const std::ptrdiff_t cbytes = static_cast<std::ptrdiff_t>(job.x1 - job.x0) * cbpp;
-        const std::ptrdiff_t dbytes = static_cast<std::ptrdiff_t>(job.x1 - job.x0) * dbpp;
-        const std::uint8_t* crow = job.color.row(job.y0 - job.color.origin_y) +
-                                   static_cast<std::ptrdiff_t>(job.x0 - job.color.origin_x) * cbpp;
-        const std::uint8_t* drow = job.has_depth ? job.depth.row(job.y0 - job.depth.origin_y) +
-                                                       static_cast<std::ptrdiff_t>(job.x0 - job.depth.origin_x) * dbpp
-                                                 : nullptr;
-        // (Five fixed offsets per row instead of the inner loops: 57 fewer instructions per
-        // small triangle, but 6 % slower while other jobs loaded the memory system; reverted.)
-        for (std::int32_t y = job.y0; y < job.y1; ++y) {
-            for (std::ptrdiff_t o = 0; o < cbytes; o += 64) __builtin_prefetch(crow + o, 1);
-            __builtin_prefetch(crow + cbytes - 1, 1);
-            crow += job.color.stride_bytes;
-            if (drow != nullptr) {
-                for (std::ptrdiff_t o = 0; o < dbytes; o += 64) __builtin_prefetch(drow + o, 1);
-                __builtin_prefetch(drow + dbytes - 1, 1);
-                drow += job.depth.stride_bytes;
-            }
-        }
+        if constexpr (kCanPaint) prefetch_job(job, cbpp, dbpp);
+        else prefetch_job_rows(job, cbpp, dbpp);
     }
 #endif
     // Planes (and fixed data) are read per triangle only with varyings.
@@ -1459,9 +1473,13 @@ void rasterize_tile(const Shader& shader, const pr::TileJob& job, pr::RasterStat
     for (std::int32_t ti = 0; ti < job.triangle_count; ++ti) {
         // Paint passes: the small boxes from ti on in one loop; it stops at the first triangle
         // that is not one, which the code below takes.
-        if (small_run != nullptr) {
-            ti = small_run(sj, ti);
-            if (ti >= job.triangle_count) break;
+        // (Compiled only for shaders that can paint: the call in the loop made GCC allocate the
+        // registers of the other shaders' pass 2 worse, +1.6 % vary16 instructions.)
+        if constexpr (kCanPaint) {
+            if (small_run != nullptr && job_record(job, ti)->small) {
+                ti = small_run(sj, ti);
+                if (ti >= job.triangle_count) break;
+            }
         }
         const pr::TriangleRecord* tri = job_record(job, ti);
 #if defined(__GNUC__)
@@ -1492,7 +1510,8 @@ void rasterize_tile(const Shader& shader, const pr::TileJob& job, pr::RasterStat
         const std::int32_t o_begin = bx_begin - job.tile_x, o_end = o_begin + nb * kN;
         const std::int32_t vy0 = ry0 - job.color.origin_y;   // view row of the first row
         const pr::PlaneSetup* planes = pr::record_planes(tri);
-        const bool small = small_pass != nullptr && small_box_fits(job, *tri, bx_begin, nb, ry0, ry1);
+        const bool small = small_pass != nullptr && tri->small && nb <= kSmallBlocks && bx_begin >= job.x0 &&
+                           bx_begin + nb * kN <= job.x1 && (ry1 - ry0) * nb <= kChunkFloats / kN;
         if (small) {
             depth_failed += small_pass(sj, *tri, bx_begin, nb, ry0, ry1 - ry0);
             if (paint) continue;
@@ -1596,7 +1615,7 @@ void rasterize_tile(const Shader& shader, const pr::TileJob& job, pr::RasterStat
         }
     }
     shaded += rb.painted + sj.painted;
-    depth_failed += sj.failed;
+    if constexpr (kCanPaint) depth_failed += sj.failed;
     PIXLIT_RASTER_STAT(stats, pixels_shaded, shaded);
     PIXLIT_RASTER_STAT(stats, pixels_depth_failed, depth_failed);
     (void)stats;
