@@ -977,9 +977,6 @@ PIXLIT_RASTER_INLINE const pr::TriangleRecord* job_record(const pr::TileJob& job
                                                                          static_cast<std::size_t>(job.record_stride));
 }
 
-// A small box is one chunk: its rows are in one tile.
-static_assert(pr::kTileSize * kSmallBlocks <= kChunkFloats / kN, "a small box fits one chunk");
-
 // Paint passes: the triangles of the job from ti on, as long as each is a small box or has an
 // empty box (skipped, as rasterize_tile skips it), all in this one loop: no call per
 // triangle, and the job's values formed once. Returns the index of the first other triangle
@@ -1015,6 +1012,7 @@ inline std::int32_t small_paint_run(SmallJob& sj, std::int32_t ti) {
         // o + i the lane's offset in the tile, as for aligned blocks.
         const std::int32_t nb = static_cast<std::int32_t>(static_cast<std::uint32_t>(rx1 - rx0 + kN - 1) / kN);
         const std::int32_t bx_begin = rx0 + nb * kN <= x1 ? rx0 : x1 - nb * kN;
+        // (No chunk bound: a painting pass writes no RowMasks.)
         if (!tri->small || nb > kSmallBlocks || bx_begin < x0) break;
         if (nb == 1) small_box<DK, F, true, true>(c, *tri, bx_begin, 1, ry0, ry1 - ry0, failed, painted);
         else small_box<DK, F, true>(c, *tri, bx_begin, nb, ry0, ry1 - ry0, failed, painted);
@@ -1338,10 +1336,12 @@ inline std::uint64_t shade_rows(const Shader& shader, ShadeRows& r, const RowMas
 // (inline, their allocation moved with every change of rasterize_tile's loop: 24 to 32
 // instructions a row). GCC's noipa: with noinline alone GCC found the function free of side
 // effects and dropped the call (prefetches are hints).
+#ifndef PIXLIT_RASTER_OUT_OF_LINE
 #if defined(__clang__)
 #define PIXLIT_RASTER_OUT_OF_LINE __attribute__((noinline))
 #else
 #define PIXLIT_RASTER_OUT_OF_LINE __attribute__((noipa))
+#endif
 #endif
 PIXLIT_RASTER_INLINE void prefetch_job_rows(const pr::TileJob& job, std::ptrdiff_t cbpp, std::ptrdiff_t dbpp) {
     const std::ptrdiff_t cbytes = static_cast<std::ptrdiff_t>(job.x1 - job.x0) * cbpp;
