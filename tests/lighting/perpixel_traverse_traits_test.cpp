@@ -48,6 +48,29 @@ struct Local : Plain {
     static constexpr std::int32_t kFixedCount = 0;
     static constexpr bool kReadsDepthW = false;
 };
+// Every fact plus kLazyVaryings, with derivatives: varyings and the uv derivatives read
+// through LazyBlock::v, dvdx and dvdy (the colour of Plain, lane by lane).
+struct LazyDeriv : Local {
+    static constexpr bool kLazyVaryings = true;
+    using Local::shade;
+    void shade(const raster_traverse::LazyBlock& in, pr::ColorBlock<simd::kLanes>& out) const {
+        alignas(16) float lane[kVar][simd::kLanes];
+        alignas(16) float d[4][simd::kLanes];
+        for (int k = 0; k < kVar; ++k) simd::store(lane[k], in.v(k));
+        simd::store(d[0], in.dvdx(0));
+        simd::store(d[1], in.dvdy(0));
+        simd::store(d[2], in.dvdx(1));
+        simd::store(d[3], in.dvdy(1));
+        for (int i = 0; i < simd::kLanes; ++i) {
+            float c[3] = {0.0f, 0.0f, 0.0f};
+            for (int k = 0; k < kVar; ++k) c[k % 3] += lane[k][i] * static_cast<float>(k + 1);
+            out.r[i] = c[0];
+            out.g[i] = c[1];
+            out.b[i] = c[2];
+            out.a[i] = (d[0][i] + 2.0f * d[1][i]) + (3.0f * d[2][i] + 4.0f * d[3][i]);
+        }
+    }
+};
 // No derivatives, and every fact plus kLazyVaryings: varyings read through LazyBlock::v.
 struct PlainNoDeriv {
     static constexpr bool kWantsDerivatives = false;
@@ -82,7 +105,8 @@ struct LazyNoDeriv : PlainNoDeriv {
 static_assert(!raster_traverse::local_blocks<Plain>() && !raster_traverse::local_blocks<CountOnly>() &&
                   raster_traverse::local_blocks<Local>(),
               "trait detection");
-static_assert(!raster_traverse::LazyVaryings<Local>::value && raster_traverse::LazyVaryings<LazyNoDeriv>::value,
+static_assert(!raster_traverse::LazyVaryings<Local>::value && raster_traverse::LazyVaryings<LazyNoDeriv>::value &&
+                  raster_traverse::LazyVaryings<LazyDeriv>::value,
               "lazy detection");
 
 template <class S>
@@ -173,10 +197,11 @@ TEST_CASE("traverse traits: kVaryingCount / kFixedCount / kReadsDepthW give the 
     for (std::uint64_t seed = 1; seed <= 3; ++seed) {
         const Scene s = scene(seed, triangles, tt::kVar);
         Arena a;
-        Target plain, count_only, local;
+        Target plain, count_only, local, lazy;
         REQUIRE(tt::draw<tt::Plain>(a.r, call(s, tt::kVar, false, plain)) == Status::ok);
         REQUIRE(tt::draw<tt::CountOnly>(a.r, call(s, tt::kVar, false, count_only)) == Status::ok);
         REQUIRE(tt::draw<tt::Local>(a.r, call(s, tt::kVar, false, local)) == Status::ok);
+        REQUIRE(tt::draw<tt::LazyDeriv>(a.r, call(s, tt::kVar, false, lazy)) == Status::ok);
         // Not vacuous: the draw wrote pixels (a colour that is not the clear value). The
         // bare-metal scenes' 12 triangles cover less of the frame (seed 1: 1,561 of 27,200
         // pixels; the scene is the same on every target) than the hosted scenes' 60.
@@ -185,6 +210,7 @@ TEST_CASE("traverse traits: kVaryingCount / kFixedCount / kReadsDepthW give the 
         CHECK(written > static_cast<std::size_t>(kW * kH / (PIXLIT_BARE_METAL ? 20 : 4)));
         CHECK(same_bits(plain, count_only));
         CHECK(same_bits(plain, local));
+        CHECK(same_bits(plain, lazy));
         Target plain_nd, lazy_nd;
         REQUIRE(tt::draw<tt::PlainNoDeriv>(a.r, call(s, tt::kVar, false, plain_nd)) == Status::ok);
         REQUIRE(tt::draw<tt::LazyNoDeriv>(a.r, call(s, tt::kVar, false, lazy_nd)) == Status::ok);

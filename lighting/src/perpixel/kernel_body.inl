@@ -59,6 +59,11 @@ inline F load_v(const Block& in, std::int32_t slot) {
 using Lazy = raster_traverse::LazyBlock;
 PIXLIT_SIMD_INLINE V3 load_v3(const Lazy& in, std::int32_t slot) { return {in.v(slot), in.v(slot + 1), in.v(slot + 2)}; }
 PIXLIT_SIMD_INLINE F load_v(const Lazy& in, std::int32_t slot) { return in.v(slot); }
+// Screen-space derivatives of a varying (trilinear kernels, slots below kDerivativeVaryings).
+inline F load_dvdx(const Block& in, std::int32_t slot) { return simd::load_f32(in.dvdx[static_cast<std::size_t>(slot)]); }
+inline F load_dvdy(const Block& in, std::int32_t slot) { return simd::load_f32(in.dvdy[static_cast<std::size_t>(slot)]); }
+PIXLIT_SIMD_INLINE F load_dvdx(const Lazy& in, std::int32_t slot) { return in.dvdx(slot); }
+PIXLIT_SIMD_INLINE F load_dvdy(const Lazy& in, std::int32_t slot) { return in.dvdy(slot); }
 
 // ---- renormalisation rungs (float) -------------------------------------------------------
 
@@ -323,11 +328,11 @@ PIXLIT_SIMD_INLINE void fetch_float(const pl::KernelTexture& t, pl::TexFilter fi
 
 // rho^2 of sampling.h's mip_lod per lane: max(|(du/dx, dv/dx) size|^2, |(du/dy, dv/dy) size|^2)
 // with size = level 0's (width, height); lod = log2(rho^2) / 2.
-inline F mip_rho2(const pl::KernelTexture& t, const Block& in, std::int32_t uv_slot) {
-    const std::size_t s = static_cast<std::size_t>(uv_slot);
+template <class B>
+PIXLIT_SIMD_INLINE F mip_rho2(const pl::KernelTexture& t, const B& in, std::int32_t uv_slot) {
     const F w = splat(static_cast<float>(t.width)), h = splat(static_cast<float>(t.height));
-    const F ax = simd::load_f32(in.dvdx[s]) * w, bx = simd::load_f32(in.dvdx[s + 1]) * h;
-    const F ay = simd::load_f32(in.dvdy[s]) * w, by = simd::load_f32(in.dvdy[s + 1]) * h;
+    const F ax = load_dvdx(in, uv_slot) * w, bx = load_dvdx(in, uv_slot + 1) * h;
+    const F ay = load_dvdy(in, uv_slot) * w, by = load_dvdy(in, uv_slot + 1) * h;
     return simd::max(ax * ax + bx * bx, ay * ay + by * by);
 }
 
@@ -339,13 +344,15 @@ inline F mip_rho2(const pl::KernelTexture& t, const Block& in, std::int32_t uv_s
 // every level from the block's lowest d to its highest d + 1 is sampled for all lanes and
 // each lane keeps its two, so a lane's value never depends on its neighbours (same bytes
 // for any lane count).
+// `mask`: the block's covered lanes (the others take any level).
 template <int NC>
-void fetch_float_blend(const pl::KernelMips& m, const Block& in, F rho2, M minify, F u, F v, F* out);
+void fetch_float_blend(const pl::KernelMips& m, std::uint32_t mask, F rho2, M minify, F u, F v, F* out);
 
 // The magnifying case (every covered lane reads level 0) is inlined into the shader, so its
-// filtered texels stay in registers; blocks that minify take the out-of-line blend.
-template <int NC>
-PIXLIT_SIMD_INLINE void fetch_float_mip(const pl::KernelMips& m, const Block& in, std::int32_t uv_slot, F u, F v,
+// filtered texels stay in registers; blocks that minify take the out-of-line blend, which
+// takes the mask rather than the block (so that an inlined block stays in registers).
+template <int NC, class B>
+PIXLIT_SIMD_INLINE void fetch_float_mip(const pl::KernelMips& m, const B& in, std::int32_t uv_slot, F u, F v,
                                         F* out) {
     const F rho2 = mip_rho2(m.level[0], in, uv_slot);
     const M minify = (rho2 > splat(1.0f)) & (rho2 <= splat(3.40282347e38f));
@@ -354,11 +361,11 @@ PIXLIT_SIMD_INLINE void fetch_float_mip(const pl::KernelMips& m, const Block& in
         bilinear_float<NC>(m.level[0], u, v, out);
         return;
     }
-    fetch_float_blend<NC>(m, in, rho2, minify, u, v, out);
+    fetch_float_blend<NC>(m, in.mask, rho2, minify, u, v, out);
 }
 
 template <int NC>
-void fetch_float_blend(const pl::KernelMips& m, const Block& in, F rho2, M minify, F u, F v, F* out) {
+void fetch_float_blend(const pl::KernelMips& m, std::uint32_t mask, F rho2, M minify, F u, F v, F* out) {
     const std::int32_t top = m.count - 1;
     F lod = splat(0.5f) * log2_lanes(simd::select(minify, rho2, splat(1.0f)));
     lod = simd::min(lod, splat(static_cast<float>(top)));
@@ -369,7 +376,7 @@ void fetch_float_blend(const pl::KernelMips& m, const Block& in, F rho2, M minif
     simd::store(dl, d);
     std::int32_t dmin = top, dmax = 0;
     for (std::size_t i = 0; i < static_cast<std::size_t>(kN); ++i) {
-        if (((in.mask >> i) & 1u) == 0) continue;
+        if (((mask >> i) & 1u) == 0) continue;
         dmin = dl[i] < dmin ? dl[i] : dmin;
         dmax = dl[i] > dmax ? dl[i] : dmax;
     }
@@ -443,9 +450,9 @@ struct PerPixelShader {
     // finish_float stores clamp01 of every channel (to_u8's clamp: the raster skips its own).
     static constexpr bool kOutputClamped = !kInt && K.path != pl::Path::reference;
     // The float paths read their varyings from a LazyBlock (formed where read: not live
-    // across the normal-map fetch); the trilinear kernels keep the FragmentBlock.
+    // across the normal-map fetch), the trilinear kernels their uv derivatives too.
     static constexpr bool kLazyVaryings =
-        !kInt && !Deriv && (K.path == pl::Path::texel_matrix || K.path == pl::Path::surface_local);
+        !kInt && (K.path == pl::Path::texel_matrix || K.path == pl::Path::surface_local);
     static constexpr bool has(std::uint16_t f) { return (K.features & f) != 0; }
     static constexpr bool positional(int i) { return ((K.positional_mask >> i) & 1) != 0; }
     // p_eye is a varying only where a light is positional or the viewer is local.

@@ -1179,17 +1179,19 @@ constexpr bool local_blocks() {
     return VaryingCount<Shader>::value >= 0 && FixedCount<Shader>::value == 0;
 }
 // Optional, with local_blocks(): static constexpr bool kLazyVaryings = true; and a shade()
-// template that also takes a LazyBlock (no derivatives): the varyings are then formed where
-// shade() reads them (LazyBlock::v: the operations pass 2 would run, in the same order, so
-// the same bits) instead of all of them before it, where they were live across the
-// shader's texture fetch (spilled to the stack and reloaded, on x86).
+// template that also takes a LazyBlock: the varyings are then formed where shade() reads
+// them (LazyBlock::v: the operations pass 2 would run, in the same order, so the same bits)
+// instead of all of them before it, where they were live across the shader's texture fetch
+// (spilled to the stack and reloaded, on x86). With kWantsDerivatives, LazyBlock::dvdx and
+// dvdy form the derivatives of the varyings below kDerivativeVaryings the same way (pass 2's
+// operations on the same v, so the same bits); shade() must not ask for others.
 template <class Shader, class = void>
 struct LazyVaryings {
     static constexpr bool value = false;
 };
 template <class Shader>
 struct LazyVaryings<Shader, decltype(void(Shader::kLazyVaryings))> {
-    static constexpr bool value = Shader::kLazyVaryings && local_blocks<Shader>() && !Shader::kWantsDerivatives;
+    static constexpr bool value = Shader::kLazyVaryings && local_blocks<Shader>();
 };
 struct LazyBlock {
     static constexpr int kLanes = kN;
@@ -1200,8 +1202,16 @@ struct LazyBlock {
     const float* vrow = nullptr;                      // the row terms t + dy fl(j)
     const float (*vx)[pr::kTileSize] = nullptr;       // the column products, block at ox
     std::int32_t ox = 0;
+    const TilePlane* vp = nullptr;                    // the varyings' planes (derivatives)
+    float qdx = 0.0f, qdy = 0.0f;                     // the 1/w plane's steps (derivatives)
     PIXLIT_RASTER_INLINE simd::F32 v(std::int32_t k) const {
         return (simd::set1_f32(vrow[k]) + simd::load_f32(vx[k] + ox)) * w;
+    }
+    PIXLIT_RASTER_INLINE simd::F32 dvdx(std::int32_t k) const {
+        return (simd::set1_f32(vp[k].dx) - v(k) * simd::set1_f32(qdx)) * w;
+    }
+    PIXLIT_RASTER_INLINE simd::F32 dvdy(std::int32_t k) const {
+        return (simd::set1_f32(vp[k].dy) - v(k) * simd::set1_f32(qdy)) * w;
     }
 };
 template <class Shader, class = void>
@@ -1271,6 +1281,11 @@ inline std::uint64_t shade_rows(const Shader& shader, ShadeRows& r, const RowMas
                 lb.vrow = vrow;
                 lb.vx = r.vx;
                 lb.ox = b * kN;
+                if constexpr (Shader::kWantsDerivatives) {
+                    lb.vp = r.vp;
+                    lb.qdx = r.qp->dx;
+                    lb.qdy = r.qp->dy;
+                }
                 if (nvary > 0) {
                     const simd::F32 q = simd::set1_f32(qrow) + simd::load_f32(r.qx + lb.ox);
                     const simd::F32 qs = simd::select(simd::mask_from_bits(rm.cover[m]), q, simd::set1_f32(1.0f));
