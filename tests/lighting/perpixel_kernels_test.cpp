@@ -73,8 +73,8 @@ struct MippedQuad {
     demo::OwnedScene s;
     std::vector<std::uint32_t> memory;
     pixlit::MipChain chain;
-    explicit MippedQuad(demo::QuadScene kind) {
-        demo::build_quad_scene(s, kind, pixlit_test::pp::kW, pixlit_test::pp::kH);
+    explicit MippedQuad(demo::QuadScene kind, std::int32_t w = pixlit_test::pp::kW, std::int32_t h = pixlit_test::pp::kH) {
+        demo::build_quad_scene(s, kind, w, h);
         const pixlit::TextureView nm = s.objects[0].normal_map;
         memory.assign(pixlit::mip_chain_bytes(nm.width, nm.height, nm.format) / 4u + 1u, 0u);
         REQUIRE(pixlit::build_mip_chain(nm, memory.data(), memory.size() * 4u, pixlit::MipContent::normal_map,
@@ -176,6 +176,33 @@ TEST_CASE("trilinear: the same bytes on every ISA this CPU runs and on 1 or 2 th
                 o.isa = isa;
                 Image other;
                 REQUIRE(pixlit_test::pp::render_checked(q.s.scene, o, &other));
+                CAPTURE(static_cast<int>(isa));
+                CHECK(compare(other, base).max_diff == 0);
+            }
+        }
+    }
+}
+
+// Near lod 0 (quad-dir: about +0.3 at 640x360, 0 at 800x450, -0.3 at 960x540, -1.3 at
+// 1920x1080) the SIMD kernels skip the per-lane lod on chunks of rows whose planes prove
+// magnification (row_facts); the scalar kernel always forms it. A proof that held where a
+// lane minifies would read level 0 there instead of the blend: other bytes than scalar's.
+TEST_CASE("trilinear near lod 0: the SIMD kernels' per-chunk magnification proof gives scalar's bytes") {
+    const std::int32_t sizes[][2] = {{640, 360}, {800, 450}, {960, 540}};
+    for (const auto& wh : sizes) {
+        MippedQuad q(demo::QuadScene::dir, wh[0], wh[1]);
+        for (pl::Path path : {pl::Path::texel_matrix, pl::Path::surface_local}) {
+            pl::RenderOptions o = trilinear(path);
+            const Image base = pixlit_test::pp::render_image(q.s.scene, o, wh[0], wh[1]);
+            if (base.status == pixlit::Status::variant_not_compiled) continue;
+            REQUIRE(base.status == pixlit::Status::ok);
+            for (pixlit::Isa isa : {pixlit::Isa::sse2, pixlit::Isa::avx2, pixlit::Isa::neon}) {
+                if (!pixlit::isa_supported(isa)) continue;
+                o.isa = isa;
+                const Image other = pixlit_test::pp::render_image(q.s.scene, o, wh[0], wh[1]);
+                REQUIRE(other.status == pixlit::Status::ok);
+                CAPTURE(wh[0]);
+                CAPTURE(static_cast<int>(path));
                 CAPTURE(static_cast<int>(isa));
                 CHECK(compare(other, base).max_diff == 0);
             }

@@ -346,11 +346,19 @@ PIXLIT_SIMD_INLINE F mip_rho2(const pl::KernelTexture& t, const B& in, std::int3
 // for any lane count).
 // `mask`: the block's covered lanes (the others take any level).
 template <int NC>
-void fetch_float_blend(const pl::KernelMips& m, std::uint32_t mask, F rho2, M minify, F u, F v, F* out);
+struct Texels {
+    F c[static_cast<std::size_t>(NC)];
+};
+template <int NC>
+Texels<NC> fetch_float_blend(const pl::KernelMips& m, std::uint32_t mask, const F& rho2, const M& minify, const F& u,
+                             const F& v);
 
 // The magnifying case (every covered lane reads level 0) is inlined into the shader, so its
-// filtered texels stay in registers; blocks that minify take the out-of-line blend, which
-// takes the mask rather than the block (so that an inlined block stays in registers).
+// filtered texels stay in registers; blocks that minify take the out-of-line blend. The
+// blend takes the mask rather than the block, its inputs by reference and returns the
+// texels, so that the shader's values do not go through memory on the magnifying path
+// (by value, GCC copied u, v, rho2 and the mask to the stack before the branch, and the
+// texels came back through memory on both paths).
 template <int NC, class B>
 PIXLIT_SIMD_INLINE void fetch_float_mip(const pl::KernelMips& m, const B& in, std::int32_t uv_slot, F u, F v,
                                         F* out) {
@@ -361,11 +369,13 @@ PIXLIT_SIMD_INLINE void fetch_float_mip(const pl::KernelMips& m, const B& in, st
         bilinear_float<NC>(m.level[0], u, v, out);
         return;
     }
-    fetch_float_blend<NC>(m, in.mask, rho2, minify, u, v, out);
+    const Texels<NC> t = fetch_float_blend<NC>(m, in.mask, rho2, minify, u, v);
+    for (int c = 0; c < NC; ++c) out[c] = t.c[c];
 }
 
 template <int NC>
-void fetch_float_blend(const pl::KernelMips& m, std::uint32_t mask, F rho2, M minify, F u, F v, F* out) {
+Texels<NC> fetch_float_blend(const pl::KernelMips& m, std::uint32_t mask, const F& rho2, const M& minify, const F& u,
+                             const F& v) {
     const std::int32_t top = m.count - 1;
     F lod = splat(0.5f) * log2_lanes(simd::select(minify, rho2, splat(1.0f)));
     lod = simd::min(lod, splat(static_cast<float>(top)));
@@ -395,7 +405,9 @@ void fetch_float_blend(const pl::KernelMips& m, std::uint32_t mask, F rho2, M mi
         }
     }
     // frac is 0 where d is the last level or the lane magnifies: lo + (hi - lo) * 0 = lo.
-    for (int c = 0; c < NC; ++c) out[c] = lo[c] + (hi[c] - lo[c]) * frac;
+    Texels<NC> out;
+    for (int c = 0; c < NC; ++c) out.c[c] = lo[c] + (hi[c] - lo[c]) * frac;
+    return out;
 }
 
 // RGBA bytes with 8-bit bilinear weights, rounded once: integers after the address
@@ -428,6 +440,68 @@ PIXLIT_PP_HOT void fetch_bytes(const pl::KernelTexture& t, pl::TexFilter filter,
 
 #include "kernel_combiners.inl"
 
+// ---- magnification proved per chunk of rows (trilinear) ------------------------------------
+
+#if PIXLIT_PP_SIMD_TU
+inline constexpr bool kSimdTu = true;
+#else
+inline constexpr bool kSimdTu = false;
+#endif
+
+// row_facts' bit for a texture whose covered lanes all read level 0 on the box.
+inline constexpr std::uint32_t kMagnifiesNormalMap = 1u, kMagnifiesBaseTexture = 2u;
+
+// Bounds over the box of a plane as pass 2 evaluates it, fl(fl(t + fl(dy fl(j))) + fl(dx fl(o))):
+// lo / hi of the exact value at the corners (it is affine), and mag = |t| + |dx| o1 +
+// |dy| max|j|, which bounds every intermediate, so the float value is within 4 u mag of the
+// exact one (u = 2^-24; the doubles here are exact up to 2^-50 relative).
+struct PlaneRange {
+    double lo, hi, mag;
+};
+inline PlaneRange plane_range(const raster_traverse::TilePlane& p, const raster_traverse::RowBox& b) {
+    const double t = p.t, dx = p.dx, dy = p.dy;
+    const double x1 = b.o1, ja = b.j0, jb = b.j1;
+    const double c[4] = {t + dy * ja, t + dy * jb, t + dx * x1 + dy * ja, t + dx * x1 + dy * jb};
+    PlaneRange r{c[0], c[0], 0.0};
+    for (double v : c) {
+        r.lo = v < r.lo ? v : r.lo;
+        r.hi = v > r.hi ? v : r.hi;
+    }
+    const double jm = std::fabs(ja) > std::fabs(jb) ? std::fabs(ja) : std::fabs(jb);
+    r.mag = std::fabs(t) + std::fabs(dx) * x1 + std::fabs(dy) * jm;
+    return r;
+}
+
+// True when every lane of the box reads level 0 of a texture of level-0 size (w, h) from
+// uv slots (s, s + 1): an upper bound of mip_rho2's float value, from the planes, is below
+// 1 (fetch_float_mip then takes its bilinear branch for every lane, so skipping the
+// per-lane lod gives the same bits). Bound: q >= q_lo = min(q) - 8 u mag_q > 0 (else no
+// proof), w = fl(1 / q) <= (1 + u) / q_lo, |v| <= (max|P| + 8 u mag_P) w (1 + u),
+// |dv/dx| <= (|P.dx| + |v| |q.dx|) w (1 + u)^3, and rho^2 from those; every float rounding
+// on the way is a factor <= (1 + u), at most 16 of them (< 1 + 2^-19): the bound must be
+// <= 1 - 2^-10 to decide.
+inline bool magnifies(const raster_traverse::RowBox& b, std::int32_t s, std::int32_t w, std::int32_t h) {
+    constexpr double u = 1.0 / 16777216.0, slack = 1.0 + 1.0 / 65536.0;
+    const PlaneRange q = plane_range(b.qp, b);
+    const double q_lo = q.lo - 8.0 * u * q.mag;
+    if (!(q_lo > 0.0)) return false;
+    const double wmax = slack / q_lo;
+    const double qdx = std::fabs(static_cast<double>(b.qp.dx)), qdy = std::fabs(static_cast<double>(b.qp.dy));
+    double gx[2], gy[2];
+    for (int k = 0; k < 2; ++k) {
+        const raster_traverse::TilePlane& p = b.vp[s + k];
+        const PlaneRange r = plane_range(p, b);
+        const double pmax = (std::fabs(r.lo) > std::fabs(r.hi) ? std::fabs(r.lo) : std::fabs(r.hi)) + 8.0 * u * r.mag;
+        const double v = pmax * wmax * slack;
+        const double size = k == 0 ? w : h;
+        gx[k] = (std::fabs(static_cast<double>(p.dx)) + v * qdx) * wmax * slack * size;
+        gy[k] = (std::fabs(static_cast<double>(p.dy)) + v * qdy) * wmax * slack * size;
+    }
+    const double rx = gx[0] * gx[0] + gx[1] * gx[1], ry = gy[0] * gy[0] + gy[1] * gy[1];
+    const double rho2 = (rx > ry ? rx : ry) * slack;
+    return rho2 <= 1.0 - 1.0 / 1024.0;
+}
+
 // ---- the shader ----------------------------------------------------------------------------
 
 // Deriv: compiled for trilinear draws (the raster delivers uv derivatives); the bilinear /
@@ -453,6 +527,10 @@ struct PerPixelShader {
     // across the normal-map fetch), the trilinear kernels their uv derivatives too.
     static constexpr bool kLazyVaryings =
         !kInt && (K.path == pl::Path::texel_matrix || K.path == pl::Path::surface_local);
+    // Trilinear: each chunk of rows first tries to prove that it magnifies (row_facts; the
+    // SIMD kernels only: the scalar one is the bare-metal kernel, whose cores may lack a
+    // double FPU, and its bits are the same without the proof).
+    static constexpr bool kRowFacts = Deriv && kLazyVaryings && kSimdTu;
     static constexpr bool has(std::uint16_t f) { return (K.features & f) != 0; }
     static constexpr bool positional(int i) { return ((K.positional_mask >> i) & 1) != 0; }
     // p_eye is a varying only where a light is positional or the viewer is local.
@@ -488,13 +566,31 @@ struct PerPixelShader {
         }
     }
 
+    // kMagnifies* bits of the textures whose every lane on the box reads level 0 (trilinear
+    // mipped draws; a texture without mips reads level 0 anyway).
+    std::uint32_t row_facts(const raster_traverse::RowBox& b) const {
+        const pl::KernelUniforms& uu = *u;
+        std::uint32_t f = 0;
+        if (uu.filter != pl::TexFilter::trilinear) return 0;
+        const auto proves = [&](const pl::KernelMips& m) {
+            return m.count > 1 && magnifies(b, kLay.uv, m.level[0].width, m.level[0].height);
+        };
+        if (has(pl::kFeatNormalMap) && proves(uu.normal_map_mips)) f |= kMagnifiesNormalMap;
+        if (has(pl::kFeatBaseTexture) && proves(uu.base_texture_mips)) f |= kMagnifiesBaseTexture;
+        return f;
+    }
+    static bool proved_magnifies(const Block&, std::uint32_t) { return false; }
+    static bool proved_magnifies(const Lazy& in, std::uint32_t bit) { return (in.facts & bit) != 0; }
+
     template <int NC, class B>
     static void fetch(const pl::KernelUniforms& uu, const pl::KernelTexture& t, const pl::KernelMips& m,
-                      const B& in, F* out) {
+                      const B& in, F* out, std::uint32_t magnify_bit) {
         const F tu = load_v(in, kLay.uv), tv = load_v(in, kLay.uv + 1);
         if constexpr (Deriv) {
             if (uu.filter == pl::TexFilter::trilinear) {
-                fetch_float_mip<NC>(m, in, kLay.uv, tu, tv, out);
+                // Proved for the chunk: fetch_float_mip's level-0 branch without the lod.
+                if (proved_magnifies(in, magnify_bit)) bilinear_float<NC>(m.level[0], tu, tv, out);
+                else fetch_float_mip<NC>(m, in, kLay.uv, tu, tv, out);
                 return;
             }
         }
@@ -521,7 +617,7 @@ struct PerPixelShader {
         }
         if constexpr (has(pl::kFeatBaseTexture)) {
             F tex[4];
-            fetch<4>(*u, u->base_texture, u->base_texture_mips, in, tex);
+            fetch<4>(*u, u->base_texture, u->base_texture_mips, in, tex, kMagnifiesBaseTexture);
             const F k = splat(1.0f / 255.0f);
             for (int c = 0; c < 3; ++c) {
                 if constexpr (has(pl::kFeatSeparateSpecular)) pri[c] = pri[c] * (tex[c] * k) + sec[c];
@@ -570,7 +666,7 @@ struct PerPixelShader {
             // but they are not live across it (with paired lanes they were 24 ymm values,
             // spilled and reloaded on every block).
             F tx[3];
-            if constexpr (has(pl::kFeatNormalMap)) fetch<3>(uu, uu.normal_map, uu.normal_map_mips, in, tx);
+            if constexpr (has(pl::kFeatNormalMap)) fetch<3>(uu, uu.normal_map, uu.normal_map_mips, in, tx, kMagnifiesNormalMap);
             const V3 t_row = load_v3(in, kLay.frame);
             const V3 b_row = load_v3(in, kLay.frame + 3);
             n_row = load_v3(in, kLay.frame + 6);
@@ -603,7 +699,7 @@ struct PerPixelShader {
             n_geom = {splat(0.0f), splat(0.0f), splat(1.0f)};
             if constexpr (has(pl::kFeatNormalMap)) {
                 F tx[3];
-                fetch<3>(uu, uu.normal_map, uu.normal_map_mips, in, tx);
+                fetch<3>(uu, uu.normal_map, uu.normal_map_mips, in, tx, kMagnifiesNormalMap);
                 const F k = splat(1.0f / 255.0f);
                 n = {(tx[0] + tx[0] - splat(255.0f)) * k, (tx[1] + tx[1] - splat(255.0f)) * k,
                      (tx[2] + tx[2] - splat(255.0f)) * k};

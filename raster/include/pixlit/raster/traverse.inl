@@ -1202,6 +1202,7 @@ struct LazyBlock {
     const float* vrow = nullptr;                      // the row terms t + dy fl(j)
     const float (*vx)[pr::kTileSize] = nullptr;       // the column products, block at ox
     std::int32_t ox = 0;
+    std::uint32_t facts = 0;                          // Shader::row_facts of the chunk (kRowFacts)
     const TilePlane* vp = nullptr;                    // the varyings' planes (derivatives)
     float qdx = 0.0f, qdy = 0.0f;                     // the 1/w plane's steps (derivatives)
     PIXLIT_RASTER_INLINE simd::F32 v(std::int32_t k) const {
@@ -1213,6 +1214,27 @@ struct LazyBlock {
     PIXLIT_RASTER_INLINE simd::F32 dvdy(std::int32_t k) const {
         return (simd::set1_f32(vp[k].dy) - v(k) * simd::set1_f32(qdy)) * w;
     }
+};
+// Optional, with kLazyVaryings: static constexpr bool kRowFacts = true; and
+//     std::uint32_t row_facts(const RowBox& box) const;
+// pass 2 calls it once per chunk of rows of a triangle (before the chunk's blocks, only
+// with varyings) and hands the result to each of the chunk's blocks in LazyBlock::facts:
+// what a shader can prove there for every pixel of the box from the planes alone (such
+// as a bound on the uv derivatives). The box holds every lane of the chunk's blocks,
+// covered or not; the planes are those LazyBlock::v evaluates.
+template <class Shader, class = void>
+struct RowFacts {
+    static constexpr bool value = false;
+};
+template <class Shader>
+struct RowFacts<Shader, decltype(void(Shader::kRowFacts))> {
+    static constexpr bool value = Shader::kRowFacts && LazyVaryings<Shader>::value;
+};
+struct RowBox {
+    const TilePlane* vp = nullptr;   // the varyings' planes (tile-relative, before the 1/q)
+    TilePlane qp{0.0f, 0.0f, 0.0f};  // the 1/w plane
+    std::int32_t j0 = 0, j1 = 0;     // tile rows j0..j1 (inclusive): fl(j) is the row term's j
+    std::int32_t o1 = 0;             // tile columns 0..o1 (inclusive)
 };
 template <class Shader, class = void>
 struct ReadsDepthW {
@@ -1242,6 +1264,19 @@ inline std::uint64_t shade_rows(const Shader& shader, ShadeRows& r, const RowMas
     std::uint64_t shaded = 0;
     float vrow[pr::kMaxVaryings];
     float qrow = 0.0f;
+    std::uint32_t facts = 0;
+    if constexpr (RowFacts<Shader>::value) {
+        if (nvary > 0 && rows > 0) {
+            RowBox box;
+            box.vp = r.vp;
+            box.qp = *r.qp;
+            box.j0 = py0 - tile_y;
+            box.j1 = py0 - tile_y + rows - 1;
+            box.o1 = pr::kTileSize - 1;
+            facts = shader.row_facts(box);
+        }
+    }
+    (void)facts;
     for (std::int32_t row = 0; row < rows; ++row) {
         const std::int32_t py = py0 + row;
         fb_shared.y = py;
@@ -1281,6 +1316,7 @@ inline std::uint64_t shade_rows(const Shader& shader, ShadeRows& r, const RowMas
                 lb.vrow = vrow;
                 lb.vx = r.vx;
                 lb.ox = b * kN;
+                lb.facts = facts;
                 if constexpr (Shader::kWantsDerivatives) {
                     lb.vp = r.vp;
                     lb.qdx = r.qp->dx;
