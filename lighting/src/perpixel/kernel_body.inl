@@ -582,9 +582,11 @@ struct PerPixelShader {
     static bool proved_magnifies(const Block&, std::uint32_t) { return false; }
     static bool proved_magnifies(const Lazy& in, std::uint32_t bit) { return (in.facts & bit) != 0; }
 
+    // Forced inline into the shader: GCC left the trilinear texel-matrix fetch out of line
+    // once it had two branches (the texels then came back through memory).
     template <int NC, class B>
-    static void fetch(const pl::KernelUniforms& uu, const pl::KernelTexture& t, const pl::KernelMips& m,
-                      const B& in, F* out, std::uint32_t magnify_bit) {
+    PIXLIT_PP_SHADE_INLINE static void fetch(const pl::KernelUniforms& uu, const pl::KernelTexture& t,
+                                             const pl::KernelMips& m, const B& in, F* out, std::uint32_t magnify_bit) {
         const F tu = load_v(in, kLay.uv), tv = load_v(in, kLay.uv + 1);
         if constexpr (Deriv) {
             if (uu.filter == pl::TexFilter::trilinear) {
