@@ -289,6 +289,44 @@ PIXLIT_SIMD_INLINE void nearest_float(const pl::KernelTexture& t, F u, F v, F* o
     const I tx = texel_gather(texel_base(t), idx);
     for (int c = 0; c < NC; ++c) out[c] = simd::to_f32(channel(tx, c));
 }
+// channel() of one block of the ISA, as a float.
+PIXLIT_SIMD_INLINE simd1::F32 channel_f1(simd1::I32 texel, int c) {
+    simd1::I32 r = texel;
+    if (c == 1) r = simd1::srl<8>(texel);
+    if (c == 2) r = simd1::srl<16>(texel);
+    if (c == 3) r = simd1::srl<24>(texel);
+    return simd1::to_f32(r & simd1::set1_i32(255));
+}
+// Weights first (they are ready long before the gathered texels), then one product per tap
+// and two adds: 3 dependent operations after the texels instead of the 6 of two nested
+// lerps. The weights (1 - fx)(1 - fy) etc. carry <= 1.5 ulp each (fx, fy and 1 - fx are
+// exact or one rounding): the filtered value moves by < 3e-5 of a channel step against the
+// exact bilinear (255 * 4 * 2^-23 * 1.5 + the sum's 2 roundings). On one block of the ISA.
+template <int NC>
+PIXLIT_SIMD_INLINE void bilinear_taps1(simd1::I32 t00, simd1::I32 t10, simd1::I32 t01, simd1::I32 t11, simd1::F32 fx,
+                                       simd1::F32 fy, simd1::F32* out) {
+    const simd1::F32 one = simd1::set1_f32(1.0f);
+    const simd1::F32 gx = one - fx, gy = one - fy;
+    const simd1::F32 w00 = gx * gy, w10 = fx * gy, w01 = gx * fy, w11 = fx * fy;
+    for (int c = 0; c < NC; ++c) {
+        const simd1::F32 a = channel_f1(t00, c), b = channel_f1(t10, c);
+        const simd1::F32 cc = channel_f1(t01, c), d = channel_f1(t11, c);
+        out[c] = (a * w00 + b * w10) + (cc * w01 + d * w11);
+    }
+}
+// Paired lanes: one half after the other, so that the other half's weights are not live
+// beside the eight tap vectors (GCC spilled them on every block).
+template <int NC, class IV, class FV>
+PIXLIT_SIMD_INLINE void bilinear_taps(IV t00, IV t10, IV t01, IV t11, FV fx, FV fy, FV* out) {
+    if constexpr (kPaired) {
+        simd1::F32 lo[static_cast<std::size_t>(NC)], hi[static_cast<std::size_t>(NC)];
+        bilinear_taps1<NC>(t00.lo, t10.lo, t01.lo, t11.lo, fx.lo, fy.lo, lo);
+        bilinear_taps1<NC>(t00.hi, t10.hi, t01.hi, t11.hi, fx.hi, fy.hi, hi);
+        for (int c = 0; c < NC; ++c) out[c] = {lo[c], hi[c]};
+    } else {
+        bilinear_taps1<NC>(t00, t10, t01, t11, fx, fy, out);
+    }
+}
 template <int NC>
 PIXLIT_SIMD_INLINE void bilinear_float(const pl::KernelTexture& t, F u, F v, F* out) {
     const std::int32_t* base = texel_base(t);
@@ -299,19 +337,7 @@ PIXLIT_SIMD_INLINE void bilinear_float(const pl::KernelTexture& t, F u, F v, F* 
     const I r0 = simd::mullo(y0, splat_i(t.stride_texels)), r1 = simd::mullo(y1, splat_i(t.stride_texels));
     I t00, t10, t01, t11;
     gather_taps(base, r0, r1, x0, x1, t00, t10, t01, t11);
-    // Weights first (they are ready long before the gathered texels), then one product per
-    // tap and two adds: 3 dependent operations after the texels instead of the 6 of two
-    // nested lerps. The weights (1 - fx)(1 - fy) etc. carry <= 1.5 ulp each (fx, fy and
-    // 1 - fx are exact or one rounding): the filtered value moves by < 3e-5 of a channel step
-    // against the exact bilinear (255 * 4 * 2^-23 * 1.5 + the sum's 2 roundings).
-    const F one = splat(1.0f);
-    const F gx = one - fx, gy = one - fy;
-    const F w00 = gx * gy, w10 = fx * gy, w01 = gx * fy, w11 = fx * fy;
-    for (int c = 0; c < NC; ++c) {
-        const F a = simd::to_f32(channel(t00, c)), b = simd::to_f32(channel(t10, c));
-        const F cc = simd::to_f32(channel(t01, c)), d = simd::to_f32(channel(t11, c));
-        out[c] = (a * w00 + b * w10) + (cc * w01 + d * w11);
-    }
+    bilinear_taps<NC>(t00, t10, t01, t11, fx, fy, out);
 }
 
 // RGBA in [0, 255] as floats (nearest or bilinear on level 0; trilinear without
