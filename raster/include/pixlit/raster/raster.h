@@ -24,7 +24,8 @@
 //       static constexpr ColorOutput kOutput = ColorOutput::float_rgba;
 //       void shade(const FragmentBlock<simd::kLanes>& in, ColorBlock<simd::kLanes>& out) const;
 //       // Optional facts that let pass 2 do less (traverse.inl, "Optional compile-time
-//       // facts"): kVaryingCount, kFixedCount, kReadsDepthW, kOutputClamped, kLazyVaryings.
+//       // facts"): kVaryingCount, kFixedCount, kReadsDepthW, kOutputClamped, kLazyVaryings,
+//       // and with kLazyVaryings kRowFacts (a per-chunk row_facts(RowBox) the blocks read).
 //   };
 //   // my_shader_avx2.cpp : compiled with pixlit_isa_source(<target> avx2 ...)
 //   #include "pixlit/platform/simd_avx2.h"
