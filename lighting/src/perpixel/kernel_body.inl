@@ -327,48 +327,8 @@ PIXLIT_SIMD_INLINE void bilinear_taps(IV t00, IV t10, IV t01, IV t11, FV fx, FV 
         bilinear_taps1<NC>(t00, t10, t01, t11, fx, fy, out);
     }
 }
-#if defined(PIXLIT_PLATFORM_SIMD_AVX2_H)
-// wrap_bilinear on one block of the ISA: the same lane operations, so the same bits.
-inline void wrap_bilinear1(simd1::F32 u, std::int32_t size, simd1::I32& i0, simd1::I32& i1, simd1::F32& frac) {
-    const simd1::F32 x = (u - simd1::floor(u)) * simd1::to_f32(simd1::set1_i32(size)) - simd1::set1_f32(0.5f);
-    const simd1::F32 xf = simd1::floor(x);
-    frac = x - xf;
-    i0 = simd1::trunc_i32(xf);
-    i0 = simd1::select(i0 < simd1::set1_i32(0), i0 + simd1::set1_i32(size), i0);
-    i1 = i0 + simd1::set1_i32(1);
-    i1 = simd1::select(i1 >= simd1::set1_i32(size), i1 - simd1::set1_i32(size), i1);
-}
-// bilinear_float on one block of the ISA (indices, gathers, combine).
-template <int NC>
-PIXLIT_SIMD_INLINE void bilinear_float1(const pl::KernelTexture& t, simd1::F32 u, simd1::F32 v, simd1::F32* out) {
-    simd1::I32 x0, x1, y0, y1;
-    simd1::F32 fx, fy;
-    wrap_bilinear1(u, t.width, x0, x1, fx);
-    wrap_bilinear1(v, t.height, y0, y1, fy);
-    const simd1::I32 stride = simd1::set1_i32(t.stride_texels);
-    const simd1::I32 r0 = simd1::mullo(y0, stride), r1 = simd1::mullo(y1, stride);
-    simd1::I32 t00, t10, t01, t11;
-    gather_taps1(texel_base(t), r0, r1, x0, x1, t00, t10, t01, t11);
-    bilinear_taps1<NC>(t00, t10, t01, t11, fx, fy, out);
-}
-// Paired lanes: the whole fetch one half after the other, so that only one half's indices,
-// taps and weights are live at a time.
-template <int NC, class FV>
-PIXLIT_SIMD_INLINE void bilinear_float_halves(const pl::KernelTexture& t, FV u, FV v, FV* out) {
-    simd1::F32 lo[static_cast<std::size_t>(NC)], hi[static_cast<std::size_t>(NC)];
-    bilinear_float1<NC>(t, u.lo, v.lo, lo);
-    bilinear_float1<NC>(t, u.hi, v.hi, hi);
-    for (int c = 0; c < NC; ++c) out[c] = {lo[c], hi[c]};
-}
-#endif
 template <int NC>
 PIXLIT_SIMD_INLINE void bilinear_float(const pl::KernelTexture& t, F u, F v, F* out) {
-#if defined(PIXLIT_PLATFORM_SIMD_AVX2_H)
-    if constexpr (kPaired) {
-        bilinear_float_halves<NC, F>(t, u, v, out);
-        return;
-    }
-#endif
     const std::int32_t* base = texel_base(t);
     I x0, x1, y0, y1;
     F fx, fy;
