@@ -21,6 +21,16 @@ namespace simd = ::pixlit::simd::scalar;
 namespace pr = ::pixlit::raster;
 inline constexpr int kVar = 7;
 
+// r, g, b of lane i: every varying weighted by its slot (v(k) is varying k at lane i).
+template <class V>
+void mix_rgb(V v, int i, pr::ColorBlock<simd::kLanes>& out) {
+    float c[3] = {0.0f, 0.0f, 0.0f};
+    for (int k = 0; k < kVar; ++k) c[k % 3] += v(k) * static_cast<float>(k + 1);
+    out.r[i] = c[0];
+    out.g[i] = c[1];
+    out.b[i] = c[2];
+}
+
 // Every varying and the uv derivatives reach the colour (float output into rgba_f32, so a
 // difference in any bit of any input shows).
 struct Plain {
@@ -29,11 +39,7 @@ struct Plain {
     static constexpr pr::ColorOutput kOutput = pr::ColorOutput::float_rgba;
     void shade(const pr::FragmentBlock<simd::kLanes>& in, pr::ColorBlock<simd::kLanes>& out) const {
         for (int i = 0; i < simd::kLanes; ++i) {
-            float c[3] = {0.0f, 0.0f, 0.0f};
-            for (int k = 0; k < kVar; ++k) c[k % 3] += in.v[k][i] * static_cast<float>(k + 1);
-            out.r[i] = c[0];
-            out.g[i] = c[1];
-            out.b[i] = c[2];
+            mix_rgb([&](int k) { return in.v[k][i]; }, i, out);
             out.a[i] = (in.dvdx[0][i] + 2.0f * in.dvdy[0][i]) + (3.0f * in.dvdx[1][i] + 4.0f * in.dvdy[1][i]);
         }
     }
@@ -62,11 +68,7 @@ struct LazyDeriv : Local {
         simd::store(d[2], in.dvdx(1));
         simd::store(d[3], in.dvdy(1));
         for (int i = 0; i < simd::kLanes; ++i) {
-            float c[3] = {0.0f, 0.0f, 0.0f};
-            for (int k = 0; k < kVar; ++k) c[k % 3] += lane[k][i] * static_cast<float>(k + 1);
-            out.r[i] = c[0];
-            out.g[i] = c[1];
-            out.b[i] = c[2];
+            mix_rgb([&](int k) { return lane[k][i]; }, i, out);
             out.a[i] = (d[0][i] + 2.0f * d[1][i]) + (3.0f * d[2][i] + 4.0f * d[3][i]);
         }
     }
@@ -80,11 +82,7 @@ struct PlainNoDeriv {
         alignas(16) float lane[kVar][simd::kLanes];
         for (int k = 0; k < kVar; ++k) simd::store(lane[k], v(k));
         for (int i = 0; i < simd::kLanes; ++i) {
-            float c[3] = {0.0f, 0.0f, 0.0f};
-            for (int k = 0; k < kVar; ++k) c[k % 3] += lane[k][i] * static_cast<float>(k + 1);
-            out.r[i] = c[0];
-            out.g[i] = c[1];
-            out.b[i] = c[2];
+            mix_rgb([&](int k) { return lane[k][i]; }, i, out);
             out.a[i] = ((in.mask >> i) & 1u) != 0 ? 1.0f : 0.0f;
         }
     }
