@@ -899,7 +899,10 @@ PIXLIT_RASTER_INLINE void small_box(const SmallCtx<DK>& c, const pr::TriangleRec
     // ones (two popcounts a block, where popcount(covered & ~passed) took four instructions);
     // without one, only blocks where some lane failed are counted.
     constexpr bool kCountCovered = kFastPopcount && DK != DepthKind::none;
-    std::uint64_t failed = 0, painted = 0, covered = 0, passed = 0;
+    // (The depth test of a Full block ignores its input mask: it is the pass mask's.)
+    constexpr bool kCountUncovered = kCountCovered && Paint;
+    const simd::I32 zero = simd::set1_i32(0);
+    std::uint64_t failed = 0, painted = 0, covered = 0, passed = 0, uncovered = 0;
     const std::int32_t j0 = ry0 - c.tile_y;
     // The row loop with the block count nbv: a compile-time 1 (OneBlock, the common case of
     // one block per row: no inner loop, fewer live vectors) or the run-time nb. Forced
@@ -914,18 +917,31 @@ PIXLIT_RASTER_INLINE void small_box(const SmallCtx<DK>& c, const pr::TriangleRec
             fj += 1.0f;
             simd::I32 e0 = r0, e1 = r1, e2 = r2;
             for (std::int32_t b = 0; b < nbk; ++b) {
-                const simd::M32 cover = (e0 | e1 | e2) > minus1;   // every e >= 0: no sign bit in the OR
+                // Every e >= 0: no sign bit in the OR. Painting with a depth test and a popcount
+                // instruction counts the uncovered lanes (covered = lanes - uncovered at the end)
+                // and tests the sign (one compare with zero; GCC turned `> -1` into `>= 0`,
+                // a min and a compare on AVX2): the complement folds into the depth test's AND.
+                simd::M32 cover;
+                std::uint32_t mask = 0;
+                if constexpr (kCountUncovered) {
+                    const simd::M32 out = (e0 | e1 | e2) < zero;
+                    cover = ~out;
+                    uncovered += count_bits(simd::movemask(out));
+                } else {
+                    cover = (e0 | e1 | e2) > minus1;
+                    mask = simd::movemask(cover);
+                }
                 e0 = e0 + s0;
                 e1 = e1 + s1;
                 e2 = e2 + s2;
-                std::uint32_t mask = simd::movemask(cover);
                 const simd::F32 z = simd::max(simd::min(zrow + zx[b], zmax), zmin);
                 simd::M32 pass = cover;
                 if constexpr (DK != DepthKind::none) {
                     const std::uint32_t before = mask;
                     mask = depth_block<DK, F, true>(depth + b * kN * kDepthBytes, cover, mask, z, depth_write, 0, kN, func,
                                                     pass);
-                    if constexpr (kCountCovered) covered += count_bits(before);
+                    if constexpr (kCountUncovered) (void)before;
+                    else if constexpr (kCountCovered) covered += count_bits(before);
                     else if (before != mask) failed += count_bits(before & ~mask);
                 }
                 if constexpr (Paint) {
@@ -957,6 +973,8 @@ PIXLIT_RASTER_INLINE void small_box(const SmallCtx<DK>& c, const pr::TriangleRec
     (void)out_cover;
     (void)out_pass;
     (void)out_z;
+    if constexpr (kCountUncovered)
+        covered = static_cast<std::uint64_t>(rows) * static_cast<std::uint64_t>(nb) * static_cast<std::uint64_t>(kN) - uncovered;
     if constexpr (kCountCovered) failed = covered - (Paint ? painted : passed);
     failed_out += failed;
     painted_out += painted;
