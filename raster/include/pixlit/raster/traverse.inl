@@ -911,7 +911,13 @@ PIXLIT_RASTER_INLINE void small_box(const SmallCtx<DK>& c, const pr::TriangleRec
     const auto run = [&](auto nbv) PIXLIT_RASTER_LAMBDA_INLINE {
         const std::int32_t nbk = nbv;
         float fj = static_cast<float>(j0);   // fl(j0 + row), exact (|j| < kTileSize)
-        for (std::int32_t row = 0; row < rows; ++row) {
+        // Paint: the loop ends at the colour address past the last row (an integer: that
+        // address may lie outside the buffer), so that no row counter is kept.
+        const std::uintptr_t color_end =
+            Paint ? reinterpret_cast<std::uintptr_t>(color) +
+                        static_cast<std::uintptr_t>(static_cast<std::ptrdiff_t>(rows) * color_stride)
+                  : 0;
+        for (std::int32_t row = 0; Paint ? reinterpret_cast<std::uintptr_t>(color) != color_end : row < rows; ++row) {
             // The row term as depth_rows forms it: zt + zdy * fl(py - tile_y).
             const simd::F32 zrow = simd::set1_f32(zt + zdy * fj);
             fj += 1.0f;
