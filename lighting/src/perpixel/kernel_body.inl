@@ -485,7 +485,7 @@ struct PlaneRange {
     double lo, hi, mag;
 };
 inline PlaneRange plane_range(const raster_traverse::TilePlane& p, const raster_traverse::RowBox& b) {
-    const double t = p.t, dx = p.dx, dy = p.dy;
+    const double t = static_cast<double>(p.t), dx = static_cast<double>(p.dx), dy = static_cast<double>(p.dy);
     const double x1 = b.o1, ja = b.j0, jb = b.j1;
     const double c[4] = {t + dy * ja, t + dy * jb, t + dx * x1 + dy * ja, t + dx * x1 + dy * jb};
     PlaneRange r{c[0], c[0], 0.0};
