@@ -1217,6 +1217,15 @@ template <class Shader>
 struct LazyVaryings<Shader, decltype(void(Shader::kLazyVaryings))> {
     static constexpr bool value = Shader::kLazyVaryings && local_blocks<Shader>();
 };
+// Pass 2's per-pixel forms, shared by its loop and LazyBlock (same operations in the same
+// order, hence the same bits whichever a shader reads): varying k = (row term + column
+// product) * w, and its screen-space derivative (plane step - v * 1/w step) * w.
+PIXLIT_RASTER_INLINE simd::F32 varying_value(float row, const float* col, simd::F32 w) {
+    return (simd::set1_f32(row) + simd::load_f32(col)) * w;
+}
+PIXLIT_RASTER_INLINE simd::F32 varying_derivative(float step, simd::F32 v, float q_step, simd::F32 w) {
+    return (simd::set1_f32(step) - v * simd::set1_f32(q_step)) * w;
+}
 struct LazyBlock {
     static constexpr int kLanes = kN;
     std::int32_t x0 = 0, y = 0;
@@ -1230,13 +1239,13 @@ struct LazyBlock {
     const TilePlane* vp = nullptr;                    // the varyings' planes (derivatives)
     float qdx = 0.0f, qdy = 0.0f;                     // the 1/w plane's steps (derivatives)
     PIXLIT_RASTER_INLINE simd::F32 v(std::int32_t k) const {
-        return (simd::set1_f32(vrow[k]) + simd::load_f32(vx[k] + ox)) * w;
+        return varying_value(vrow[k], vx[k] + ox, w);
     }
     PIXLIT_RASTER_INLINE simd::F32 dvdx(std::int32_t k) const {
-        return (simd::set1_f32(vp[k].dx) - v(k) * simd::set1_f32(qdx)) * w;
+        return varying_derivative(vp[k].dx, v(k), qdx, w);
     }
     PIXLIT_RASTER_INLINE simd::F32 dvdy(std::int32_t k) const {
-        return (simd::set1_f32(vp[k].dy) - v(k) * simd::set1_f32(qdy)) * w;
+        return varying_derivative(vp[k].dy, v(k), qdy, w);
     }
 };
 // Optional, with kLazyVaryings: static constexpr bool kRowFacts = true; and
@@ -1367,12 +1376,12 @@ inline std::uint64_t shade_rows(const Shader& shader, ShadeRows& r, const RowMas
                 // clip w); the true clip w is w * w_min.
                 if constexpr (kZW) simd::store(fb.w, w * simd::set1_f32(r.w_min));
                 const auto varying = [&](std::int32_t k) PIXLIT_RASTER_LAMBDA_INLINE {
-                    const simd::F32 v = (simd::set1_f32(vrow[k]) + simd::load_f32(r.vx[k] + ox)) * w;
+                    const simd::F32 v = varying_value(vrow[k], r.vx[k] + ox, w);
                     simd::store(fb.v[k], v);
                     if constexpr (Shader::kWantsDerivatives) {
                         if (k >= derivative_varyings<Shader>()) return;
-                        const simd::F32 ddx = (simd::set1_f32(r.vp[k].dx) - v * simd::set1_f32(r.qp->dx)) * w;
-                        const simd::F32 ddy = (simd::set1_f32(r.vp[k].dy) - v * simd::set1_f32(r.qp->dy)) * w;
+                        const simd::F32 ddx = varying_derivative(r.vp[k].dx, v, r.qp->dx, w);
+                        const simd::F32 ddy = varying_derivative(r.vp[k].dy, v, r.qp->dy, w);
                         simd::store(fb.dvdx[k], ddx);
                         simd::store(fb.dvdy[k], ddy);
                     }
