@@ -36,11 +36,34 @@ void* ThreadPool::worker_main(void* arg) noexcept {
     return nullptr;
 }
 
-void ThreadPool::drain(int worker) noexcept {
+// Relaxed order suffices: tasks are independent, and run() learns that all have finished
+// through busy_ under mutex_.
+int ThreadPool::take_front(Range& r) noexcept {
+    std::uint64_t s = r.span.load(std::memory_order_relaxed);
     for (;;) {
-        const int task = next_task_.fetch_add(1, std::memory_order_relaxed);
-        if (task >= task_count_) return;
-        fn_(ctx_, task, worker);
+        const auto next = static_cast<std::uint32_t>(s >> 32), end = static_cast<std::uint32_t>(s);
+        if (next >= end) return -1;
+        if (r.span.compare_exchange_weak(s, s + (std::uint64_t{1} << 32), std::memory_order_relaxed)) return static_cast<int>(next);
+    }
+}
+
+int ThreadPool::take_back(Range& r) noexcept {
+    std::uint64_t s = r.span.load(std::memory_order_relaxed);
+    for (;;) {
+        const auto next = static_cast<std::uint32_t>(s >> 32), end = static_cast<std::uint32_t>(s);
+        if (next >= end) return -1;
+        if (r.span.compare_exchange_weak(s, s - 1, std::memory_order_relaxed)) return static_cast<int>(end - 1);
+    }
+}
+
+void ThreadPool::drain(int worker) noexcept {
+    const int threads = 1 + worker_count_;
+    for (int task; (task = take_front(ranges_[worker])) >= 0;) fn_(ctx_, task, worker);
+    // Others' ranges from the back: far from where their owners are working (for tiles, far
+    // from the lines those owners are writing) until a range is nearly done.
+    for (int k = 1; k < threads; ++k) {
+        Range& r = ranges_[(worker + k) % threads];
+        for (int task; (task = take_back(r)) >= 0;) fn_(ctx_, task, worker);
     }
 }
 
@@ -53,8 +76,9 @@ void ThreadPool::work(int worker) noexcept {
             if (stop_) return;
             seen = generation_;
         }
-        // fn_, ctx_ and task_count_ were written before generation_ under mutex_, so the
-        // lock above made them visible; they do not change until busy_ reaches 0.
+        // fn_, ctx_ and the ranges were written before generation_ under mutex_, so the
+        // lock above made them visible; fn_ and ctx_ do not change until busy_ reaches 0,
+        // and the ranges only through their atomics.
         drain(worker);
         {
             std::lock_guard<std::mutex> lock(mutex_);
@@ -75,8 +99,12 @@ void ThreadPool::run(int task_count, TaskFn fn, void* ctx) noexcept {
         std::lock_guard<std::mutex> lock(mutex_);
         fn_ = fn;
         ctx_ = ctx;
-        task_count_ = task_count;
-        next_task_.store(0, std::memory_order_relaxed);
+        const std::int64_t threads = 1 + worker_count_;
+        for (std::int64_t w = 0; w < threads; ++w) {
+            const auto begin = static_cast<std::uint64_t>(task_count * w / threads);
+            const auto end = static_cast<std::uint64_t>(task_count * (w + 1) / threads);
+            ranges_[w].span.store(begin << 32 | end, std::memory_order_relaxed);
+        }
         busy_ = worker_count_;
         ++generation_;
     }

@@ -37,21 +37,20 @@ struct alignas(64) WorkerStats {
 
 struct ParallelRun {
     const TileSet* set;
-    std::int32_t tiles_y;
     WorkerStats stats[ThreadPool::kMaxThreads];
 };
 
-// Tasks are handed out in column-major tile order, so tiles that run at the same time on
-// different threads are vertically adjacent: they share no cache line whatever the
-// buffer's alignment. (In row-major order two threads write horizontally adjacent tiles,
-// whose rows meet inside one cache line unless the row start is 64-byte aligned and a tile
-// row a multiple of 64 bytes: false sharing on every row, which made 2 threads slower than
-// 1 on a full-screen fill.)
+// Tasks are tiles in row-major order, so the pool's consecutive ranges are horizontal bands:
+// each thread starts far from the others and walks its band in the serial order. Tiles that
+// run at the same time are next to each other only where a thief meets a range's owner at
+// its last tiles. (Horizontally adjacent tiles can share a cache line on every row, unless
+// the row start is 64-byte aligned and a tile row a multiple of 64 bytes; with one shared
+// task counter, row-major order had made 2 threads slower than 1 on a full-screen fill, and
+// the order was column-major until the pool gave each thread its own range.)
 void run_one(void* ctx, int task, int worker) noexcept {
     auto* run = static_cast<ParallelRun*>(ctx);
-    const std::int32_t col = task / run->tiles_y, row = task % run->tiles_y;
     TileJob job;
-    if (make_job(*run->set, row * run->set->batch_tiles_x + col, &job))
+    if (make_job(*run->set, task, &job))
         run->set->kernel.fn(run->set->kernel.shader, job, &run->stats[worker].s);
 }
 
@@ -66,7 +65,6 @@ void run_tiles(const TileSet& set, ThreadPool* pool, RasterStats* stats) noexcep
     }
     ParallelRun run;
     run.set = &set;
-    run.tiles_y = set.tiles / set.batch_tiles_x;
     pool->run(set.tiles, &run_one, &run);
     for (int w = 0; w < pool->thread_count(); ++w) stats->add(run.stats[w].s);
 }

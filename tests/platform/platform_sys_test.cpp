@@ -4,6 +4,9 @@
 #include <cstdint>
 #include <cstdlib>
 #include <cstring>
+#include <atomic>
+#include <chrono>
+#include <thread>
 #include <vector>
 
 #include "pixlit/config.h"
@@ -130,5 +133,41 @@ TEST_CASE("threads: degenerate arguments") {
     many.run(3, nullptr, &calls);
     CHECK(calls == 0);
     CHECK(pixlit::ThreadPool::hardware_threads() >= 1);
+}
+namespace {
+struct StealJob {
+    std::atomic<int> done{0};
+    std::atomic<int> runs[10] = {};
+    bool timed_out = false;   // written by task 0 only
+};
+}  // namespace
+
+TEST_CASE("threads: a worker whose range is done takes the tasks queued behind a slow one") {
+    // 2 threads, 10 tasks: ranges [0, 5) and [5, 10). Task 0 (the calling thread's first)
+    // returns only when the other nine have finished, which needs the second worker to take
+    // tasks 1-4 from the back of the first range: without that, it waits for its timeout.
+    pixlit::ThreadPool pool(2);
+    REQUIRE(pool.thread_count() == 2);
+    for (int repeat = 0; repeat < 3; ++repeat) {
+        StealJob job;
+        pool.run(10, [](void* c, int task, int) {
+            auto& j = *static_cast<StealJob*>(c);
+            j.runs[task].fetch_add(1);
+            if (task == 0) {
+                const auto limit = std::chrono::steady_clock::now() + std::chrono::seconds(10);
+                while (j.done.load() < 9) {
+                    if (std::chrono::steady_clock::now() > limit) {
+                        j.timed_out = true;
+                        break;
+                    }
+                    std::this_thread::yield();
+                }
+            }
+            j.done.fetch_add(1);
+        }, &job);
+        CHECK_FALSE(job.timed_out);
+        CHECK(job.done.load() == 10);
+        for (int t = 0; t < 10; ++t) CHECK(job.runs[t].load() == 1);
+    }
 }
 #endif

@@ -3,11 +3,19 @@
 //
 // The pool is an object the caller owns (no global pool): its threads are created once, in
 // the constructor, and joined in the destructor. run() allocates nothing, takes a plain
-// function pointer and a context pointer (no std::function), hands task indices out one at a
-// time from an atomic counter, runs tasks on the calling thread as well, and returns when
-// every task has finished. Every index in [0, task_count) runs exactly once; which worker
-// runs it, and in what order, is unspecified, so tasks must be independent (e.g. one tile
-// each) for the result to equal a serial run.
+// function pointer and a context pointer (no std::function), runs tasks on the calling
+// thread as well, and returns when every task has finished. Every index in [0, task_count)
+// runs exactly once; which worker runs it, and in what order, is unspecified, so tasks must
+// be independent (e.g. one tile each) for the result to equal a serial run.
+//
+// Scheduling: [0, task_count) is cut into thread_count() consecutive ranges, one per worker.
+// A worker runs its own range from the front, then takes tasks from the backs of the others'
+// until none is left. So when the load is even, a given task runs on the same worker in
+// every run(): a tile rendered frame after frame stays in the caches of the core that
+// renders it. (A single shared counter handed the tiles to whichever thread came first;
+// on the 2-vCPU development VM, whose cores do not share a last-level cache, that made
+// each tile of a full-screen fill 2-4x slower than in one thread, and 2 threads slower
+// than 1: docs/raster.md, ninth session.)
 #ifndef PIXLIT_PLATFORM_THREADS_H
 #define PIXLIT_PLATFORM_THREADS_H
 
@@ -68,11 +76,19 @@ private:
     bool stop_ = false;
     int busy_ = 0;  // workers still inside the current generation
 
+    // A worker's tasks [next, end), packed as next << 32 | end so that its owner (taking
+    // next) and thieves (taking end - 1) agree with one compare-and-swap. One cache line
+    // each: the owner's claims do not contend with the other workers' until they steal.
+    struct alignas(64) Range {
+        std::atomic<std::uint64_t> span{0};
+    };
+    static int take_front(Range& r) noexcept;
+    static int take_back(Range& r) noexcept;
+
     // The current job; written under mutex_ before generation_ changes.
     TaskFn fn_ = nullptr;
     void* ctx_ = nullptr;
-    int task_count_ = 0;
-    std::atomic<int> next_task_{0};
+    Range ranges_[kMaxThreads];
 
     int worker_count_ = 0;
     Slot slots_[kMaxThreads];
