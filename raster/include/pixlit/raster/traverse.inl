@@ -835,10 +835,44 @@ PIXLIT_RASTER_INLINE SmallCtx<DK> small_ctx(const SmallJob& sj) {
 // Paint: 32-bit colour (4 bytes a pixel). OneRow: nb is 1 (compiled apart from the other
 // block counts: no values for the second block live across the row loop). Adds to failed and
 // painted.
+// Lane counts of small boxes. Painting with a depth buffer, small_box counts per lane in
+// vectors (one subtract a block for the uncovered lanes and one for the passing ones, where a
+// movemask, a popcount and an add each took three), reduced by small_paint_run or small_rows:
+// covered = lanes - uncovered, failed = covered - passed. Otherwise it adds to failed and
+// painted directly. A lane counter grows by at most kSmallBlocks a row, kTileSize kSmallBlocks
+// a box; kLaneCountBoxes boxes between reductions keep it below 2^31.
+struct SmallCounts {
+    std::uint64_t failed = 0, painted = 0;
+    std::uint64_t lanes = 0;   // lanes of the boxes counted in the vectors
+    simd::I32 uncovered = simd::set1_i32(0), passed = simd::set1_i32(0);
+};
+inline constexpr std::int32_t kLaneCountBoxes = 1 << 20;
+static_assert(static_cast<std::int64_t>(kLaneCountBoxes) * pr::kTileSize * kSmallBlocks < (std::int64_t{1} << 31),
+              "small-box lane counters fit int32");
+
+template <DepthKind DK, bool Paint>
+inline constexpr bool kSmallLaneCounts = Paint && DK != DepthKind::none;
+
+// Moves the vector lane counts into failed and painted.
+PIXLIT_RASTER_INLINE void reduce_small_counts(SmallCounts& n) {
+    alignas(32) std::int32_t u[kN], p[kN];
+    simd::store(u, n.uncovered);
+    simd::store(p, n.passed);
+    std::uint64_t uncovered = 0, passed = 0;
+    for (int i = 0; i < kN; ++i) {
+        uncovered += static_cast<std::uint32_t>(u[i]);
+        passed += static_cast<std::uint32_t>(p[i]);
+    }
+    n.failed += n.lanes - uncovered - passed;
+    n.painted += passed;
+    n.lanes = 0;
+    n.uncovered = simd::set1_i32(0);
+    n.passed = simd::set1_i32(0);
+}
+
 template <DepthKind DK, int F, bool Paint, bool OneRow = false>
 PIXLIT_RASTER_INLINE void small_box(const SmallCtx<DK>& c, const pr::TriangleRecord& tri, std::int32_t bx_begin,
-                                    std::int32_t nb, std::int32_t ry0, std::int32_t rows, std::uint64_t& failed_out,
-                                    std::uint64_t& painted_out) {
+                                    std::int32_t nb, std::int32_t ry0, std::int32_t rows, SmallCounts& counts) {
     constexpr std::ptrdiff_t kDepthBytes = DK == DepthKind::d16 ? 2 : 4;
     const simd::I32 minus1 = simd::set1_i32(-1);
     // Edge values of block 0's lanes in row ry0, modulo 2^32 (exact: raster.h).
@@ -898,11 +932,12 @@ PIXLIT_RASTER_INLINE void small_box(const SmallCtx<DK>& c, const pr::TriangleRec
     // With a popcount instruction, the failed lanes are the covered ones less the passing
     // ones (two popcounts a block, where popcount(covered & ~passed) took four instructions);
     // without one, only blocks where some lane failed are counted.
-    constexpr bool kCountCovered = kFastPopcount && DK != DepthKind::none;
+    constexpr bool kLaneCounts = kSmallLaneCounts<DK, Paint>;
+    constexpr bool kCountCovered = kFastPopcount && DK != DepthKind::none && !kLaneCounts;
     // (The depth test of a Full block ignores its input mask: it is the pass mask's.)
-    constexpr bool kCountUncovered = kCountCovered && Paint;
     const simd::I32 zero = simd::set1_i32(0);
-    std::uint64_t failed = 0, painted = 0, covered = 0, passed = 0, uncovered = 0;
+    simd::I32 uncovered_v = counts.uncovered, passed_v = counts.passed;
+    std::uint64_t failed = 0, painted = 0, covered = 0, passed = 0;
     const std::int32_t j0 = ry0 - c.tile_y;
     // The row loop with the block count nbv: a compile-time 1 (OneBlock, the common case of
     // one block per row: no inner loop, fewer live vectors) or the run-time nb. Forced
@@ -929,10 +964,10 @@ PIXLIT_RASTER_INLINE void small_box(const SmallCtx<DK>& c, const pr::TriangleRec
                 // a min and a compare on AVX2): the complement folds into the depth test's AND.
                 simd::M32 cover;
                 std::uint32_t mask = 0;
-                if constexpr (kCountUncovered) {
+                if constexpr (kLaneCounts) {
                     const simd::M32 out = (e0 | e1 | e2) < zero;
                     cover = ~out;
-                    uncovered += count_bits(simd::movemask(out));
+                    uncovered_v = uncovered_v - simd::as_i32(out);
                 } else {
                     cover = (e0 | e1 | e2) > minus1;
                     mask = simd::movemask(cover);
@@ -946,14 +981,15 @@ PIXLIT_RASTER_INLINE void small_box(const SmallCtx<DK>& c, const pr::TriangleRec
                     const std::uint32_t before = mask;
                     mask = depth_block<DK, F, true>(depth + b * kN * kDepthBytes, cover, mask, z, depth_write, 0, kN, func,
                                                     pass);
-                    if constexpr (kCountUncovered) (void)before;
+                    if constexpr (kLaneCounts) (void)before;
                     else if constexpr (kCountCovered) covered += count_bits(before);
                     else if (before != mask) failed += count_bits(before & ~mask);
                 }
                 if constexpr (Paint) {
                     std::uint8_t* cp = color + static_cast<std::ptrdiff_t>(b) * kN * 4;
                     simd::store_bytes(cp, simd::select(pass, paint_v, simd::load_bytes(cp)));
-                    if (kFastPopcount || mask != 0) painted += count_bits(mask);
+                    if constexpr (kLaneCounts) passed_v = passed_v - simd::as_i32(pass);
+                    else if (kFastPopcount || mask != 0) painted += count_bits(mask);
                 } else {
                     const std::int32_t m = row * nbk + b;
                     out_cover[m] = simd::movemask(cover);
@@ -979,20 +1015,29 @@ PIXLIT_RASTER_INLINE void small_box(const SmallCtx<DK>& c, const pr::TriangleRec
     (void)out_cover;
     (void)out_pass;
     (void)out_z;
-    if constexpr (kCountUncovered)
-        covered = static_cast<std::uint64_t>(rows) * static_cast<std::uint64_t>(nb) * static_cast<std::uint64_t>(kN) - uncovered;
-    if constexpr (kCountCovered) failed = covered - (Paint ? painted : passed);
-    failed_out += failed;
-    painted_out += painted;
+    (void)zero;
+    if constexpr (kLaneCounts) {
+        counts.uncovered = uncovered_v;
+        counts.passed = passed_v;
+        counts.lanes += static_cast<std::uint64_t>(rows) * static_cast<std::uint64_t>(nb) * static_cast<std::uint64_t>(kN);
+    } else {
+        (void)uncovered_v;
+        (void)passed_v;
+        if constexpr (kCountCovered) failed = covered - (Paint ? painted : passed);
+        counts.failed += failed;
+        counts.painted += painted;
+    }
 }
 
 template <DepthKind DK, int F, bool Paint>
 inline std::uint64_t small_rows(SmallJob& sj, const pr::TriangleRecord& tri, std::int32_t bx_begin, std::int32_t nb,
                                 std::int32_t ry0, std::int32_t rows) {
     const SmallCtx<DK> c = small_ctx<DK, Paint>(sj);
-    std::uint64_t failed = 0;
-    small_box<DK, F, Paint>(c, tri, bx_begin, nb, ry0, rows, failed, sj.painted);
-    return failed;
+    SmallCounts n;
+    small_box<DK, F, Paint>(c, tri, bx_begin, nb, ry0, rows, n);
+    if constexpr (kSmallLaneCounts<DK, Paint>) reduce_small_counts(n);
+    sj.painted += n.painted;
+    return n.failed;
 }
 
 // Record ti of a job.
@@ -1015,8 +1060,16 @@ inline std::int32_t small_paint_run(SmallJob& sj, std::int32_t ti) {
     const std::uint32_t* const bins = job.triangles;
     const std::size_t stride = static_cast<std::size_t>(job.record_stride);
     const std::int32_t x0 = job.x0, y0 = job.y0, x1 = job.x1, y1 = job.y1;
-    std::uint64_t failed = 0, painted = 0;
+    SmallCounts n;
+    // The lane counts are reduced every kLaneCountBoxes triangles (their bound) and at the end.
+    std::int32_t reduce_at = count - ti > kLaneCountBoxes ? ti + kLaneCountBoxes : count;
     for (; ti < count; ++ti) {
+        if constexpr (kSmallLaneCounts<DK, true>) {
+            if (ti == reduce_at) {
+                reduce_small_counts(n);
+                reduce_at = count - ti > kLaneCountBoxes ? ti + kLaneCountBoxes : count;
+            }
+        }
         const auto* tri = reinterpret_cast<const pr::TriangleRecord*>(records + bins[ti] * stride);
 #if defined(__GNUC__)
         // Records are visited in bin order, scattered over the arena: fetch ahead (the first
@@ -1038,11 +1091,12 @@ inline std::int32_t small_paint_run(SmallJob& sj, std::int32_t ti) {
         const std::int32_t bx_begin = rx0 + nb * kN <= x1 ? rx0 : x1 - nb * kN;
         // (No chunk bound: a painting pass writes no RowMasks.)
         if (!tri->small || nb > kSmallBlocks || bx_begin < x0) break;
-        if (nb == 1) small_box<DK, F, true, true>(c, *tri, bx_begin, 1, ry0, ry1 - ry0, failed, painted);
-        else small_box<DK, F, true>(c, *tri, bx_begin, nb, ry0, ry1 - ry0, failed, painted);
+        if (nb == 1) small_box<DK, F, true, true>(c, *tri, bx_begin, 1, ry0, ry1 - ry0, n);
+        else small_box<DK, F, true>(c, *tri, bx_begin, nb, ry0, ry1 - ry0, n);
     }
-    sj.failed += failed;
-    sj.painted += painted;
+    if constexpr (kSmallLaneCounts<DK, true>) reduce_small_counts(n);
+    sj.failed += n.failed;
+    sj.painted += n.painted;
     return ti;
 }
 
