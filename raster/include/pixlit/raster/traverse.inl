@@ -870,6 +870,19 @@ PIXLIT_RASTER_INLINE void reduce_small_counts(SmallCounts& n) {
     n.passed = simd::set1_i32(0);
 }
 
+// small_box's row term in a float or in every lane (row_splat(x, T{}): x as a T).
+PIXLIT_RASTER_INLINE float row_splat(float x, float) { return x; }
+PIXLIT_RASTER_INLINE simd::F32 row_splat(float x, simd::F32) { return simd::set1_f32(x); }
+PIXLIT_RASTER_INLINE simd::F32 row_splat(simd::F32 x, simd::F32) { return x; }
+template <bool Lanes>
+struct RowFloat {
+    using type = float;
+};
+template <>
+struct RowFloat<true> {
+    using type = simd::F32;
+};
+
 template <DepthKind DK, int F, bool Paint, bool OneRow = false>
 PIXLIT_RASTER_INLINE void small_box(const SmallCtx<DK>& c, const pr::TriangleRecord& tri, std::int32_t bx_begin,
                                     std::int32_t nb, std::int32_t ry0, std::int32_t rows, SmallCounts& counts) {
@@ -945,7 +958,13 @@ PIXLIT_RASTER_INLINE void small_box(const SmallCtx<DK>& c, const pr::TriangleRec
     // lanes), the captures live in memory (+200 instructions per small triangle).
     const auto run = [&](auto nbv) PIXLIT_RASTER_LAMBDA_INLINE {
         const std::int32_t nbk = nbv;
-        float fj = static_cast<float>(j0);   // fl(j0 + row), exact (|j| < kTileSize)
+        // fl(j0 + row), exact (|j| < kTileSize). With 8 lanes it sits in every lane and the row
+        // term is formed in all lanes at once, the scalar form's operations, without a
+        // broadcast a row (-4 instructions a small triangle on AVX2; on 4-lane ISAs +2 on
+        // SSE2, +160 on the scalar lanes).
+        using RowF = typename RowFloat<(kN >= 8)>::type;
+        RowF fj = row_splat(static_cast<float>(j0), RowF{});
+        const RowF zt_r = row_splat(zt, RowF{}), zdy_r = row_splat(zdy, RowF{}), one = row_splat(1.0f, RowF{});
         // Paint: the loop ends at the colour address past the last row (an integer: that
         // address may lie outside the buffer), so that no row counter is kept.
         const std::uintptr_t color_end =
@@ -954,8 +973,8 @@ PIXLIT_RASTER_INLINE void small_box(const SmallCtx<DK>& c, const pr::TriangleRec
                   : 0;
         for (std::int32_t row = 0; Paint ? reinterpret_cast<std::uintptr_t>(color) != color_end : row < rows; ++row) {
             // The row term as depth_rows forms it: zt + zdy * fl(py - tile_y).
-            const simd::F32 zrow = simd::set1_f32(zt + zdy * fj);
-            fj += 1.0f;
+            const simd::F32 zrow = row_splat(zt_r + zdy_r * fj, simd::F32{});
+            fj = fj + one;
             simd::I32 e0 = r0, e1 = r1, e2 = r2;
             for (std::int32_t b = 0; b < nbk; ++b) {
                 // Every e >= 0: no sign bit in the OR. Painting with a depth test and a popcount
