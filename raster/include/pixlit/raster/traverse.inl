@@ -890,16 +890,28 @@ PIXLIT_RASTER_INLINE void small_box(const SmallCtx<DK>& c, const pr::TriangleRec
     const simd::I32 minus1 = simd::set1_i32(-1);
     // Edge values of block 0's lanes in row ry0, modulo 2^32 (exact: raster.h).
     const simd::I32 lanes_x = simd::set1_i32(bx_begin) + simd::iota_i32(0);
-    const auto start = [&](int k) {
-        const std::uint32_t c0 = tri.ec_lo[k] + static_cast<std::uint32_t>(tri.eb[k]) * static_cast<std::uint32_t>(ry0);
-        return simd::set1_i32(static_cast<std::int32_t>(c0)) + simd::mullo(simd::set1_i32(tri.ea[k]), lanes_x);
+    const simd::I32 ry0_v = simd::set1_i32(ry0);
+    const simd::I32 t0 = simd::set1_i32(tri.eb[0]), t1 = simd::set1_i32(tri.eb[1]), t2 = simd::set1_i32(tri.eb[2]);
+    // ec_lo + eb ry0 + ea x, mod 2^32. With 8 lanes (AVX2) all of it in the lanes: every
+    // operand a broadcast from the record, the row step t the eb vector (-8 instructions a
+    // small triangle); 4-lane ISAs form ec_lo + eb ry0 in a scalar register (SSE2 has no
+    // 32-bit lane multiply: +24 there, +140 on the scalar lanes).
+    const auto start = [&](int k, simd::I32 t) {
+        if constexpr (kN >= 8) {
+            (void)ry0_v;
+            return simd::set1_i32(static_cast<std::int32_t>(tri.ec_lo[k])) + simd::mullo(t, ry0_v) +
+                   simd::mullo(simd::set1_i32(tri.ea[k]), lanes_x);
+        } else {
+            (void)t;
+            const std::uint32_t c0 = tri.ec_lo[k] + static_cast<std::uint32_t>(tri.eb[k]) * static_cast<std::uint32_t>(ry0);
+            return simd::set1_i32(static_cast<std::int32_t>(c0)) + simd::mullo(simd::set1_i32(tri.ea[k]), lanes_x);
+        }
     };
     const auto step = [](std::int32_t a) {
         return simd::set1_i32(static_cast<std::int32_t>(static_cast<std::uint32_t>(a) * static_cast<std::uint32_t>(kN)));
     };
-    simd::I32 r0 = start(0), r1 = start(1), r2 = start(2);
+    simd::I32 r0 = start(0, t0), r1 = start(1, t1), r2 = start(2, t2);
     const simd::I32 s0 = step(tri.ea[0]), s1 = step(tri.ea[1]), s2 = step(tri.ea[2]);
-    const simd::I32 t0 = simd::set1_i32(tri.eb[0]), t1 = simd::set1_i32(tri.eb[1]), t2 = simd::set1_i32(tri.eb[2]);
     // The z plane of the triangle's first tile was formed at setup (same operations); other
     // tiles evaluate it here.
     float zt, zdx, zdy;
