@@ -883,7 +883,7 @@ struct RowFloat<true> {
     using type = simd::F32;
 };
 
-template <DepthKind DK, int F, bool Paint, bool OneRow = false>
+template <DepthKind DK, int F, bool Paint, bool OneRow = false, int Write = -1>
 PIXLIT_RASTER_INLINE void small_box(const SmallCtx<DK>& c, const pr::TriangleRecord& tri, std::int32_t bx_begin,
                                     std::int32_t nb, std::int32_t ry0, std::int32_t rows, SmallCounts& counts) {
     constexpr std::ptrdiff_t kDepthBytes = DK == DepthKind::d16 ? 2 : 4;
@@ -942,7 +942,8 @@ PIXLIT_RASTER_INLINE void small_box(const SmallCtx<DK>& c, const pr::TriangleRec
             c.depth + static_cast<std::uintptr_t>(static_cast<std::ptrdiff_t>(ry0) * c.depth_stride +
                                                   static_cast<std::ptrdiff_t>(bx_begin) * kDepthBytes));
     const std::ptrdiff_t depth_stride = c.depth_stride;
-    const bool depth_write = c.depth_write;
+    // Write: the job's depth write flag at compile time (0, 1), or read here (-1).
+    const bool depth_write = Write < 0 ? c.depth_write : Write != 0;
     const pr::DepthFunc func = c.func;
     std::uint8_t* color = nullptr;
     if constexpr (Paint)
@@ -1082,8 +1083,12 @@ PIXLIT_RASTER_INLINE const pr::TriangleRecord* job_record(const pr::TileJob& job
 // triangle, and the job's values formed once. Returns the index of the first other triangle
 // (job.triangle_count if none), which rasterize_tile's general path takes; the same
 // triangles in the same order get the same operations as through small_rows.
-template <DepthKind DK, int F>
-inline std::int32_t small_paint_run(SmallJob& sj, std::int32_t ti) {
+// (Write: the job's depth write flag, compiled apart where the lanes are vector registers:
+// no test of it and fewer values live across the row loop per triangle, AVX2 -4 and SSE2 -17
+// instructions a small triangle; the scalar lanes' registers were allocated worse, +121.
+// Not forced inline: forced, the scalar lanes' run cost +150 a triangle even with Write -1.)
+template <DepthKind DK, int F, int Write>
+inline std::int32_t small_paint_boxes(SmallJob& sj, std::int32_t ti) {
     const pr::TileJob& job = *sj.job;
     const SmallCtx<DK> c = small_ctx<DK, true>(sj);
     const std::int32_t count = job.triangle_count;
@@ -1122,13 +1127,20 @@ inline std::int32_t small_paint_run(SmallJob& sj, std::int32_t ti) {
         const std::int32_t bx_begin = rx0 + nb * kN <= x1 ? rx0 : x1 - nb * kN;
         // (No chunk bound: a painting pass writes no RowMasks.)
         if (!tri->small || nb > kSmallBlocks || bx_begin < x0) break;
-        if (nb == 1) small_box<DK, F, true, true>(c, *tri, bx_begin, 1, ry0, ry1 - ry0, n);
-        else small_box<DK, F, true>(c, *tri, bx_begin, nb, ry0, ry1 - ry0, n);
+        if (nb == 1) small_box<DK, F, true, true, Write>(c, *tri, bx_begin, 1, ry0, ry1 - ry0, n);
+        else small_box<DK, F, true, false, Write>(c, *tri, bx_begin, nb, ry0, ry1 - ry0, n);
     }
     if constexpr (kSmallLaneCounts<DK, true>) reduce_small_counts(n);
     sj.failed += n.failed;
     sj.painted += n.painted;
     return ti;
+}
+
+template <DepthKind DK, int F>
+inline std::int32_t small_paint_run(SmallJob& sj, std::int32_t ti) {
+    if constexpr (DK == DepthKind::none || simd::kIsa == ::pixlit::Isa::scalar) return small_paint_boxes<DK, F, -1>(sj, ti);
+    else if (sj.job->depth_write) return small_paint_boxes<DK, F, 1>(sj, ti);
+    else return small_paint_boxes<DK, F, 0>(sj, ti);
 }
 
 using DepthRowsFn = std::uint64_t (*)(RowBlocks&, RowMasks&);
