@@ -896,22 +896,31 @@ PIXLIT_RASTER_INLINE void small_box(const SmallCtx<DK>& c, const pr::TriangleRec
     // operand a broadcast from the record, the row step t the eb vector (-8 instructions a
     // small triangle); 4-lane ISAs form ec_lo + eb ry0 in a scalar register (SSE2 has no
     // 32-bit lane multiply: +24 there, +140 on the scalar lanes).
-    const auto start = [&](int k, simd::I32 t) {
+    // With 8 lanes the block step s = ea kN is also formed from the ea vector (a shift, only
+    // where a row has more than one block), not from ea in a scalar register.
+    const auto start = [&](int k, simd::I32 t, simd::I32 a) {
         if constexpr (kN >= 8) {
             (void)ry0_v;
-            return simd::set1_i32(static_cast<std::int32_t>(tri.ec_lo[k])) + simd::mullo(t, ry0_v) +
-                   simd::mullo(simd::set1_i32(tri.ea[k]), lanes_x);
+            return simd::set1_i32(static_cast<std::int32_t>(tri.ec_lo[k])) + simd::mullo(t, ry0_v) + simd::mullo(a, lanes_x);
         } else {
             (void)t;
             const std::uint32_t c0 = tri.ec_lo[k] + static_cast<std::uint32_t>(tri.eb[k]) * static_cast<std::uint32_t>(ry0);
-            return simd::set1_i32(static_cast<std::int32_t>(c0)) + simd::mullo(simd::set1_i32(tri.ea[k]), lanes_x);
+            return simd::set1_i32(static_cast<std::int32_t>(c0)) + simd::mullo(a, lanes_x);
         }
     };
-    const auto step = [](std::int32_t a) {
-        return simd::set1_i32(static_cast<std::int32_t>(static_cast<std::uint32_t>(a) * static_cast<std::uint32_t>(kN)));
+    const auto step = [](std::int32_t a, simd::I32 a_v) {
+        static_assert(kN == 4 || kN == 8, "block step as a shift");
+        if constexpr (kN >= 8) {
+            (void)a;
+            return simd::sll<3>(a_v);
+        } else {
+            (void)a_v;
+            return simd::set1_i32(static_cast<std::int32_t>(static_cast<std::uint32_t>(a) * static_cast<std::uint32_t>(kN)));
+        }
     };
-    simd::I32 r0 = start(0, t0), r1 = start(1, t1), r2 = start(2, t2);
-    const simd::I32 s0 = step(tri.ea[0]), s1 = step(tri.ea[1]), s2 = step(tri.ea[2]);
+    const simd::I32 a0 = simd::set1_i32(tri.ea[0]), a1 = simd::set1_i32(tri.ea[1]), a2 = simd::set1_i32(tri.ea[2]);
+    simd::I32 r0 = start(0, t0, a0), r1 = start(1, t1, a1), r2 = start(2, t2, a2);
+    const simd::I32 s0 = step(tri.ea[0], a0), s1 = step(tri.ea[1], a1), s2 = step(tri.ea[2], a2);
     // The z plane of the triangle's first tile was formed at setup (same operations); other
     // tiles evaluate it here.
     float zt, zdx, zdy;
