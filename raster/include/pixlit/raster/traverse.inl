@@ -870,6 +870,10 @@ PIXLIT_RASTER_INLINE void reduce_small_counts(SmallCounts& n) {
     n.passed = simd::set1_i32(0);
 }
 
+// small_box forms some per-triangle values in the lanes on AVX2 (8 lanes, or 16 in pairs),
+// in scalar registers elsewhere (see there).
+inline constexpr bool kAvx2Lanes = simd::kIsa == ::pixlit::Isa::avx2;
+
 // small_box's row term in a float or in every lane (row_splat(x, T{}): x as a T).
 PIXLIT_RASTER_INLINE float row_splat(float x, float) { return x; }
 PIXLIT_RASTER_INLINE simd::F32 row_splat(float x, simd::F32) { return simd::set1_f32(x); }
@@ -892,14 +896,14 @@ PIXLIT_RASTER_INLINE void small_box(const SmallCtx<DK>& c, const pr::TriangleRec
     const simd::I32 lanes_x = simd::set1_i32(bx_begin) + simd::iota_i32(0);
     const simd::I32 ry0_v = simd::set1_i32(ry0);
     const simd::I32 t0 = simd::set1_i32(tri.eb[0]), t1 = simd::set1_i32(tri.eb[1]), t2 = simd::set1_i32(tri.eb[2]);
-    // ec_lo + eb ry0 + ea x, mod 2^32. With 8 lanes (AVX2) all of it in the lanes: every
-    // operand a broadcast from the record, the row step t the eb vector (-8 instructions a
-    // small triangle); 4-lane ISAs form ec_lo + eb ry0 in a scalar register (SSE2 has no
-    // 32-bit lane multiply: +24 there, +140 on the scalar lanes).
-    // With 8 lanes the block step s = ea kN is also formed from the ea vector (a shift, only
-    // where a row has more than one block), not from ea in a scalar register.
+    // ec_lo + eb ry0 + ea x, mod 2^32. On AVX2 all of it in the lanes: every operand a
+    // broadcast from the record, the row step t the eb vector (-8 instructions a small
+    // triangle); other ISAs form ec_lo + eb ry0 in a scalar register (SSE2 has no 32-bit lane
+    // multiply: +24 there, +140 on the scalar lanes).
+    // On AVX2 the block step s = ea kN is also formed from the ea vector (a shift, only where
+    // a row has more than one block), not from ea in a scalar register.
     const auto start = [&](int k, simd::I32 t, simd::I32 a) {
-        if constexpr (kN >= 8) {
+        if constexpr (kAvx2Lanes) {
             (void)ry0_v;
             return simd::set1_i32(static_cast<std::int32_t>(tri.ec_lo[k])) + simd::mullo(t, ry0_v) + simd::mullo(a, lanes_x);
         } else {
@@ -909,10 +913,11 @@ PIXLIT_RASTER_INLINE void small_box(const SmallCtx<DK>& c, const pr::TriangleRec
         }
     };
     const auto step = [](std::int32_t a, simd::I32 a_v) {
-        static_assert(kN == 4 || kN == 8, "block step as a shift");
-        if constexpr (kN >= 8) {
+        constexpr int kLog2N = kN == 8 ? 3 : kN == 16 ? 4 : kN == 32 ? 5 : -1;
+        static_assert(!kAvx2Lanes || kLog2N > 0, "block step as a shift");
+        if constexpr (kAvx2Lanes) {
             (void)a;
-            return simd::sll<3>(a_v);
+            return simd::sll<kLog2N>(a_v);
         } else {
             (void)a_v;
             return simd::set1_i32(static_cast<std::int32_t>(static_cast<std::uint32_t>(a) * static_cast<std::uint32_t>(kN)));
@@ -980,11 +985,11 @@ PIXLIT_RASTER_INLINE void small_box(const SmallCtx<DK>& c, const pr::TriangleRec
     // lanes), the captures live in memory (+200 instructions per small triangle).
     const auto run = [&](auto nbv) PIXLIT_RASTER_LAMBDA_INLINE {
         const std::int32_t nbk = nbv;
-        // fl(j0 + row), exact (|j| < kTileSize). With 8 lanes it sits in every lane and the row
+        // fl(j0 + row), exact (|j| < kTileSize). On AVX2 it sits in every lane and the row
         // term is formed in all lanes at once, the scalar form's operations, without a
-        // broadcast a row (-4 instructions a small triangle on AVX2; on 4-lane ISAs +2 on
-        // SSE2, +160 on the scalar lanes).
-        using RowF = typename RowFloat<(kN >= 8)>::type;
+        // broadcast a row (-4 instructions a small triangle; +2 on SSE2, +160 on the scalar
+        // lanes).
+        using RowF = typename RowFloat<kAvx2Lanes>::type;
         RowF fj = row_splat(static_cast<float>(j0), RowF{});
         const RowF zt_r = row_splat(zt, RowF{}), zdy_r = row_splat(zdy, RowF{}), one = row_splat(1.0f, RowF{});
         // Paint: the loop ends at the colour address past the last row (an integer: that
