@@ -164,18 +164,17 @@ inline F pow_lanes(F x, float e) {
 // an operand's error, so the result's relative error is <= (n - 1) u (1 + n u), i.e.
 // <= 7.6e-6 for n = 128, 1.4e-6 for n = 24; results below 2^-126 may flush to 0 (absolute
 // error <= 2^-126). Measured by perpixel_kernels_test against double.
+// The squarings below the lowest set bit run first in a loop of their own (no test of a bit
+// per squaring): the same multiplies in the same order as one loop over every bit, so the
+// same bits (n = 24: 3 squarings, then one squaring and one product).
 PIXLIT_SIMD_INLINE F pow_int_lanes(F x, std::int32_t n) {
-    F r = splat(1.0f);
-    bool have = false;
+    if (n <= 0) return splat(1.0f);
     F b = x;
-    for (;;) {
-        if ((n & 1) != 0) {
-            r = have ? r * b : b;
-            have = true;
-        }
-        n >>= 1;
-        if (n == 0) break;
+    for (; (n & 1) == 0; n >>= 1) b = b * b;
+    F r = b;
+    for (n >>= 1; n != 0; n >>= 1) {
         b = b * b;
+        if ((n & 1) != 0) r = r * b;
     }
     return r;
 }
@@ -219,14 +218,41 @@ inline I wrap_nearest(F u, std::int32_t size) {
     const F fu = u - simd::floor(u);
     return simd::min(simd::trunc_i32(fu * simd::to_f32(splat_i(size))), splat_i(size - 1));
 }
+// The wrap of i0 = trunc(floor(x)) in [-1, size - 1] to [0, size - 1] and of i1 = i0 + 1
+// from size to 0.
+#if defined(PIXLIT_PLATFORM_SIMD_AVX2_H)
+// AVX2: as unsigned minima, 5 lane operations instead of the selects' 7: i0 is
+// min_u(i0, i0 + size) (-1 is the largest unsigned value), i1 in [1, size] is
+// min_u(i1, i1 - size) (i1 - size wraps above i1 unless it is 0); the same integers as the
+// selects for 1 <= size <= 2^30.
+inline void wrap_index1(simd1::I32& i0, simd1::I32& i1, std::int32_t size) {
+    const __m256i s = _mm256_set1_epi32(size);
+    i0.v = _mm256_min_epu32(i0.v, _mm256_add_epi32(i0.v, s));
+    i1.v = _mm256_add_epi32(i0.v, _mm256_set1_epi32(1));
+    i1.v = _mm256_min_epu32(i1.v, _mm256_sub_epi32(i1.v, s));
+}
+template <class IV>
+inline void wrap_index(IV& i0, IV& i1, std::int32_t size) {
+    if constexpr (kPaired) {
+        wrap_index1(i0.lo, i1.lo, size);
+        wrap_index1(i0.hi, i1.hi, size);
+    } else {
+        wrap_index1(i0, i1, size);
+    }
+}
+#else
+inline void wrap_index(I& i0, I& i1, std::int32_t size) {
+    i0 = simd::select(i0 < splat_i(0), i0 + splat_i(size), i0);
+    i1 = i0 + splat_i(1);
+    i1 = simd::select(i1 >= splat_i(size), i1 - splat_i(size), i1);
+}
+#endif
 inline void wrap_bilinear(F u, std::int32_t size, I& i0, I& i1, F& frac) {
     const F x = (u - simd::floor(u)) * simd::to_f32(splat_i(size)) - splat(0.5f);
     const F xf = simd::floor(x);
     frac = x - xf;
     i0 = simd::trunc_i32(xf);
-    i0 = simd::select(i0 < splat_i(0), i0 + splat_i(size), i0);
-    i1 = i0 + splat_i(1);
-    i1 = simd::select(i1 >= splat_i(size), i1 - splat_i(size), i1);
+    wrap_index(i0, i1, size);
 }
 
 // The four bilinear taps (texels at rows r0/r1, columns x0/x1): four lane gathers. The AVX2
@@ -249,19 +275,22 @@ inline void gather_taps1(const std::int32_t* base, simd1::I32 r0, simd1::I32 r1,
         return;
     }
     const auto* b = reinterpret_cast<const long long*>(base);
-    const __m256i i0 = _mm256_add_epi32(r0.v, x0.v), i1 = _mm256_add_epi32(r1.v, x0.v);
-    // Lanes 0-3 and 4-7 of each row: qword k holds (texel x0, texel x1) of lane k.
+    // The indices in lane order 0 1 4 5 2 3 6 7 (qword permute 0 2 1 3), so that the first
+    // gather of a row fetches lanes 0 1 4 5 and the second lanes 2 3 6 7: qword k of each
+    // holds (texel x0, texel x1) of its k-th lane.
+    constexpr int kOrder = _MM_SHUFFLE(3, 1, 2, 0);
+    const __m256i i0 = _mm256_permute4x64_epi64(_mm256_add_epi32(r0.v, x0.v), kOrder);
+    const __m256i i1 = _mm256_permute4x64_epi64(_mm256_add_epi32(r1.v, x0.v), kOrder);
     const __m256 a = _mm256_castsi256_ps(_mm256_i32gather_epi64(b, _mm256_castsi256_si128(i0), 4));
     const __m256 bb = _mm256_castsi256_ps(_mm256_i32gather_epi64(b, _mm256_extracti128_si256(i0, 1), 4));
     const __m256 c = _mm256_castsi256_ps(_mm256_i32gather_epi64(b, _mm256_castsi256_si128(i1), 4));
     const __m256 d = _mm256_castsi256_ps(_mm256_i32gather_epi64(b, _mm256_extracti128_si256(i1, 1), 4));
-    // Even dwords are the x0 texels, odd ones the x1 texels; shuffle_ps leaves the lanes in
-    // order 0 1 4 5 2 3 6 7, which the qword permute (0 2 1 3) restores.
-    constexpr int kOrder = _MM_SHUFFLE(3, 1, 2, 0);
-    t00.v = _mm256_permute4x64_epi64(_mm256_castps_si256(_mm256_shuffle_ps(a, bb, _MM_SHUFFLE(2, 0, 2, 0))), kOrder);
-    t10.v = _mm256_permute4x64_epi64(_mm256_castps_si256(_mm256_shuffle_ps(a, bb, _MM_SHUFFLE(3, 1, 3, 1))), kOrder);
-    t01.v = _mm256_permute4x64_epi64(_mm256_castps_si256(_mm256_shuffle_ps(c, d, _MM_SHUFFLE(2, 0, 2, 0))), kOrder);
-    t11.v = _mm256_permute4x64_epi64(_mm256_castps_si256(_mm256_shuffle_ps(c, d, _MM_SHUFFLE(3, 1, 3, 1))), kOrder);
+    // Even dwords are the x0 texels, odd ones the x1 texels: shuffle_ps takes dwords 0 2 of
+    // a and of bb in each 128-bit half, i.e. lanes 0 1 2 3 | 4 5 6 7, in order.
+    t00.v = _mm256_castps_si256(_mm256_shuffle_ps(a, bb, _MM_SHUFFLE(2, 0, 2, 0)));
+    t10.v = _mm256_castps_si256(_mm256_shuffle_ps(a, bb, _MM_SHUFFLE(3, 1, 3, 1)));
+    t01.v = _mm256_castps_si256(_mm256_shuffle_ps(c, d, _MM_SHUFFLE(2, 0, 2, 0)));
+    t11.v = _mm256_castps_si256(_mm256_shuffle_ps(c, d, _MM_SHUFFLE(3, 1, 3, 1)));
 }
 template <class IV>
 inline void gather_taps(const std::int32_t* base, IV r0, IV r1, IV x0, IV x1, IV& t00, IV& t10, IV& t01, IV& t11) {
@@ -282,20 +311,40 @@ inline void gather_taps(const std::int32_t* base, IV r0, IV r1, IV x0, IV x1, IV
 }
 #endif
 
-// The first NC channels (RGBA order) in [0, 255] as floats, from one level.
-template <int NC>
-PIXLIT_SIMD_INLINE void nearest_float(const pl::KernelTexture& t, F u, F v, F* out) {
-    const I idx = simd::mullo(wrap_nearest(v, t.height), splat_i(t.stride_texels)) + wrap_nearest(u, t.width);
-    const I tx = texel_gather(texel_base(t), idx);
-    for (int c = 0; c < NC; ++c) out[c] = simd::to_f32(channel(tx, c));
-}
 // channel() of one block of the ISA, as a float.
+#if defined(PIXLIT_PLATFORM_SIMD_AVX2_H)
+// AVX2: byte c of each word moved to its low byte, the others zeroed, by one byte shuffle
+// (instead of a shift and a mask; channel 0 stays the mask): the same integer.
+PIXLIT_SIMD_INLINE simd1::F32 channel_f1(simd1::I32 texel, int c) {
+    if (c == 0) return simd1::to_f32(texel & simd1::set1_i32(255));
+    const std::int32_t z = static_cast<std::int32_t>(0x80808000u);   // 0x80: a zero byte
+    const __m256i pick = _mm256_add_epi32(_mm256_set1_epi32(z), _mm256_setr_epi32(0, 4, 8, 12, 0, 4, 8, 12));
+    const __m256i lane = _mm256_add_epi32(pick, _mm256_set1_epi32(c));
+    simd1::I32 r;
+    r.v = _mm256_shuffle_epi8(texel.v, lane);
+    return simd1::to_f32(r);
+}
+#else
 PIXLIT_SIMD_INLINE simd1::F32 channel_f1(simd1::I32 texel, int c) {
     simd1::I32 r = texel;
     if (c == 1) r = simd1::srl<8>(texel);
     if (c == 2) r = simd1::srl<16>(texel);
     if (c == 3) r = simd1::srl<24>(texel);
     return simd1::to_f32(r & simd1::set1_i32(255));
+}
+#endif
+// channel() as a float, per block of the ISA.
+template <class IV>
+PIXLIT_SIMD_INLINE F channel_f(IV texel, int c) {
+    if constexpr (kPaired) return {channel_f1(texel.lo, c), channel_f1(texel.hi, c)};
+    else return channel_f1(texel, c);
+}
+// The first NC channels (RGBA order) in [0, 255] as floats, from one level.
+template <int NC>
+PIXLIT_SIMD_INLINE void nearest_float(const pl::KernelTexture& t, F u, F v, F* out) {
+    const I idx = simd::mullo(wrap_nearest(v, t.height), splat_i(t.stride_texels)) + wrap_nearest(u, t.width);
+    const I tx = texel_gather(texel_base(t), idx);
+    for (int c = 0; c < NC; ++c) out[c] = channel_f(tx, c);
 }
 // Weights first (they are ready long before the gathered texels), then one product per tap
 // and two adds: 3 dependent operations after the texels instead of the 6 of two nested

@@ -1467,8 +1467,12 @@ inline std::uint64_t shade_rows(const Shader& shader, ShadeRows& r, const RowMas
                     lb.qdy = r.qp->dy;
                 }
                 if (nvary > 0) {
+                    // As the general path below; a fully covered block needs no select.
                     const simd::F32 q = simd::set1_f32(qrow) + simd::load_f32(r.qx + lb.ox);
-                    const simd::F32 qs = simd::select(simd::mask_from_bits(rm.cover[m]), q, simd::set1_f32(1.0f));
+                    const std::uint32_t cover = rm.cover[m];
+                    const simd::F32 qs = cover == (1u << kN) - 1u
+                                             ? q
+                                             : simd::select(simd::mask_from_bits(cover), q, simd::set1_f32(1.0f));
                     lb.w = simd::set1_f32(1.0f) / qs;
                 }
                 shader.shade(lb, cb);
