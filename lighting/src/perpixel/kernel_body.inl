@@ -525,6 +525,9 @@ inline constexpr bool kSimdTu = false;
 
 // row_facts' bit for a texture whose covered lanes all read level 0 on the box.
 inline constexpr std::uint32_t kMagnifiesNormalMap = 1u, kMagnifiesBaseTexture = 2u;
+// row_facts' bit for directional light i (texel matrix) whose self-shadow test saturates on
+// the box: kSelfShadowSaturated << i.
+inline constexpr std::uint32_t kSelfShadowSaturated = 4u;
 
 // Bounds over the box of a plane as pass 2 evaluates it, fl(fl(t + fl(dy fl(j))) + fl(dx fl(o))):
 // lo / hi of the exact value at the corners (it is affine), and mag = |t| + |dx| o1 +
@@ -577,6 +580,53 @@ inline bool magnifies(const raster_traverse::RowBox& b, std::int32_t s, std::int
     return rho2 <= 1.0 - 1.0 / 1024.0;
 }
 
+// True when shade_float's self-shadow saturation test (texel matrix, directional light l,
+// 0 < scale <= 64) holds on every lane of the box, for the N row's planes at slots
+// s..s + 2. Per lane the test forms v_k = fl(a_k w) with a_k = P_k + d_k (P_k the plane's
+// exact value, |d_k| <= 4 u mag_k by plane_range), the same w > 0 for the three, then
+// dr = dot(v, l), len2 = dot(v, v) and passes when dr > 0, fl(fl(scale dr)^2) >=
+// fl(len2 (1 + 2^-10)) and len2 >= 1e-20. With A = sum l_k a_k, B = sum |l_k a_k|:
+// dr >= w (A - 4.0001 u B) (the products' rounding u, the dot's gamma_3) and len2 <=
+// (1 + 6 u) w^2 sum a_k^2; so scale^2 (A - 4.0001 u B)^2 >= (1 + 2^-10) (1 + 10 u) sum a_k^2
+// suffices (w^2 cancels), with A bounded below by the corners of the affine L . P less
+// sum |l_k| 8 u mag_k (the 4 u mag_k of d_k and the doubles' own rounding), B and sum a_k^2
+// above by max|P_k| + 8 u mag_k. len2 >= (1 - 5 u) w^2 A^2 / |l|^2 with w >= (1 - u) / q_hi.
+// The factor (1 + 2^-16) covers every (1 + k u) here.
+inline bool self_shadow_saturates(const raster_traverse::RowBox& b, std::int32_t s, const float l[3], float scale) {
+    constexpr double u = 1.0 / 16777216.0, slack = 1.0 + 1.0 / 65536.0;
+    if (!(scale > 0.0f && scale <= 64.0f)) return false;
+    const PlaneRange q = plane_range(b.qp, b);
+    const double q_lo = q.lo - 8.0 * u * q.mag, q_hi = q.hi + 8.0 * u * q.mag;
+    if (!(q_lo > 0.0)) return false;
+    double ct = 0.0, cdx = 0.0, cdy = 0.0, dl = 0.0, bmax = 0.0, len2 = 0.0, l2 = 0.0;
+    for (int k = 0; k < 3; ++k) {
+        const raster_traverse::TilePlane& p = b.vp[s + k];
+        const PlaneRange r = plane_range(p, b);
+        const double d = 8.0 * u * r.mag;
+        const double pmax = (std::fabs(r.lo) > std::fabs(r.hi) ? std::fabs(r.lo) : std::fabs(r.hi)) + d;
+        const double lk = static_cast<double>(l[k]);
+        ct += lk * static_cast<double>(p.t);
+        cdx += lk * static_cast<double>(p.dx);
+        cdy += lk * static_cast<double>(p.dy);
+        dl += std::fabs(lk) * d;
+        bmax += std::fabs(lk) * pmax;
+        len2 += pmax * pmax;
+        l2 += lk * lk;
+    }
+    // L . P at the box's corners (affine: its minimum is at one of them).
+    const double x1 = b.o1, ja = b.j0, jb = b.j1;
+    const double c[4] = {ct + cdy * ja, ct + cdy * jb, ct + cdx * x1 + cdy * ja, ct + cdx * x1 + cdy * jb};
+    double lp_lo = c[0];
+    for (double v : c) lp_lo = v < lp_lo ? v : lp_lo;
+    const double a_lo = lp_lo - dl;
+    const double lower = a_lo - 4.0001 * u * bmax;
+    if (!(lower > 0.0)) return false;
+    const double sc = static_cast<double>(scale);
+    if (!(sc * sc * lower * lower >= (1.0 + 1.0 / 1024.0) * slack * len2)) return false;
+    const double w_lo = (1.0 - u) / q_hi;
+    return w_lo * w_lo * (a_lo * a_lo / l2) >= 1e-20 * slack;
+}
+
 // ---- the shader ----------------------------------------------------------------------------
 
 // Deriv: compiled for trilinear draws (the raster delivers uv derivatives); the bilinear /
@@ -605,8 +655,12 @@ struct PerPixelShader {
     // Trilinear: each chunk of rows first tries to prove that it magnifies (row_facts; the
     // SIMD kernels only: the scalar one is the bare-metal kernel, whose cores may lack a
     // double FPU, and its bits are the same without the proof).
-    static constexpr bool kRowFacts = Deriv && kLazyVaryings && kSimdTu;
     static constexpr bool has(std::uint16_t f) { return (K.features & f) != 0; }
+    // Texel matrix, float rungs with self-shadowing: each chunk also tries to prove the
+    // self-shadow test saturated for its directional lights (row_facts).
+    static constexpr bool kProvesSelfShadow =
+        K.path == pl::Path::texel_matrix && K.rung != pl::Rung::none && (K.features & pl::kFeatSelfShadow) != 0;
+    static constexpr bool kRowFacts = (Deriv || kProvesSelfShadow) && kLazyVaryings && kSimdTu;
     static constexpr bool positional(int i) { return ((K.positional_mask >> i) & 1) != 0; }
     // p_eye is a varying only where a light is positional or the viewer is local.
     static constexpr bool kNeedsPosition = K.positional_mask != 0 || (K.features & pl::kFeatLocalViewer) != 0;
@@ -641,12 +695,19 @@ struct PerPixelShader {
         }
     }
 
-    // kMagnifies* bits of the textures whose every lane on the box reads level 0 (trilinear
-    // mipped draws; a texture without mips reads level 0 anyway).
+    // kSelfShadowSaturated bits of the lights whose self-shadow test passes on the whole box,
+    // and kMagnifies* bits of the textures whose every lane on the box reads level 0
+    // (trilinear mipped draws; a texture without mips reads level 0 anyway).
     std::uint32_t row_facts(const raster_traverse::RowBox& b) const {
         const pl::KernelUniforms& uu = *u;
         std::uint32_t f = 0;
-        if (uu.filter != pl::TexFilter::trilinear) return 0;
+        if constexpr (kProvesSelfShadow) {
+            for (int i = 0; i < K.light_count; ++i)
+                if (!positional(i) &&
+                    self_shadow_saturates(b, kLay.frame + 6, uu.light[i].position_eye, uu.self_shadow_scale))
+                    f |= kSelfShadowSaturated << i;
+        }
+        if (!Deriv || uu.filter != pl::TexFilter::trilinear) return f;
         const auto proves = [&](const pl::KernelMips& m) {
             return m.count > 1 && magnifies(b, kLay.uv, m.level[0].width, m.level[0].height);
         };
@@ -654,8 +715,8 @@ struct PerPixelShader {
         if (has(pl::kFeatBaseTexture) && proves(uu.base_texture_mips)) f |= kMagnifiesBaseTexture;
         return f;
     }
-    static bool proved_magnifies(const Block&, std::uint32_t) { return false; }
-    static bool proved_magnifies(const Lazy& in, std::uint32_t bit) { return (in.facts & bit) != 0; }
+    static bool proved_fact(const Block&, std::uint32_t) { return false; }
+    static bool proved_fact(const Lazy& in, std::uint32_t bit) { return (in.facts & bit) != 0; }
 
     // Forced inline into the shader: GCC left the trilinear texel-matrix fetch out of line
     // once it had two branches (the texels then came back through memory).
@@ -666,7 +727,7 @@ struct PerPixelShader {
         if constexpr (Deriv) {
             if (uu.filter == pl::TexFilter::trilinear) {
                 // Proved for the chunk: fetch_float_mip's level-0 branch without the lod.
-                if (proved_magnifies(in, magnify_bit)) bilinear_float<NC>(m.level[0], tu, tv, out);
+                if (proved_fact(in, magnify_bit)) bilinear_float<NC>(m.level[0], tu, tv, out);
                 else fetch_float_mip<NC>(m, in, kLay.uv, tu, tv, out);
                 return;
             }
@@ -840,7 +901,10 @@ struct PerPixelShader {
                 // so the block skips N's normalisation and gets the bits it would have computed.
                 const F scl = splat(uu.self_shadow_scale);
                 bool saturated = false;
-                if (!have_n_geom && uu.self_shadow_scale > 0.0f && uu.self_shadow_scale <= 64.0f) {
+                if (!have_n_geom && uu.self_shadow_scale > 0.0f && uu.self_shadow_scale <= 64.0f &&
+                    proved_fact(in, kSelfShadowSaturated << i)) {
+                    saturated = true;   // proved for the chunk (self_shadow_saturates)
+                } else if (!have_n_geom && uu.self_shadow_scale > 0.0f && uu.self_shadow_scale <= 64.0f) {
                     // Formed here, not with the rows: it is not live across the fetch.
                     const F n_row_len2 = dot(n_row, n_row);
                     const F dr = dot(n_row, l);
@@ -871,7 +935,10 @@ struct PerPixelShader {
                 const F ndh = simd::max(kDeferN ? dot(n, h) * n_inv : dot(n, h), splat(0.0f));
                 F sp = pow_uniform(ndh, uu.shininess, uu.shininess_int);
                 sp = simd::select(ndl > splat(0.0f), sp * ss * att, splat(0.0f));
-                for (int c = 0; c < 3; ++c) sec[c] = sec[c] + sp * splat(lt.specular[c]);
+                // The first light's term is sec's value: 0 + x differs from x only for
+                // x = -0, which finish_float's clamp (max(x, 0)) turns into +0 either way,
+                // so the bytes and the clamped floats are the same.
+                for (int c = 0; c < 3; ++c) sec[c] = i == 0 ? sp * splat(lt.specular[c]) : sec[c] + sp * splat(lt.specular[c]);
             }
         }
         finish_float(in, pri, sec, out);

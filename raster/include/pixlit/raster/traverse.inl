@@ -169,7 +169,8 @@ void write_color_row_lanes(::pixlit::PixelFormat format, std::uint8_t* row, std:
 // The whole-vector path is forced inline at the call site and the per-lane formats stay out
 // of line: as one function, GCC stopped inlining it into the row loop once the kernels'
 // translation units grew, and the call per block cost the float shaders 7-10 %.
-template <class Shader>
+// kLocalBlock: c is a ColorBlock local to the caller's block (local_blocks()).
+template <class Shader, bool kLocalBlock = false>
 PIXLIT_RASTER_INLINE void write_color_row(::pixlit::PixelFormat format, std::uint8_t* row, std::int32_t vx0,
                                           std::uint32_t mask, bool full, const pr::ColorBlock<kN>& c) {
     // The whole-vector path stores packed 32-bit lanes as they sit in memory, which is the
@@ -199,7 +200,15 @@ PIXLIT_RASTER_INLINE void write_color_row(::pixlit::PixelFormat format, std::uin
         simd::store_bytes(d, v);
         return;
     }
-    write_color_row_lanes<Shader>(format, row, vx0, mask, c);
+    if constexpr (kLocalBlock) {
+        // A copy: c (shade_rows' block-local ColorBlock) then does not escape, so the whole-
+        // vector path above reads the shader's colours from registers and GCC drops their
+        // stores (8 a block with paired AVX2 lanes).
+        const pr::ColorBlock<kN> copy = c;
+        write_color_row_lanes<Shader>(format, row, vx0, mask, copy);
+    } else {
+        write_color_row_lanes<Shader>(format, row, vx0, mask, c);
+    }
 }
 
 template <class Shader>
@@ -1476,7 +1485,7 @@ inline std::uint64_t shade_rows(const Shader& shader, ShadeRows& r, const RowMas
                     lb.w = simd::set1_f32(1.0f) / qs;
                 }
                 shader.shade(lb, cb);
-                write_color_row<Shader>(format, crow, vx_begin + b * kN, mask, b >= full_b0 && b < full_b1, cb);
+                write_color_row<Shader, kLocal>(format, crow, vx_begin + b * kN, mask, b >= full_b0 && b < full_b1, cb);
                 shaded += count_bits(mask);
                 continue;
             }
@@ -1520,7 +1529,7 @@ inline std::uint64_t shade_rows(const Shader& shader, ShadeRows& r, const RowMas
             }
 
             shader.shade(fb, cb);
-            write_color_row<Shader>(format, crow, vx_begin + b * kN, mask, b >= full_b0 && b < full_b1, cb);
+            write_color_row<Shader, kLocal>(format, crow, vx_begin + b * kN, mask, b >= full_b0 && b < full_b1, cb);
             shaded += count_bits(mask);
         }
         crow += color_stride;
