@@ -212,16 +212,17 @@ TEST_CASE("trilinear near lod 0: the SIMD kernels' per-chunk magnification proof
 
 // The SIMD texel-matrix kernels skip the self-shadow test on chunks of rows whose planes
 // prove it passes for every lane (row_facts, self_shadow_saturates); the scalar kernel always
-// runs it. quad-dir's flat quad has L . N = L.z and the test passes where 8 L.z >= |N|
-// sqrt(1 + 2^-10): light directions on both sides of that edge (and grazing or behind)
-// must give scalar's bytes.
+// runs it (rung none: the clamp of 8 L . N to 1, self_shadow_unit). quad-dir's flat quad
+// has L . N = L.z and the test passes where 8 L.z >= |N| sqrt(1 + 2^-10) (none: 8 L.z >= 1):
+// light directions on both sides of that edge (and grazing or behind) must give scalar's
+// bytes.
 TEST_CASE("self-shadow near saturation: the SIMD kernels' per-chunk proof gives scalar's bytes") {
     const float lz[] = {-0.2f, 0.0f, 0.05f, 0.12f, 0.1249f, 0.125f, 0.12506f, 0.1251f, 0.126f, 0.13f, 0.5f};
     for (float z : lz) {
         MippedQuad q(demo::QuadScene::dir);
         q.s.lights[0].position_world = glm::vec4(std::sqrt(1.0f - z * z), 0.0f, z, 0.0f);
         for (pl::TexFilter filter : {pl::TexFilter::nearest, pl::TexFilter::trilinear}) {
-            for (pl::Rung rung : {pl::Rung::float_exact, pl::Rung::float_fast, pl::Rung::cube_map}) {
+            for (pl::Rung rung : {pl::Rung::float_exact, pl::Rung::float_fast, pl::Rung::cube_map, pl::Rung::none}) {
                 pl::RenderOptions o = trilinear(pl::Path::texel_matrix);
                 o.filter = filter;
                 o.rung = rung;

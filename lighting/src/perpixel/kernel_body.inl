@@ -627,6 +627,37 @@ inline bool self_shadow_saturates(const raster_traverse::RowBox& b, std::int32_t
     return w_lo * w_lo * (a_lo * a_lo / l2) >= 1e-20 * slack;
 }
 
+// Rung none: the texel-matrix shader's self-shadow term is clamp01(fl(scale fl(dot(N_row,
+// l)))) with N_row unnormalised, exactly 1 where the product is >= 1. True when that holds on
+// every lane of the box: as above dr >= w (A - 4.0001 u B), w >= (1 - u) / q_hi, and one more
+// rounding (the product); the factor (1 + 2^-16) covers the (1 - u)^-2.
+inline bool self_shadow_unit(const raster_traverse::RowBox& b, std::int32_t s, const float l[3], float scale) {
+    constexpr double u = 1.0 / 16777216.0, slack = 1.0 + 1.0 / 65536.0;
+    if (!(scale > 0.0f)) return false;
+    const PlaneRange q = plane_range(b.qp, b);
+    const double q_lo = q.lo - 8.0 * u * q.mag, q_hi = q.hi + 8.0 * u * q.mag;
+    if (!(q_lo > 0.0)) return false;
+    double ct = 0.0, cdx = 0.0, cdy = 0.0, dl = 0.0, bmax = 0.0;
+    for (int k = 0; k < 3; ++k) {
+        const raster_traverse::TilePlane& p = b.vp[s + k];
+        const PlaneRange r = plane_range(p, b);
+        const double d = 8.0 * u * r.mag;
+        const double pmax = (std::fabs(r.lo) > std::fabs(r.hi) ? std::fabs(r.lo) : std::fabs(r.hi)) + d;
+        const double lk = static_cast<double>(l[k]);
+        ct += lk * static_cast<double>(p.t);
+        cdx += lk * static_cast<double>(p.dx);
+        cdy += lk * static_cast<double>(p.dy);
+        dl += std::fabs(lk) * d;
+        bmax += std::fabs(lk) * pmax;
+    }
+    const double x1 = b.o1, ja = b.j0, jb = b.j1;
+    const double c[4] = {ct + cdy * ja, ct + cdy * jb, ct + cdx * x1 + cdy * ja, ct + cdx * x1 + cdy * jb};
+    double lp_lo = c[0];
+    for (double v : c) lp_lo = v < lp_lo ? v : lp_lo;
+    const double lower = lp_lo - dl - 4.0001 * u * bmax;
+    return lower > 0.0 && static_cast<double>(scale) * lower >= slack * q_hi;
+}
+
 // ---- the shader ----------------------------------------------------------------------------
 
 // Deriv: compiled for trilinear draws (the raster delivers uv derivatives); the bilinear /
@@ -659,7 +690,7 @@ struct PerPixelShader {
     // Texel matrix, float rungs with self-shadowing: each chunk also tries to prove the
     // self-shadow test saturated for its directional lights (row_facts).
     static constexpr bool kProvesSelfShadow =
-        K.path == pl::Path::texel_matrix && K.rung != pl::Rung::none && (K.features & pl::kFeatSelfShadow) != 0;
+        K.path == pl::Path::texel_matrix && !pl::is_integer_rung(K.rung) && (K.features & pl::kFeatSelfShadow) != 0;
     static constexpr bool kRowFacts = (Deriv || kProvesSelfShadow) && kLazyVaryings && kSimdTu;
     static constexpr bool positional(int i) { return ((K.positional_mask >> i) & 1) != 0; }
     // p_eye is a varying only where a light is positional or the viewer is local.
@@ -702,10 +733,13 @@ struct PerPixelShader {
         const pl::KernelUniforms& uu = *u;
         std::uint32_t f = 0;
         if constexpr (kProvesSelfShadow) {
-            for (int i = 0; i < K.light_count; ++i)
-                if (!positional(i) &&
-                    self_shadow_saturates(b, kLay.frame + 6, uu.light[i].position_eye, uu.self_shadow_scale))
-                    f |= kSelfShadowSaturated << i;
+            for (int i = 0; i < K.light_count; ++i) {
+                if (positional(i)) continue;
+                const bool sat = K.rung == pl::Rung::none
+                                     ? self_shadow_unit(b, kLay.frame + 6, uu.light[i].position_eye, uu.self_shadow_scale)
+                                     : self_shadow_saturates(b, kLay.frame + 6, uu.light[i].position_eye, uu.self_shadow_scale);
+                if (sat) f |= kSelfShadowSaturated << i;
+            }
         }
         if (!Deriv || uu.filter != pl::TexFilter::trilinear) return f;
         const auto proves = [&](const pl::KernelMips& m) {
@@ -901,7 +935,9 @@ struct PerPixelShader {
                 // so the block skips N's normalisation and gets the bits it would have computed.
                 const F scl = splat(uu.self_shadow_scale);
                 bool saturated = false;
-                if (!have_n_geom && uu.self_shadow_scale > 0.0f && uu.self_shadow_scale <= 64.0f &&
+                if (kTm && K.rung == pl::Rung::none && proved_fact(in, kSelfShadowSaturated << i)) {
+                    saturated = true;   // clamp01 of a product >= 1 (self_shadow_unit)
+                } else if (!have_n_geom && uu.self_shadow_scale > 0.0f && uu.self_shadow_scale <= 64.0f &&
                     proved_fact(in, kSelfShadowSaturated << i)) {
                     saturated = true;   // proved for the chunk (self_shadow_saturates)
                 } else if (!have_n_geom && uu.self_shadow_scale > 0.0f && uu.self_shadow_scale <= 64.0f) {
