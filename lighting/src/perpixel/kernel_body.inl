@@ -956,7 +956,10 @@ struct PerPixelShader {
                         n_geom = normalize_float<pl::Rung::float_exact>(n_row);
                         have_n_geom = true;
                     }
-                    ss = clamp01(scl * dot(n_geom, l));
+                    // Surface-local n_geom is (0, 0, 1): its dot is (0 l.x + 0 l.y) + l.z,
+                    // which is l.z for finite l.x, l.y except that -0 may become +0, and
+                    // clamp01's max(x, 0) gives +0 for either zero on every ISA.
+                    ss = clamp01(scl * (kTm ? dot(n_geom, l) : l.z));
                 }
             }
             lit = lit * ss;
