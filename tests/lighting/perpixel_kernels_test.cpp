@@ -193,9 +193,8 @@ TEST_CASE("trilinear near lod 0: the SIMD kernels' per-chunk magnification proof
         MippedQuad q(demo::QuadScene::dir, wh[0], wh[1]);
         for (pl::Path path : {pl::Path::texel_matrix, pl::Path::surface_local}) {
             pl::RenderOptions o = trilinear(path);
-            const Image base = pixlit_test::pp::render_image(q.s.scene, o, wh[0], wh[1]);
-            if (base.status == pixlit::Status::variant_not_compiled) continue;
-            REQUIRE(base.status == pixlit::Status::ok);
+            Image base;
+            if (!pixlit_test::pp::render_checked(q.s.scene, o, &base, wh[0], wh[1])) continue;
             for (pixlit::Isa isa : {pixlit::Isa::sse2, pixlit::Isa::avx2, pixlit::Isa::neon}) {
                 if (!pixlit::isa_supported(isa)) continue;
                 o.isa = isa;
@@ -226,9 +225,8 @@ TEST_CASE("self-shadow near saturation: the SIMD kernels' per-chunk proof gives 
                 pl::RenderOptions o = trilinear(pl::Path::texel_matrix);
                 o.filter = filter;
                 o.rung = rung;
-                const Image base = pixlit_test::pp::render_image(q.s.scene, o);
-                if (base.status == pixlit::Status::variant_not_compiled) continue;
-                REQUIRE(base.status == pixlit::Status::ok);
+                Image base;
+                if (!pixlit_test::pp::render_checked(q.s.scene, o, &base)) continue;
                 for (pixlit::Isa isa : {pixlit::Isa::sse2, pixlit::Isa::avx2, pixlit::Isa::neon}) {
                     if (!pixlit::isa_supported(isa)) continue;
                     o.isa = isa;

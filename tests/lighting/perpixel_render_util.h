@@ -68,8 +68,9 @@ inline bool compiled(const pl::Scene& s, const pl::RenderOptions& o) {
 }
 
 // Renders, and requires ok when the variant is in this build, variant_not_compiled else.
-inline bool render_checked(const pl::Scene& s, const pl::RenderOptions& o, Image* out) {
-    *out = render_image(s, o);
+inline bool render_checked(const pl::Scene& s, const pl::RenderOptions& o, Image* out, std::int32_t w = kW,
+                           std::int32_t h = kH) {
+    *out = render_image(s, o, w, h);
     if (!compiled(s, o)) {
         CHECK(out->status == pixlit::Status::variant_not_compiled);
         return false;
