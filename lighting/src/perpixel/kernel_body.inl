@@ -580,24 +580,18 @@ inline bool magnifies(const raster_traverse::RowBox& b, std::int32_t s, std::int
     return rho2 <= 1.0 - 1.0 / 1024.0;
 }
 
-// True when shade_float's self-shadow saturation test (texel matrix, directional light l,
-// 0 < scale <= 64) holds on every lane of the box, for the N row's planes at slots
-// s..s + 2. Per lane the test forms v_k = fl(a_k w) with a_k = P_k + d_k (P_k the plane's
-// exact value, |d_k| <= 4 u mag_k by plane_range), the same w > 0 for the three, then
-// dr = dot(v, l), len2 = dot(v, v) and passes when dr > 0, fl(fl(scale dr)^2) >=
-// fl(len2 (1 + 2^-10)) and len2 >= 1e-20. With A = sum l_k a_k, B = sum |l_k a_k|:
-// dr >= w (A - 4.0001 u B) (the products' rounding u, the dot's gamma_3) and len2 <=
-// (1 + 6 u) w^2 sum a_k^2; so scale^2 (A - 4.0001 u B)^2 >= (1 + 2^-10) (1 + 10 u) sum a_k^2
-// suffices (w^2 cancels), with A bounded below by the corners of the affine L . P less
-// sum |l_k| 8 u mag_k (the 4 u mag_k of d_k and the doubles' own rounding), B and sum a_k^2
-// above by max|P_k| + 8 u mag_k. len2 >= (1 - 5 u) w^2 A^2 / |l|^2 with w >= (1 - u) / q_hi.
-// The factor (1 + 2^-16) covers every (1 + k u) here.
-inline bool self_shadow_saturates(const raster_traverse::RowBox& b, std::int32_t s, const float l[3], float scale) {
-    constexpr double u = 1.0 / 16777216.0, slack = 1.0 + 1.0 / 65536.0;
-    if (!(scale > 0.0f && scale <= 64.0f)) return false;
+// What both self-shadow proofs bound on the box, for light l and the N row's planes at slots
+// s..s + 2 (derived at self_shadow_saturates, below): lower <= A - 4.0001 u B, a_lo <= A,
+// len2 >= sum a_k^2, l2 = |l|^2, q_hi >= 1/w. ok is false where 1/w's lower bound is not > 0.
+struct ShadowBound {
+    bool ok;
+    double lower, a_lo, len2, l2, q_hi;
+};
+inline ShadowBound shadow_bound(const raster_traverse::RowBox& b, std::int32_t s, const float l[3]) {
+    constexpr double u = 1.0 / 16777216.0;
     const PlaneRange q = plane_range(b.qp, b);
     const double q_lo = q.lo - 8.0 * u * q.mag, q_hi = q.hi + 8.0 * u * q.mag;
-    if (!(q_lo > 0.0)) return false;
+    if (!(q_lo > 0.0)) return {false, 0.0, 0.0, 0.0, 0.0, 0.0};
     double ct = 0.0, cdx = 0.0, cdy = 0.0, dl = 0.0, bmax = 0.0, len2 = 0.0, l2 = 0.0;
     for (int k = 0; k < 3; ++k) {
         const raster_traverse::TilePlane& p = b.vp[s + k];
@@ -619,12 +613,30 @@ inline bool self_shadow_saturates(const raster_traverse::RowBox& b, std::int32_t
     double lp_lo = c[0];
     for (double v : c) lp_lo = v < lp_lo ? v : lp_lo;
     const double a_lo = lp_lo - dl;
-    const double lower = a_lo - 4.0001 * u * bmax;
-    if (!(lower > 0.0)) return false;
+    return {true, a_lo - 4.0001 * u * bmax, a_lo, len2, l2, q_hi};
+}
+
+// True when shade_float's self-shadow saturation test (texel matrix, directional light l,
+// 0 < scale <= 64) holds on every lane of the box, for the N row's planes at slots
+// s..s + 2. Per lane the test forms v_k = fl(a_k w) with a_k = P_k + d_k (P_k the plane's
+// exact value, |d_k| <= 4 u mag_k by plane_range), the same w > 0 for the three, then
+// dr = dot(v, l), len2 = dot(v, v) and passes when dr > 0, fl(fl(scale dr)^2) >=
+// fl(len2 (1 + 2^-10)) and len2 >= 1e-20. With A = sum l_k a_k, B = sum |l_k a_k|:
+// dr >= w (A - 4.0001 u B) (the products' rounding u, the dot's gamma_3) and len2 <=
+// (1 + 6 u) w^2 sum a_k^2; so scale^2 (A - 4.0001 u B)^2 >= (1 + 2^-10) (1 + 10 u) sum a_k^2
+// suffices (w^2 cancels), with A bounded below by the corners of the affine L . P less
+// sum |l_k| 8 u mag_k (the 4 u mag_k of d_k and the doubles' own rounding), B and sum a_k^2
+// above by max|P_k| + 8 u mag_k. len2 >= (1 - 5 u) w^2 A^2 / |l|^2 with w >= (1 - u) / q_hi.
+// The factor (1 + 2^-16) covers every (1 + k u) here.
+inline bool self_shadow_saturates(const raster_traverse::RowBox& b, std::int32_t s, const float l[3], float scale) {
+    constexpr double u = 1.0 / 16777216.0, slack = 1.0 + 1.0 / 65536.0;
+    if (!(scale > 0.0f && scale <= 64.0f)) return false;
+    const ShadowBound sb = shadow_bound(b, s, l);
+    if (!sb.ok || !(sb.lower > 0.0)) return false;
     const double sc = static_cast<double>(scale);
-    if (!(sc * sc * lower * lower >= (1.0 + 1.0 / 1024.0) * slack * len2)) return false;
-    const double w_lo = (1.0 - u) / q_hi;
-    return w_lo * w_lo * (a_lo * a_lo / l2) >= 1e-20 * slack;
+    if (!(sc * sc * sb.lower * sb.lower >= (1.0 + 1.0 / 1024.0) * slack * sb.len2)) return false;
+    const double w_lo = (1.0 - u) / sb.q_hi;
+    return w_lo * w_lo * (sb.a_lo * sb.a_lo / sb.l2) >= 1e-20 * slack;
 }
 
 // Rung none: the texel-matrix shader's self-shadow term is clamp01(fl(scale fl(dot(N_row,
@@ -632,30 +644,10 @@ inline bool self_shadow_saturates(const raster_traverse::RowBox& b, std::int32_t
 // every lane of the box: as above dr >= w (A - 4.0001 u B), w >= (1 - u) / q_hi, and one more
 // rounding (the product); the factor (1 + 2^-16) covers the (1 - u)^-2.
 inline bool self_shadow_unit(const raster_traverse::RowBox& b, std::int32_t s, const float l[3], float scale) {
-    constexpr double u = 1.0 / 16777216.0, slack = 1.0 + 1.0 / 65536.0;
+    constexpr double slack = 1.0 + 1.0 / 65536.0;
     if (!(scale > 0.0f)) return false;
-    const PlaneRange q = plane_range(b.qp, b);
-    const double q_lo = q.lo - 8.0 * u * q.mag, q_hi = q.hi + 8.0 * u * q.mag;
-    if (!(q_lo > 0.0)) return false;
-    double ct = 0.0, cdx = 0.0, cdy = 0.0, dl = 0.0, bmax = 0.0;
-    for (int k = 0; k < 3; ++k) {
-        const raster_traverse::TilePlane& p = b.vp[s + k];
-        const PlaneRange r = plane_range(p, b);
-        const double d = 8.0 * u * r.mag;
-        const double pmax = (std::fabs(r.lo) > std::fabs(r.hi) ? std::fabs(r.lo) : std::fabs(r.hi)) + d;
-        const double lk = static_cast<double>(l[k]);
-        ct += lk * static_cast<double>(p.t);
-        cdx += lk * static_cast<double>(p.dx);
-        cdy += lk * static_cast<double>(p.dy);
-        dl += std::fabs(lk) * d;
-        bmax += std::fabs(lk) * pmax;
-    }
-    const double x1 = b.o1, ja = b.j0, jb = b.j1;
-    const double c[4] = {ct + cdy * ja, ct + cdy * jb, ct + cdx * x1 + cdy * ja, ct + cdx * x1 + cdy * jb};
-    double lp_lo = c[0];
-    for (double v : c) lp_lo = v < lp_lo ? v : lp_lo;
-    const double lower = lp_lo - dl - 4.0001 * u * bmax;
-    return lower > 0.0 && static_cast<double>(scale) * lower >= slack * q_hi;
+    const ShadowBound sb = shadow_bound(b, s, l);
+    return sb.ok && sb.lower > 0.0 && static_cast<double>(scale) * sb.lower >= slack * sb.q_hi;
 }
 
 // ---- the shader ----------------------------------------------------------------------------
