@@ -4,6 +4,7 @@
 
 #include <cmath>
 #include <cstring>
+#include <type_traits>
 
 #include "pixlit/platform/cpu.h"
 #include "raster_internal.h"
@@ -990,19 +991,32 @@ void Rasterizer::flush(Batch& b, const DrawCall& call, const TileKernel& kernel)
     const std::size_t stride = b.record_stride;
     const std::int32_t col0 = b.tile_col0, row0 = b.tile_row0, tiles_x = b.tiles_x;
     std::uint32_t* const offset = b.tile_offset;
-    for (std::uint32_t r = 0; r < count; ++r) {
-        const auto* tri = reinterpret_cast<const TriangleRecord*>(records + r * stride);
-        const std::int32_t tx0 = (tri->min_x >> kTileShift) - col0;
-        const std::int32_t tx1 = (tri->max_x >> kTileShift) - col0;
-        const std::int32_t ty0 = (tri->min_y >> kTileShift) - row0;
-        const std::int32_t ty1 = (tri->max_y >> kTileShift) - row0;
-        if ((tx0 ^ tx1) == 0 && (ty0 ^ ty1) == 0) {   // one tile: most small triangles
-            bins[offset[ty0 * tiles_x + tx0]++] = r;
-            continue;
+    // Keyed: draw's binning left each record's one tile in bin_tile (draws without fixed
+    // varyings), so only records over several tiles read their bounds here.
+    const auto sort = [&](auto keyed) {
+        for (std::uint32_t r = 0; r < count; ++r) {
+            const auto* tri = reinterpret_cast<const TriangleRecord*>(records + r * stride);
+            if constexpr (decltype(keyed)::value) {
+                const std::uint32_t tile = tri->bin_tile;
+                if (tile != kBinManyTiles) {
+                    bins[offset[tile]++] = r;
+                    continue;
+                }
+            }
+            const std::int32_t tx0 = (tri->min_x >> kTileShift) - col0;
+            const std::int32_t tx1 = (tri->max_x >> kTileShift) - col0;
+            const std::int32_t ty0 = (tri->min_y >> kTileShift) - row0;
+            const std::int32_t ty1 = (tri->max_y >> kTileShift) - row0;
+            if (!decltype(keyed)::value && (tx0 ^ tx1) == 0 && (ty0 ^ ty1) == 0) {   // one tile: most small triangles
+                bins[offset[ty0 * tiles_x + tx0]++] = r;
+                continue;
+            }
+            for (std::int32_t ty = ty0; ty <= ty1; ++ty)
+                for (std::int32_t tx = tx0; tx <= tx1; ++tx) bins[offset[ty * tiles_x + tx]++] = r;
         }
-        for (std::int32_t ty = ty0; ty <= ty1; ++ty)
-            for (std::int32_t tx = tx0; tx <= tx1; ++tx) bins[offset[ty * tiles_x + tx]++] = r;
-    }
+    };
+    if (b.fixed_count == 0) sort(std::true_type{});
+    else sort(std::false_type{});
     // tile_offset now points at each tile's end.
     render_tiles(b, call, kernel, bins);
 }
@@ -1334,19 +1348,23 @@ Status Rasterizer::draw(const DrawCall& call, const TileKernel& kernel) noexcept
     if (draw_parallel(b, call, kernel, ctx)) return Status::ok;
 
     const std::int32_t ntri = call.indices.count / 3;
-    // Counts the bins of the record just written at slot b.record_count and takes the slot.
-    const auto bin = [&](const std::uint8_t* rec) {
-        const auto* tri = reinterpret_cast<const TriangleRecord*>(rec);
+    // Counts the bins of the record just written at slot b.record_count and takes the slot;
+    // keyed (no fixed varyings: the field is free), leaves its tile for the flush in bin_tile.
+    const auto bin = [&](std::uint8_t* rec, auto keyed) {
+        auto* tri = reinterpret_cast<TriangleRecord*>(rec);
         const std::int32_t tx0 = (tri->min_x >> kTileShift) - b.tile_col0;
         const std::int32_t tx1 = (tri->max_x >> kTileShift) - b.tile_col0;
         const std::int32_t ty0 = (tri->min_y >> kTileShift) - b.tile_row0;
         const std::int32_t ty1 = (tri->max_y >> kTileShift) - b.tile_row0;
         ++b.record_count;
         if ((tx0 ^ tx1) == 0 && (ty0 ^ ty1) == 0) {   // one tile: most small triangles
-            ++b.tile_count[ty0 * b.tiles_x + tx0];
+            const std::int32_t tile = ty0 * b.tiles_x + tx0;
+            ++b.tile_count[tile];
             ++b.bin_entries;
+            if constexpr (decltype(keyed)::value) tri->bin_tile = static_cast<std::uint32_t>(tile);
             return;
         }
+        if constexpr (decltype(keyed)::value) tri->bin_tile = kBinManyTiles;
         for (std::int32_t ty = ty0; ty <= ty1; ++ty)
             for (std::int32_t tx = tx0; tx <= tx1; ++tx) ++b.tile_count[ty * b.tiles_x + tx];
         b.bin_entries += static_cast<std::size_t>(tx1 - tx0 + 1) * static_cast<std::size_t>(ty1 - ty0 + 1);
@@ -1359,7 +1377,8 @@ Status Rasterizer::draw(const DrawCall& call, const TileKernel& kernel) noexcept
         std::uint8_t* rec = b.records + b.record_count * b.record_stride;
         if (!setup_triangle(ctx, w3, c3, rec)) return true;
         PIXLIT_RASTER_STAT(&stats_, triangles_setup, 1);
-        bin(rec);
+        if (b.fixed_count == 0) bin(rec, std::true_type{});
+        else bin(rec, std::false_type{});
         return true;
     };
     const detail::LaneSetupFn lanes = lane_setup_fn(ctx);
@@ -1381,7 +1400,7 @@ Status Rasterizer::draw(const DrawCall& call, const TileKernel& kernel) noexcept
             const detail::LaneResult r = lanes(ls, p, rec, b.record_stride, scratch);
             if (!r.fast) break;
             lane_stats(r, &stats_);
-            for (std::uint32_t k = lane_count(r.accepted); k > 0; --k, rec += b.record_stride) bin(rec);
+            for (std::uint32_t k = lane_count(r.accepted); k > 0; --k, rec += b.record_stride) bin(rec, std::true_type{});
         }
         return t;
     };

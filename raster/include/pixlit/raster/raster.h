@@ -289,7 +289,13 @@ struct TriangleRecord {
     // 256 * e + edge_rem[k], and edge values are shifted right by fixed_shift first.
     std::int32_t fixed_inv_w[3] = {0, 0, 0};
     std::int32_t edge_rem[3] = {0, 0, 0};
-    std::int32_t fixed_shift = 0;
+    union {
+        std::int32_t fixed_shift = 0;   // draws with fixed varyings (above)
+        // Draws without fixed varyings, serial binning (Rasterizer::draw): the record's tile
+        // in the batch (row-major) if it covers one tile, else kBinManyTiles; the flush's
+        // counting sort reads it where it read and shifted the four bounds.
+        std::uint32_t bin_tile;
+    };
     float w_min = 1.0f;       // 1/w planes are scaled by this (the smallest vertex w)
     PlaneSetup z;             // window depth
 
@@ -305,6 +311,7 @@ static_assert(sizeof(TriangleRecord) == 128, "a record without varyings is two c
 // Bounds are frame pixels of the region: inside [-kMaxViewDimension, 2 kMaxViewDimension].
 static_assert(2 * kMaxViewDimension <= 32767 && kMaxViewDimension <= 32768, "record bounds fit int16");
 inline constexpr std::size_t kRecordAlign = 64;
+inline constexpr std::uint32_t kBinManyTiles = 0xFFFFFFFFu;   // TriangleRecord::bin_tile
 
 struct TileJob {
     std::int32_t tile_x = 0, tile_y = 0;    // frame pixel origin of the tile (multiple of 64)
