@@ -303,6 +303,8 @@ struct SetupContext {
     double vp_x, vp_y, vp_hw, vp_hh;   // viewport origin and half size
     double depth_n, depth_f, depth_half;   // depth_half = (depth_f - depth_n) * 0.5
     std::int32_t x0, y0, x1, y1;       // writable frame rectangle
+    // The batch's tile grid (Rasterizer::draw's Batch: the tiles that hold the rectangle).
+    std::int32_t tile_col0, tile_row0, tiles_x;
     std::int32_t nv, nf;
     RasterStats* stats;
 };
@@ -456,6 +458,13 @@ bool setup_triangle(const SetupContext& ctx, const WindowVertex* wv[3], const Cl
     rec->ref_y = p[0]->Y;
     rec->front_facing = front;
     rec->small = max_X - min_X <= kSmallExtent && max_Y - min_Y <= kSmallExtent;
+    if (ctx.nf == 0) {
+        // The record's tile for the serial binning (TriangleRecord::bin_tile; the lanes form
+        // it alike). Bounds inside the region: tile indices >= 0.
+        const std::int64_t tx0 = (px0 >> kTileShift) - ctx.tile_col0, tx1 = (px1 >> kTileShift) - ctx.tile_col0;
+        const std::int64_t ty0 = (py0 >> kTileShift) - ctx.tile_row0, ty1 = (py1 >> kTileShift) - ctx.tile_row0;
+        rec->bin_tile = tx0 == tx1 && ty0 == ty1 ? static_cast<std::uint32_t>(ty0 * ctx.tiles_x + tx0) : kBinManyTiles;
+    }
 
     // Edge k from p[k] to p[k+1]: E = A X + B Y + C, A = Yi - Yj, B = Xj - Xi, positive inside.
     // Top-left rule (y down): the edge owns its pixels iff A > 0 (left) or A == 0 && B > 0
@@ -576,6 +585,11 @@ bool make_context(const DrawCall& call, RasterStats* stats, SetupContext* ctx) n
     ctx->y0 = y0;
     ctx->x1 = x1;
     ctx->y1 = y1;
+    // Frame tiles are aligned to multiples of kTileSize (>> on negative values: arithmetic
+    // shift, which C++20 guarantees and every supported compiler does).
+    ctx->tile_col0 = x0 >> kTileShift;
+    ctx->tile_row0 = y0 >> kTileShift;
+    ctx->tiles_x = ((x1 - 1) >> kTileShift) - ctx->tile_col0 + 1;
     return x0 < x1 && y0 < y1;
 }
 
@@ -816,6 +830,8 @@ detail::LaneSetup lane_setup(const SetupContext& ctx) noexcept {
     s.y0 = ctx.y0;
     s.x1 = ctx.x1;
     s.y1 = ctx.y1;
+    s.tiles_x = ctx.tiles_x;
+    s.tile_base = ctx.tile_row0 * ctx.tiles_x + ctx.tile_col0;
     s.cull = static_cast<std::uint32_t>(ctx.call->state.cull);
     s.front_ccw = ctx.call->state.front_face == FrontFace::ccw ? 1u : 0u;
     return s;
@@ -991,8 +1007,8 @@ void Rasterizer::flush(Batch& b, const DrawCall& call, const TileKernel& kernel)
     const std::size_t stride = b.record_stride;
     const std::int32_t col0 = b.tile_col0, row0 = b.tile_row0, tiles_x = b.tiles_x;
     std::uint32_t* const offset = b.tile_offset;
-    // Keyed: draw's binning left each record's one tile in bin_tile (draws without fixed
-    // varyings), so only records over several tiles read their bounds here.
+    // Keyed (draws without fixed varyings): the set-up left each record's one tile in
+    // bin_tile, so only records over several tiles read their bounds here.
     const auto sort = [&](auto keyed) {
         for (std::uint32_t r = 0; r < count; ++r) {
             const auto* tri = reinterpret_cast<const TriangleRecord*>(records + r * stride);
@@ -1325,9 +1341,9 @@ Status Rasterizer::draw(const DrawCall& call, const TileKernel& kernel) noexcept
     b.y1 = ctx.y1;
     // Frame tiles are aligned to multiples of kTileSize (>> on negative values: arithmetic
     // shift, which C++20 guarantees and every supported compiler does).
-    b.tile_col0 = b.x0 >> kTileShift;
-    b.tile_row0 = b.y0 >> kTileShift;
-    b.tiles_x = ((b.x1 - 1) >> kTileShift) - b.tile_col0 + 1;
+    b.tile_col0 = ctx.tile_col0;
+    b.tile_row0 = ctx.tile_row0;
+    b.tiles_x = ctx.tiles_x;
     b.tiles_y = ((b.y1 - 1) >> kTileShift) - b.tile_row0 + 1;
     const std::size_t tiles = static_cast<std::size_t>(b.tiles_x) * static_cast<std::size_t>(b.tiles_y);
     b.varying_count = ctx.nv;
@@ -1348,23 +1364,28 @@ Status Rasterizer::draw(const DrawCall& call, const TileKernel& kernel) noexcept
     if (draw_parallel(b, call, kernel, ctx)) return Status::ok;
 
     const std::int32_t ntri = call.indices.count / 3;
-    // Counts the bins of the record just written at slot b.record_count and takes the slot;
-    // keyed (no fixed varyings: the field is free), leaves its tile for the flush in bin_tile.
-    const auto bin = [&](std::uint8_t* rec, auto keyed) {
-        auto* tri = reinterpret_cast<TriangleRecord*>(rec);
+    // Counts the bins of the record just written at slot b.record_count and takes the slot.
+    // Keyed (no fixed varyings): the set-up left the record's one tile in bin_tile.
+    const auto bin = [&](const std::uint8_t* rec, auto keyed) {
+        const auto* tri = reinterpret_cast<const TriangleRecord*>(rec);
+        ++b.record_count;
+        if constexpr (decltype(keyed)::value) {
+            const std::uint32_t tile = tri->bin_tile;
+            if (tile != kBinManyTiles) {
+                ++b.tile_count[tile];
+                ++b.bin_entries;
+                return;
+            }
+        }
         const std::int32_t tx0 = (tri->min_x >> kTileShift) - b.tile_col0;
         const std::int32_t tx1 = (tri->max_x >> kTileShift) - b.tile_col0;
         const std::int32_t ty0 = (tri->min_y >> kTileShift) - b.tile_row0;
         const std::int32_t ty1 = (tri->max_y >> kTileShift) - b.tile_row0;
-        ++b.record_count;
-        if ((tx0 ^ tx1) == 0 && (ty0 ^ ty1) == 0) {   // one tile: most small triangles
-            const std::int32_t tile = ty0 * b.tiles_x + tx0;
-            ++b.tile_count[tile];
+        if (!decltype(keyed)::value && (tx0 ^ tx1) == 0 && (ty0 ^ ty1) == 0) {   // one tile: most small triangles
+            ++b.tile_count[ty0 * b.tiles_x + tx0];
             ++b.bin_entries;
-            if constexpr (decltype(keyed)::value) tri->bin_tile = static_cast<std::uint32_t>(tile);
             return;
         }
-        if constexpr (decltype(keyed)::value) tri->bin_tile = kBinManyTiles;
         for (std::int32_t ty = ty0; ty <= ty1; ++ty)
             for (std::int32_t tx = tx0; tx <= tx1; ++tx) ++b.tile_count[ty * b.tiles_x + tx];
         b.bin_entries += static_cast<std::size_t>(tx1 - tx0 + 1) * static_cast<std::size_t>(ty1 - ty0 + 1);

@@ -36,6 +36,7 @@ static_assert(offsetof(TriangleRecord, front_facing) == 56 && offsetof(TriangleR
               "front, small, ec_hi: 8 bytes at 56");
 static_assert(offsetof(TriangleRecord, ref_x) == 64 && offsetof(TriangleRecord, ref_y) == 68, "ref at 64");
 static_assert(offsetof(TriangleRecord, w_min) == 100, "w_min at 100");
+static_assert(offsetof(TriangleRecord, bin_tile) == 96, "bin_tile at 96");
 static_assert(offsetof(TriangleRecord, z) == 104 && offsetof(PlaneSetup, dx) == 8 && offsetof(PlaneSetup, dy) == 16,
               "z plane: 3 doubles at 104");
 
@@ -252,6 +253,16 @@ LaneResult setup_lanes_avx2(const LaneSetup& s, const float* const p[3][kSetupLa
     const __m128i zdx_f = _mm_castps_si128(_mm256_cvtpd_ps(_mm256_mul_pd(zdx, sub)));
     const __m128i zdy_f = _mm_castps_si128(_mm256_cvtpd_ps(_mm256_mul_pd(zdy, sub)));
 
+    // bin_tile as setup_triangle forms it: the tile of a record whose bounds lie in one,
+    // else kBinManyTiles (the compares' all-ones lanes select the index).
+    const __m128i tx0 = _mm_srai_epi32(px0, kTileShift), ty0 = _mm_srai_epi32(py0, kTileShift);
+    const __m128i one_tile = _mm_and_si128(_mm_cmpeq_epi32(tx0, _mm_srai_epi32(px1, kTileShift)),
+                                           _mm_cmpeq_epi32(ty0, _mm_srai_epi32(py1, kTileShift)));
+    const __m128i tile = _mm_sub_epi32(_mm_add_epi32(_mm_mullo_epi32(ty0, _mm_set1_epi32(s.tiles_x)), tx0),
+                                       _mm_set1_epi32(s.tile_base));
+    const __m128i bin_tile = _mm_or_si128(tile, _mm_xor_si128(one_tile, _mm_set1_epi32(-1)));
+    static_assert(kBinManyTiles == 0xFFFFFFFFu, "bin_tile: all ones for several tiles");
+
     // Lane l's record: rec0 + rank * stride, or scratch.
     std::uint8_t* dst[kSetupLanes];
     {
@@ -308,6 +319,11 @@ LaneResult setup_lanes_avx2(const LaneSetup& s, const float* const p[3][kSetupLa
 
     const float w_min = 1.0f;   // nothing reads 1/w without varyings (setup_triangle)
     for (int l = 0; l < kSetupLanes; ++l) std::memcpy(dst[l] + 100, &w_min, sizeof w_min);
+    {
+        const std::int32_t k[kSetupLanes] = {_mm_cvtsi128_si32(bin_tile), _mm_extract_epi32(bin_tile, 1),
+                                            _mm_extract_epi32(bin_tile, 2), _mm_extract_epi32(bin_tile, 3)};
+        for (int l = 0; l < kSetupLanes; ++l) std::memcpy(dst[l] + 96, &k[l], sizeof k[l]);
+    }
 
     const __m256d pd_lo = _mm256_unpacklo_pd(v0.z, zdx);   // (p0, dx) of lanes 0, 2
     const __m256d pd_hi = _mm256_unpackhi_pd(v0.z, zdx);   // lanes 1, 3

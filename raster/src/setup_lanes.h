@@ -20,6 +20,8 @@ struct LaneSetup {
     double vp_x, vp_y, vp_hw, vp_hh;     // viewport origin and half size
     double depth_n, depth_half;          // window depth = depth_n + depth_half (nz + 1)
     std::int32_t x0, y0, x1, y1;         // writable frame rectangle
+    // The batch's tile grid (TriangleRecord::bin_tile): tiles in a row, tile_row0 tiles_x + tile_col0.
+    std::int32_t tiles_x, tile_base;
     std::uint32_t cull;                  // CullMode as a number
     std::uint32_t front_ccw;             // 1 if FrontFace::ccw
 };

@@ -291,9 +291,9 @@ struct TriangleRecord {
     std::int32_t edge_rem[3] = {0, 0, 0};
     union {
         std::int32_t fixed_shift = 0;   // draws with fixed varyings (above)
-        // Draws without fixed varyings, serial binning (Rasterizer::draw): the record's tile
-        // in the batch (row-major) if it covers one tile, else kBinManyTiles; the flush's
-        // counting sort reads it where it read and shifted the four bounds.
+        // Draws without fixed varyings (written at set-up): the record's tile in the batch's
+        // grid (row-major) if its bounds lie in one tile, else kBinManyTiles. Draw's serial
+        // binning and the flush's counting sort read it instead of the four bounds.
         std::uint32_t bin_tile;
     };
     float w_min = 1.0f;       // 1/w planes are scaled by this (the smallest vertex w)
