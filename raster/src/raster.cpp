@@ -801,11 +801,6 @@ int process_fast(const SetupContext& ctx, std::int32_t t, Emit&& emit) noexcept 
 // lanes write the one-triangle path's records in the same order with the same statistics,
 // so the output and RasterStats do not depend on which path ran.
 
-inline std::uint32_t lane_count(unsigned mask) noexcept {
-    static_assert(detail::kSetupLanes == 4, "four mask bits");
-    // Nibble m of the constant is the bit count of m (no popcount instruction needed).
-    return static_cast<std::uint32_t>((std::uint64_t{0x4332322132212110} >> ((mask & 15u) * 4u)) & 15u);
-}
 
 // The lane set-up function for this draw, or null (varyings, or no AVX2 on this CPU or under
 // PIXLIT_FORCE_ISA).
@@ -883,9 +878,9 @@ inline void group_pointers(const SetupContext& ctx, std::int32_t t, const float*
 // The lanes' statistics (the one-triangle path counts the same per triangle).
 inline void lane_stats(const detail::LaneResult& r, RasterStats* stats) noexcept {
     PIXLIT_RASTER_STAT(stats, triangles_in, detail::kSetupLanes);
-    PIXLIT_RASTER_STAT(stats, rejected_zero_area, lane_count(r.zero_area));
-    PIXLIT_RASTER_STAT(stats, triangles_culled, lane_count(r.culled));
-    PIXLIT_RASTER_STAT(stats, triangles_setup, lane_count(r.accepted));
+    PIXLIT_RASTER_STAT(stats, rejected_zero_area, r.zero_area);
+    PIXLIT_RASTER_STAT(stats, triangles_culled, r.culled);
+    PIXLIT_RASTER_STAT(stats, triangles_setup, r.accepted);
     (void)r;
     (void)stats;
 }
@@ -909,7 +904,7 @@ bool detail::probe_lane_setup(const DrawCall& call, std::int32_t t0, bool lanes,
         const LaneResult r = fn(lane_setup(ctx), p, recs, stride, scratch);
         if (!r.fast) return false;
         lane_stats(r, stats);
-        *accepted = static_cast<std::int32_t>(lane_count(r.accepted));
+        *accepted = static_cast<std::int32_t>(r.accepted);
         return true;
     }
     if (!gather_group(ctx, t0, p)) return false;
@@ -1203,7 +1198,7 @@ void setup_chunk(void* p, int c) noexcept {
             const detail::LaneResult r = lanes(ls, pv, rec, ps->stride, scratch);
             if (!r.fast) break;
             lane_stats(r, ctx.stats);
-            for (std::uint32_t k = lane_count(r.accepted); k > 0; --k, rec += ps->stride) (void)count_bins(rec);
+            for (std::uint32_t k = r.accepted; k > 0; --k, rec += ps->stride) (void)count_bins(rec);
         }
         return t;
     };
@@ -1421,7 +1416,7 @@ Status Rasterizer::draw(const DrawCall& call, const TileKernel& kernel) noexcept
             const detail::LaneResult r = lanes(ls, p, rec, b.record_stride, scratch);
             if (!r.fast) break;
             lane_stats(r, &stats_);
-            for (std::uint32_t k = lane_count(r.accepted); k > 0; --k, rec += b.record_stride) bin(rec, std::true_type{});
+            for (std::uint32_t k = r.accepted; k > 0; --k, rec += b.record_stride) bin(rec, std::true_type{});
         }
         return t;
     };

@@ -101,6 +101,9 @@ inline __m128i lane_fast(__m128 x, __m128 y, __m128 z, __m128 w) noexcept {
     return _mm_andnot_si128(out, _mm_castps_si128(_mm_and_ps(xy, zr)));
 }
 
+// Bits set in a lane mask (this TU is compiled with -mpopcnt).
+inline unsigned count4(unsigned mask) noexcept { return static_cast<unsigned>(_mm_popcnt_u32(mask)); }
+
 // fast_vertex of vertex i of the four triangles.
 inline LaneVertex lane_vertex(const LaneSetup& s, const float* const p[kSetupLanes]) noexcept {
     __m128 r0 = _mm_loadu_ps(p[0]), r1 = _mm_loadu_ps(p[1]), r2 = _mm_loadu_ps(p[2]), r3 = _mm_loadu_ps(p[3]);
@@ -206,7 +209,7 @@ LaneResult setup_lanes_avx2(const LaneSetup& s, const float* const p[3][kSetupLa
     const unsigned empty = static_cast<unsigned>(
         _mm_movemask_ps(_mm_castsi128_ps(_mm_or_si128(_mm_cmpgt_epi32(px0, px1), _mm_cmpgt_epi32(py0, py1)))));
     const unsigned accepted = ~(zero_area | culled | empty) & 0xFu;
-    if (accepted == 0) return LaneResult{true, 0, zero_area, culled};
+    if (accepted == 0) return LaneResult{true, 0, count4(zero_area), count4(culled)};
     const __m128i small_lim = _mm_set1_epi32(kSmallExtent + 1);
     const __m128i small = _mm_and_si128(_mm_cmpgt_epi32(small_lim, _mm_sub_epi32(max_X, min_X)),
                                         _mm_cmpgt_epi32(small_lim, _mm_sub_epi32(max_Y, min_Y)));
@@ -337,7 +340,7 @@ LaneResult setup_lanes_avx2(const LaneSetup& s, const float* const p[3][kSetupLa
     _mm_storel_pd(reinterpret_cast<double*>(dst[2] + 120), dy_hi);
     _mm_storeh_pd(reinterpret_cast<double*>(dst[3] + 120), dy_hi);
 
-    return LaneResult{true, accepted, zero_area, culled};
+    return LaneResult{true, count4(accepted), count4(zero_area), count4(culled)};
 }
 
 // The largest of p[0..count) (0 if count <= 0): raster.cpp's any_index_at_least scan, eight

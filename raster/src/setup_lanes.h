@@ -29,7 +29,8 @@ struct LaneSetup {
 // raster.cpp's kFastNdc (static_assert there): the fast test's bound |x|, |y| <= 4 w.
 inline constexpr float kLaneFastNdc = 4.0f;
 
-// Lane bit masks of one group (bit l = triangle l of the group).
+// Triangle counts of one group (popcounts of the lanes' masks, where the set-up's TU has the
+// instruction).
 struct LaneResult {
     bool fast;            // every vertex passed the fast test; else nothing was done
     unsigned accepted;    // records written, in lane order, at rec0, rec0 + stride, ...
