@@ -804,9 +804,9 @@ int process_fast(const SetupContext& ctx, std::int32_t t, Emit&& emit) noexcept 
 
 // The lane set-up function for this draw, or null (varyings, or no AVX2 on this CPU or under
 // PIXLIT_FORCE_ISA).
-detail::LaneSetupFn lane_setup_fn(const SetupContext& ctx) noexcept {
+detail::LaneGroupFn lane_setup_fn(const SetupContext& ctx) noexcept {
 #if PIXLIT_ENABLE_AVX2
-    if (ctx.nv == 0 && ctx.nf == 0 && isa_supported(Isa::avx2)) return &detail::setup_lanes_avx2;
+    if (ctx.nv == 0 && ctx.nf == 0 && isa_supported(Isa::avx2)) return &detail::setup_group_avx2;
 #else
     (void)ctx;
 #endif
@@ -829,6 +829,10 @@ detail::LaneSetup lane_setup(const SetupContext& ctx) noexcept {
     s.tile_base = ctx.tile_row0 * ctx.tiles_x + ctx.tile_col0;
     s.cull = static_cast<std::uint32_t>(ctx.call->state.cull);
     s.front_ccw = ctx.call->state.front_face == FrontFace::ccw ? 1u : 0u;
+    s.indices = ctx.call->indices.indices;
+    s.index_u16 = ctx.call->indices.type == IndexType::u16 ? 1u : 0u;
+    s.positions = reinterpret_cast<const std::uint8_t*>(ctx.call->vertices.positions);
+    s.position_stride = static_cast<std::size_t>(ctx.call->vertices.position_stride_bytes);
     return s;
 }
 
@@ -857,24 +861,6 @@ inline bool gather_group(const SetupContext& ctx, std::int32_t t, const float* p
 
 #endif
 
-// The vertex pointers of group [t, t + kSetupLanes) (the lanes run the fast test).
-template <class Index>
-inline void group_pointers_of(const Index* ix, const std::uint8_t* pos, std::size_t pstride,
-                              const float* p[3][detail::kSetupLanes]) noexcept {
-    for (int l = 0; l < detail::kSetupLanes; ++l)
-        for (int i = 0; i < 3; ++i)
-            p[i][l] = reinterpret_cast<const float*>(pos + static_cast<std::size_t>(ix[3 * l + i]) * pstride);
-}
-inline void group_pointers(const SetupContext& ctx, std::int32_t t, const float* p[3][detail::kSetupLanes]) noexcept {
-    const IndexInput& ix = ctx.call->indices;
-    const auto* pos = reinterpret_cast<const std::uint8_t*>(ctx.call->vertices.positions);
-    const std::size_t pstride = static_cast<std::size_t>(ctx.call->vertices.position_stride_bytes);
-    if (ix.type == IndexType::u16)
-        group_pointers_of(static_cast<const std::uint16_t*>(ix.indices) + 3 * t, pos, pstride, p);
-    else
-        group_pointers_of(static_cast<const std::uint32_t*>(ix.indices) + 3 * t, pos, pstride, p);
-}
-
 // The lanes' statistics (the one-triangle path counts the same per triangle).
 inline void lane_stats(const detail::LaneResult& r, RasterStats* stats) noexcept {
     PIXLIT_RASTER_STAT(stats, triangles_in, detail::kSetupLanes);
@@ -897,11 +883,10 @@ bool detail::probe_lane_setup(const DrawCall& call, std::int32_t t0, bool lanes,
     const std::size_t stride = record_bytes(0, 0);
     if (lanes) {
         // The lanes' own fast test decides (the scalar branch below uses fast_inside3).
-        const LaneSetupFn fn = lane_setup_fn(ctx);
+        const LaneGroupFn fn = lane_setup_fn(ctx);
         if (fn == nullptr) return false;
-        group_pointers(ctx, t0, p);
         alignas(8) std::uint8_t scratch[sizeof(TriangleRecord)];
-        const LaneResult r = fn(lane_setup(ctx), p, recs, stride, scratch);
+        const LaneResult r = fn(lane_setup(ctx), t0, recs, stride, scratch);
         if (!r.fast) return false;
         lane_stats(r, stats);
         *accepted = static_cast<std::int32_t>(r.accepted);
@@ -1180,7 +1165,7 @@ void setup_chunk(void* p, int c) noexcept {
         }
         return true;
     };
-    const detail::LaneSetupFn lanes = lane_setup_fn(ctx);
+    const detail::LaneGroupFn lanes = lane_setup_fn(ctx);
     detail::LaneSetup ls{};
     if (lanes != nullptr) ls = lane_setup(ctx);
     alignas(8) std::uint8_t scratch[sizeof(TriangleRecord)];
@@ -1192,10 +1177,8 @@ void setup_chunk(void* p, int c) noexcept {
             if (ch.records + static_cast<std::uint32_t>(L) > ps->slot_cap ||
                 ch.bins + static_cast<std::size_t>(L) * static_cast<std::size_t>(ps->tiles) > ps->bin_cap)
                 break;
-            const float* pv[3][detail::kSetupLanes];
-            group_pointers(ctx, t, pv);
             std::uint8_t* rec = ps->records + static_cast<std::size_t>(ch.slot0 + ch.records) * ps->stride;
-            const detail::LaneResult r = lanes(ls, pv, rec, ps->stride, scratch);
+            const detail::LaneResult r = lanes(ls, t, rec, ps->stride, scratch);
             if (!r.fast) break;
             lane_stats(r, ctx.stats);
             for (std::uint32_t k = r.accepted; k > 0; --k, rec += ps->stride) (void)count_bins(rec);
@@ -1397,7 +1380,7 @@ Status Rasterizer::draw(const DrawCall& call, const TileKernel& kernel) noexcept
         else bin(rec, std::false_type{});
         return true;
     };
-    const detail::LaneSetupFn lanes = lane_setup_fn(ctx);
+    const detail::LaneGroupFn lanes = lane_setup_fn(ctx);
     detail::LaneSetup ls{};
     if (lanes != nullptr) ls = lane_setup(ctx);
     alignas(8) std::uint8_t scratch[sizeof(TriangleRecord)];
@@ -1410,10 +1393,8 @@ Status Rasterizer::draw(const DrawCall& call, const TileKernel& kernel) noexcept
             if (static_cast<std::size_t>(b.record_count + L) * b.record_stride +
                     (b.bin_entries + L * tiles) * sizeof(std::uint32_t) > b.space)
                 break;
-            const float* p[3][detail::kSetupLanes];
-            group_pointers(ctx, t, p);
             std::uint8_t* rec = b.records + b.record_count * b.record_stride;
-            const detail::LaneResult r = lanes(ls, p, rec, b.record_stride, scratch);
+            const detail::LaneResult r = lanes(ls, t, rec, b.record_stride, scratch);
             if (!r.fast) break;
             lane_stats(r, &stats_);
             for (std::uint32_t k = r.accepted; k > 0; --k, rec += b.record_stride) bin(rec, std::true_type{});

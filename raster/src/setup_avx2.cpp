@@ -172,8 +172,16 @@ inline LaneEdge lane_edge(__m128i Xi, __m128i Yi, __m128i Xj, __m128i Yj) noexce
 // |C'| < 2^(2 kCoordBits + 2) (raster.h's set-up bound) is well inside lane_edge's 2^62.
 static_assert(2 * kCoordBits + 2 < 62, "edge C' range of the lanes' floor");
 
-LaneResult setup_lanes_avx2(const LaneSetup& s, const float* const p[3][kSetupLanes], std::uint8_t* rec0,
-                            std::size_t stride, std::uint8_t* scratch) noexcept {
+#if defined(__GNUC__)
+#define PIXLIT_LANES_INLINE __attribute__((always_inline)) inline
+#else
+#define PIXLIT_LANES_INLINE inline
+#endif
+
+// The whole set-up of a group from its vertex pointers: p[i][l] is clip-space vertex i (x, y,
+// z, w floats) of triangle l (inline in setup_group_avx2).
+PIXLIT_LANES_INLINE LaneResult lanes_body(const LaneSetup& s, const float* const p[3][kSetupLanes], std::uint8_t* rec0,
+                                          std::size_t stride, std::uint8_t* scratch) noexcept {
     const LaneVertex v0 = lane_vertex(s, p[0]);
     LaneVertex v1 = lane_vertex(s, p[1]);
     LaneVertex v2 = lane_vertex(s, p[2]);
@@ -341,6 +349,48 @@ LaneResult setup_lanes_avx2(const LaneSetup& s, const float* const p[3][kSetupLa
     _mm_storeh_pd(reinterpret_cast<double*>(dst[3] + 120), dy_hi);
 
     return LaneResult{true, count4(accepted), count4(zero_area), count4(culled)};
+}
+
+namespace {
+
+// p[i][l] = positions + ix[3 l + i] * stride for the group's 12 indices ix[0..12) (reads
+// exactly those): the products in 64-bit lanes (index < 2^32, stride < 2^31: exact), the same
+// addresses as raster.cpp's one-triangle path forms.
+template <class Index>
+inline void lane_pointers(const LaneSetup& s, const Index* ix, const float* p[3][kSetupLanes]) noexcept {
+    __m256i lo;   // indices 0..7
+    __m128i hi;   // indices 8..11
+    if constexpr (sizeof(Index) == 2) {
+        lo = _mm256_cvtepu16_epi32(_mm_loadu_si128(reinterpret_cast<const __m128i*>(ix)));
+        hi = _mm_cvtepu16_epi32(_mm_loadl_epi64(reinterpret_cast<const __m128i*>(ix + 8)));
+    } else {
+        lo = _mm256_loadu_si256(reinterpret_cast<const __m256i*>(ix));
+        hi = _mm_loadu_si128(reinterpret_cast<const __m128i*>(ix + 8));
+    }
+    // Vertex i of lanes 0..3: indices i, 3 + i, 6 + i (from lo) and 9 + i (8 + i from hi for i = 2 in lane 2).
+    const __m128i i0 = _mm_blend_epi32(_mm256_castsi256_si128(_mm256_permutevar8x32_epi32(lo, _mm256_setr_epi32(0, 3, 6, 0, 0, 0, 0, 0))),
+                                       _mm_shuffle_epi32(hi, _MM_SHUFFLE(1, 0, 0, 0)), 0x8);
+    const __m128i i1 = _mm_blend_epi32(_mm256_castsi256_si128(_mm256_permutevar8x32_epi32(lo, _mm256_setr_epi32(1, 4, 7, 0, 0, 0, 0, 0))),
+                                       _mm_shuffle_epi32(hi, _MM_SHUFFLE(2, 0, 0, 0)), 0x8);
+    const __m128i i2 = _mm_blend_epi32(_mm256_castsi256_si128(_mm256_permutevar8x32_epi32(lo, _mm256_setr_epi32(2, 5, 0, 0, 0, 0, 0, 0))),
+                                       _mm_shuffle_epi32(hi, _MM_SHUFFLE(3, 0, 0, 0)), 0xC);
+    const __m256i st = _mm256_set1_epi64x(static_cast<long long>(s.position_stride));
+    const __m256i base = _mm256_set1_epi64x(static_cast<long long>(reinterpret_cast<std::uintptr_t>(s.positions)));
+    static_assert(sizeof(const float*) == 8, "pointers in 64-bit lanes");
+    _mm256_storeu_si256(reinterpret_cast<__m256i*>(&p[0][0]), _mm256_add_epi64(base, _mm256_mul_epu32(_mm256_cvtepu32_epi64(i0), st)));
+    _mm256_storeu_si256(reinterpret_cast<__m256i*>(&p[1][0]), _mm256_add_epi64(base, _mm256_mul_epu32(_mm256_cvtepu32_epi64(i1), st)));
+    _mm256_storeu_si256(reinterpret_cast<__m256i*>(&p[2][0]), _mm256_add_epi64(base, _mm256_mul_epu32(_mm256_cvtepu32_epi64(i2), st)));
+}
+
+}  // namespace
+
+LaneResult setup_group_avx2(const LaneSetup& s, std::int32_t t, std::uint8_t* rec0, std::size_t stride,
+                            std::uint8_t* scratch) noexcept {
+    const float* p[3][kSetupLanes];
+    const std::size_t first = 3u * static_cast<std::size_t>(t);
+    if (s.index_u16 != 0) lane_pointers(s, static_cast<const std::uint16_t*>(s.indices) + first, p);
+    else lane_pointers(s, static_cast<const std::uint32_t*>(s.indices) + first, p);
+    return lanes_body(s, p, rec0, stride, scratch);
 }
 
 // The largest of p[0..count) (0 if count <= 0): raster.cpp's any_index_at_least scan, eight

@@ -24,6 +24,12 @@ struct LaneSetup {
     std::int32_t tiles_x, tile_base;
     std::uint32_t cull;                  // CullMode as a number
     std::uint32_t front_ccw;             // 1 if FrontFace::ccw
+    // The draw's indices and positions (setup_group_avx2): index k's vertex at
+    // positions + index * position_stride (position_stride < 2^31: validate()).
+    const void* indices;
+    std::uint32_t index_u16;             // 1: uint16_t indices, 0: uint32_t
+    const std::uint8_t* positions;
+    std::size_t position_stride;
 };
 
 // raster.cpp's kFastNdc (static_assert there): the fast test's bound |x|, |y| <= 4 w.
@@ -38,15 +44,17 @@ struct LaneResult {
     unsigned culled;      // RasterStats::triangles_culled
 };
 
-// p[i][l]: clip-space vertex i (x, y, z, w floats) of triangle l. If a vertex fails
-// raster.cpp's fast test (*), returns fast = false having written nothing. Records of accepted triangles go to rec0 + k * stride, k their
-// rank among the accepted; the other lanes' stores go to scratch (one record, 128 bytes).
-using LaneSetupFn = LaneResult (*)(const LaneSetup& s, const float* const p[3][kSetupLanes],
-                                   std::uint8_t* rec0, std::size_t stride, std::uint8_t* scratch);
+// Input triangles [t, t + kSetupLanes) of the draw (LaneSetup's indices and positions, the
+// vertex pointers formed in vector registers). If a vertex fails raster.cpp's fast test (*),
+// returns fast = false having written nothing. Records of accepted triangles go to rec0 + k *
+// stride, k their rank among the accepted; the other lanes' stores go to scratch (one record,
+// 128 bytes).
+using LaneGroupFn = LaneResult (*)(const LaneSetup& s, std::int32_t t, std::uint8_t* rec0, std::size_t stride,
+                                   std::uint8_t* scratch);
 
 #if PIXLIT_ENABLE_AVX2
-LaneResult setup_lanes_avx2(const LaneSetup& s, const float* const p[3][kSetupLanes], std::uint8_t* rec0,
-                            std::size_t stride, std::uint8_t* scratch) noexcept;
+LaneResult setup_group_avx2(const LaneSetup& s, std::int32_t t, std::uint8_t* rec0, std::size_t stride,
+                            std::uint8_t* scratch) noexcept;
 // The largest index of p[0..count), 0 for count <= 0 (validate()'s range check; scalar twin:
 // max_index_scalar).
 std::uint32_t max_index_avx2(const std::uint32_t* p, std::int32_t count) noexcept;

@@ -236,6 +236,24 @@ TEST_CASE("raster: draws through the lanes equal the same triangles one per draw
             CHECK(img_a.rgba == img_b.rgba);
             CHECK(std::memcmp(img_a.depth.data(), img_b.depth.data(), img_a.depth.size() * sizeof(float)) == 0);
             CHECK(same_stats(ra.r.stats(), rb.r.stats()));
+            {
+                // The same draw with uint16_t indices (the lanes' other index load).
+                Image img_c(200, 120);
+                const DepthView dvc = img_c.depth_view();
+                const std::vector<std::uint16_t> idx16(m.idx.begin(), m.idx.end());
+                REQUIRE(m.idx.size() < 65536u);
+                TestRasterizer rc(big);
+#if PIXLIT_HAVE_THREADS
+                REQUIRE(rc.r.set_threads(threads) == Status::ok);
+#endif
+                pr::DrawCall c16 = make_call(m, img_c.color(), &dvc, st);
+                c16.indices.indices = idx16.data();
+                c16.indices.type = pr::IndexType::u16;
+                REQUIRE(draw_flat(rc.r, c16, 0xFF3366CCu) == Status::ok);
+                CHECK(img_c.rgba == img_a.rgba);
+                CHECK(std::memcmp(img_c.depth.data(), img_a.depth.data(), img_a.depth.size() * sizeof(float)) == 0);
+                CHECK(same_stats(rc.r.stats(), rb.r.stats()));
+            }
             CHECK(rb.r.stats().triangles_setup > 0);
             if ((round & 1) != 0) {
                 CAPTURE(rb.r.stats().triangles_setup);
