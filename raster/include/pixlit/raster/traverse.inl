@@ -1120,40 +1120,40 @@ inline std::int32_t small_paint_boxes(SmallJob& sj, std::int32_t ti) {
     const std::size_t stride = static_cast<std::size_t>(job.record_stride);
     const std::int32_t x0 = job.x0, y0 = job.y0, x1 = job.x1, y1 = job.y1;
     SmallCounts n;
-    // The lane counts are reduced every kLaneCountBoxes triangles (their bound) and at the end:
-    // the triangles go in chunks of at most that many, so that a triangle tests only its
-    // chunk's end (-3 instructions a small triangle on AVX2).
-    while (ti < count) {
-        const std::int32_t end =
-            kSmallLaneCounts<DK, true> && count - ti > kLaneCountBoxes ? ti + kLaneCountBoxes : count;
-        for (; ti < end; ++ti) {
-            const auto* tri = reinterpret_cast<const pr::TriangleRecord*>(records + bins[ti] * stride);
-#if defined(__GNUC__)
-            // Records are visited in bin order, scattered over the arena: fetch ahead (the first
-            // line only: a painting kernel reads no plane).
-            if (ti + kPrefetchRecords < count) __builtin_prefetch(records + bins[ti + kPrefetchRecords] * stride);
-#endif
-            const std::int32_t rx0 = tri->min_x > x0 ? tri->min_x : x0;
-            const std::int32_t ry0 = tri->min_y > y0 ? tri->min_y : y0;
-            const std::int32_t rx1 = tri->max_x + 1 < x1 ? tri->max_x + 1 : x1;
-            const std::int32_t ry1 = tri->max_y + 1 < y1 ? tri->max_y + 1 : y1;
-            if (rx0 >= rx1 || ry0 >= ry1) continue;
-            // Blocks start at the box (not at a multiple of kN in the tile: fewer blocks, e.g. one
-            // for a box of at most kN columns), moved left as far as needed to end inside the job
-            // rectangle. Same bytes: every lane of [bx_begin, bx_begin + nb kN) is inside the job
-            // rectangle (written by this thread only: whole-vector blends) and in the tile, where
-            // the int32 edge values are exact (raster.h), and z is (t + dy j) + dx fl(o + i) with
-            // o + i the lane's offset in the tile, as for aligned blocks.
-            const std::int32_t nb = static_cast<std::int32_t>(static_cast<std::uint32_t>(rx1 - rx0 + kN - 1) / kN);
-            const std::int32_t bx_begin = rx0 + nb * kN <= x1 ? rx0 : x1 - nb * kN;
-            // (No chunk bound: a painting pass writes no RowMasks.)
-            if (!tri->small || nb > kSmallBlocks || bx_begin < x0) break;
-            if (nb == 1) small_box<DK, F, true, true, Write>(c, *tri, bx_begin, 1, ry0, ry1 - ry0, n);
-            else small_box<DK, F, true, false, Write>(c, *tri, bx_begin, nb, ry0, ry1 - ry0, n);
+    // The lane counts are reduced every kLaneCountBoxes triangles (their bound) and at the end.
+    std::int32_t reduce_at = count - ti > kLaneCountBoxes ? ti + kLaneCountBoxes : count;
+    for (; ti < count; ++ti) {
+        if constexpr (kSmallLaneCounts<DK, true>) {
+            if (ti == reduce_at) {
+                reduce_small_counts(n);
+                reduce_at = count - ti > kLaneCountBoxes ? ti + kLaneCountBoxes : count;
+            }
         }
-        if constexpr (kSmallLaneCounts<DK, true>) reduce_small_counts(n);
-        if (ti < end) break;
+        const auto* tri = reinterpret_cast<const pr::TriangleRecord*>(records + bins[ti] * stride);
+#if defined(__GNUC__)
+        // Records are visited in bin order, scattered over the arena: fetch ahead (the first
+        // line only: a painting kernel reads no plane).
+        if (ti + kPrefetchRecords < count) __builtin_prefetch(records + bins[ti + kPrefetchRecords] * stride);
+#endif
+        const std::int32_t rx0 = tri->min_x > x0 ? tri->min_x : x0;
+        const std::int32_t ry0 = tri->min_y > y0 ? tri->min_y : y0;
+        const std::int32_t rx1 = tri->max_x + 1 < x1 ? tri->max_x + 1 : x1;
+        const std::int32_t ry1 = tri->max_y + 1 < y1 ? tri->max_y + 1 : y1;
+        if (rx0 >= rx1 || ry0 >= ry1) continue;
+        // Blocks start at the box (not at a multiple of kN in the tile: fewer blocks, e.g. one
+        // for a box of at most kN columns), moved left as far as needed to end inside the job
+        // rectangle. Same bytes: every lane of [bx_begin, bx_begin + nb kN) is inside the job
+        // rectangle (written by this thread only: whole-vector blends) and in the tile, where
+        // the int32 edge values are exact (raster.h), and z is (t + dy j) + dx fl(o + i) with
+        // o + i the lane's offset in the tile, as for aligned blocks.
+        const std::int32_t nb = static_cast<std::int32_t>(static_cast<std::uint32_t>(rx1 - rx0 + kN - 1) / kN);
+        const std::int32_t bx_begin = rx0 + nb * kN <= x1 ? rx0 : x1 - nb * kN;
+        // (No chunk bound: a painting pass writes no RowMasks.)
+        if (!tri->small || nb > kSmallBlocks || bx_begin < x0) break;
+        if (nb == 1) small_box<DK, F, true, true, Write>(c, *tri, bx_begin, 1, ry0, ry1 - ry0, n);
+        else small_box<DK, F, true, false, Write>(c, *tri, bx_begin, nb, ry0, ry1 - ry0, n);
     }
+    if constexpr (kSmallLaneCounts<DK, true>) reduce_small_counts(n);
     sj.failed += n.failed;
     sj.painted += n.painted;
     return ti;
