@@ -517,6 +517,23 @@ inline std::uint32_t depth_block(std::uint8_t* lane0, simd::M32 cover, std::uint
     return mask;
 }
 
+#if defined(__GNUC__)
+// Prefetch for writing the 64-byte lines at p + o, o = 0, 64, ... below bytes. Up to four
+// lines (a box row of at most a tile of 4-byte pixels) without a loop: one jump into the run
+// of prefetches instead of a compare and branch per line.
+PIXLIT_RASTER_INLINE void prefetch_span(const std::uint8_t* p, std::ptrdiff_t bytes) {
+    switch ((bytes + 63) >> 6) {
+        case 4: __builtin_prefetch(p + 192, 1); [[fallthrough]];
+        case 3: __builtin_prefetch(p + 128, 1); [[fallthrough]];
+        case 2: __builtin_prefetch(p + 64, 1); [[fallthrough]];
+        case 1: __builtin_prefetch(p, 1); [[fallthrough]];
+        case 0: return;
+        default: break;
+    }
+    for (std::ptrdiff_t o = 0; o < bytes; o += 64) __builtin_prefetch(p + o, 1);
+}
+#endif
+
 // Pass 1 for the rows of one chunk. Returns the number of covered lanes that failed the
 // depth test. Edges: false when every edge is trivially accepted over the box (no edge test
 // at all); true tests three edges, the trivially accepted ones replaced by a constant
@@ -525,8 +542,14 @@ inline std::uint32_t depth_block(std::uint8_t* lane0, simd::M32 cover, std::uint
 // RGBA/BGRA: the passing lanes get r.paint right here (a masked whole-vector store inside
 // the job rectangle, per lane outside it) and nothing goes to `out` or to a pass 2: the
 // bytes are those of pass 2 (which would store the same constant in the same lanes).
-template <DepthKind DK, int F, bool Edges, bool Paint = false>
-inline std::uint64_t depth_rows(RowBlocks& r, RowMasks& out) {
+//
+// Edges' code comes in two forms (depth_rows_n's Live): 1 tests edge 0 only (one live edge,
+// the common case: a mesh triangle's diagonal crossing the tile), 3 tests all three. The
+// masks are the same (the dead edges' constant is positive), with 2 ORs, 4 adds and the row
+// state of two edges less per block and row in the first.
+template <DepthKind DK, int F, int Live, bool Paint>
+inline std::uint64_t depth_rows_n(RowBlocks& r, RowMasks& out) {
+    constexpr bool Edges = Live > 0;
     constexpr std::ptrdiff_t kDepthBytes = DK == DepthKind::d16 ? 2 : 4;
     const simd::I32 lane_i = simd::iota_i32(0);
     const simd::I32 minus1 = simd::set1_i32(-1);
@@ -544,12 +567,12 @@ inline std::uint64_t depth_rows(RowBlocks& r, RowMasks& out) {
             s0 = step(r.ea[0]);
             t0 = simd::set1_i32(r.eb[0]);
         }
-        if (r.live > 1) {
+        if (Live > 1 && r.live > 1) {
             r1 = r.erow[1];
             s1 = step(r.ea[1]);
             t1 = simd::set1_i32(r.eb[1]);
         }
-        if (r.live > 2) {
+        if (Live > 1 && r.live > 2) {
             r2 = r.erow[2];
             s2 = step(r.ea[2]);
             t2 = simd::set1_i32(r.eb[2]);
@@ -622,12 +645,8 @@ inline std::uint64_t depth_rows(RowBlocks& r, RowMasks& out) {
         // Tile rows are a stride apart, which hardware prefetchers follow poorly: fetch the
         // colour and depth bytes of the row kPrefetchRows ahead.
         if (py + kPrefetchRows < pf_end) {
-            const std::uint8_t* cp = color_pf + kPrefetchRows * color_stride;
-            for (std::ptrdiff_t o = 0; o < color_bytes; o += 64) __builtin_prefetch(cp + o, 1);
-            if (depth_pf != nullptr) {
-                const std::uint8_t* dp = depth_pf + kPrefetchRows * depth_stride;
-                for (std::ptrdiff_t o = 0; o < depth_bytes; o += 64) __builtin_prefetch(dp + o, 1);
-            }
+            prefetch_span(color_pf + kPrefetchRows * color_stride, color_bytes);
+            if (depth_pf != nullptr) prefetch_span(depth_pf + kPrefetchRows * depth_stride, depth_bytes);
         }
         color_pf += color_stride;
         if (depth_pf != nullptr) depth_pf += depth_stride;
@@ -643,10 +662,14 @@ inline std::uint64_t depth_rows(RowBlocks& r, RowMasks& out) {
             simd::M32 cover = simd::mask_true();
             if (b < inner_b0 || b >= inner_b1) cover = b == 0 ? range_first : range_last;
             if constexpr (Edges) {
-                cover = cover & ((e0 | e1 | e2) > minus1);   // every e >= 0: no sign bit in the OR
+                if constexpr (Live > 1) {
+                    cover = cover & ((e0 | e1 | e2) > minus1);   // every e >= 0: no sign bit in the OR
+                    e1 = e1 + s1;
+                    e2 = e2 + s2;
+                } else {
+                    cover = cover & (e0 > minus1);
+                }
                 e0 = e0 + s0;
-                e1 = e1 + s1;
-                e2 = e2 + s2;
             }
             std::uint32_t mask = simd::movemask(cover);
             if constexpr (!Paint) cov[b] = mask;
@@ -688,10 +711,14 @@ inline std::uint64_t depth_rows(RowBlocks& r, RowMasks& out) {
             simd::M32 cover = simd::mask_true();
             std::uint32_t mask = kAll;
             if constexpr (Edges) {
-                cover = (e0 | e1 | e2) > minus1;   // every e >= 0: no sign bit in the OR
+                if constexpr (Live > 1) {
+                    cover = (e0 | e1 | e2) > minus1;   // every e >= 0: no sign bit in the OR
+                    e1 = e1 + s1;
+                    e2 = e2 + s2;
+                } else {
+                    cover = e0 > minus1;
+                }
                 e0 = e0 + s0;
-                e1 = e1 + s1;
-                e2 = e2 + s2;
                 mask = simd::movemask(cover);
                 if (mask == 0) {
                     if constexpr (!Paint) {
@@ -731,8 +758,8 @@ inline std::uint64_t depth_rows(RowBlocks& r, RowMasks& out) {
         }
         (void)passed;
         for (; b < nb; ++b) general(b);
-        if constexpr (Edges) {
-            r0 = r0 + t0;
+        if constexpr (Edges) r0 = r0 + t0;
+        if constexpr (Live > 1) {
             r1 = r1 + t1;
             r2 = r2 + t2;
         }
@@ -750,6 +777,20 @@ inline std::uint64_t depth_rows(RowBlocks& r, RowMasks& out) {
     r.depth_pf = depth_pf;
     r.py = py0 + rows;
     return failed;
+}
+
+// Pass 1 for the rows of one chunk (depth_rows_n): Edges false for no live edge, true for
+// one to three (one copy for all where PIXLIT_RASTER_SPECIALIZE is 0: code size).
+template <DepthKind DK, int F, bool Edges, bool Paint = false>
+inline std::uint64_t depth_rows(RowBlocks& r, RowMasks& out) {
+    if constexpr (!Edges) {
+        return depth_rows_n<DK, F, 0, Paint>(r, out);
+    } else {
+#if PIXLIT_RASTER_SPECIALIZE
+        if (r.live == 1) return depth_rows_n<DK, F, 1, Paint>(r, out);
+#endif
+        return depth_rows_n<DK, F, 3, Paint>(r, out);
+    }
 }
 
 // ---- Small boxes ----------------------------------------------------------------------------
@@ -1401,7 +1442,7 @@ struct ReadsDepthW<Shader, decltype(void(Shader::kReadsDepthW))> {
 // Pass 2 for the rows of one chunk: varyings, shader, colour for every block with a passing
 // lane. fb.front_facing is set by the caller. Returns the lanes shaded.
 template <class Shader>
-inline std::uint64_t shade_rows(const Shader& shader, ShadeRows& r, const RowMasks& rm,
+PIXLIT_RASTER_INLINE std::uint64_t shade_rows_body(const Shader& shader, ShadeRows& r, const RowMasks& rm,
                                                 pr::FragmentBlock<kN>& fb_shared, pr::ColorBlock<kN>& cb_shared) {
     constexpr bool kLocal = local_blocks<Shader>();
     constexpr bool kLazy = LazyVaryings<Shader>::value;
@@ -1537,6 +1578,22 @@ inline std::uint64_t shade_rows(const Shader& shader, ShadeRows& r, const RowMas
     r.crow = crow;
     r.py = py0 + rows;
     return shaded;
+}
+
+// Lazy-varying shaders (the per-pixel kernels) get pass 2 inlined into rasterize_tile
+// whatever GCC's inlining budget says (one call site: no code growth). GCC had left it out
+// of line for the AVX2 trilinear texel-matrix float_exact kernel: 767.3 instructions a
+// 16-lane block in pass 2 (752.8 of them in shade_rows) against 740.4 inlined. Other
+// shaders: GCC decides, as before.
+template <class Shader, std::enable_if_t<LazyVaryings<Shader>::value, int> = 0>
+PIXLIT_RASTER_INLINE std::uint64_t shade_rows(const Shader& shader, ShadeRows& r, const RowMasks& rm,
+                                              pr::FragmentBlock<kN>& fb, pr::ColorBlock<kN>& cb) {
+    return shade_rows_body(shader, r, rm, fb, cb);
+}
+template <class Shader, std::enable_if_t<!LazyVaryings<Shader>::value, int> = 0>
+inline std::uint64_t shade_rows(const Shader& shader, ShadeRows& r, const RowMasks& rm, pr::FragmentBlock<kN>& fb,
+                                pr::ColorBlock<kN>& cb) {
+    return shade_rows_body(shader, r, rm, fb, cb);
 }
 
 #if defined(__GNUC__)
