@@ -1161,20 +1161,26 @@ inline std::int32_t small_paint_boxes(SmallJob& sj, std::int32_t ti) {
     const std::size_t stride = static_cast<std::size_t>(job.record_stride);
     const std::int32_t x0 = job.x0, y0 = job.y0, x1 = job.x1, y1 = job.y1;
     SmallCounts n;
-    // The lane counts are reduced every kLaneCountBoxes triangles (their bound) and at the end.
-    std::int32_t reduce_at = count - ti > kLaneCountBoxes ? ti + kLaneCountBoxes : count;
-    for (; ti < count; ++ti) {
+    // Bin entries by pointer (no index kept beside it): the loop's end, the last entry that
+    // fetches ahead (ti + kPrefetchRecords < count) and the next lane-count reduction (every
+    // kLaneCountBoxes triangles, their bound, and at the end).
+    const std::uint32_t* bin = bins + ti;
+    const std::uint32_t* const bin_end = bins + count;
+    const std::uint32_t* const prefetch_end = count - ti > kPrefetchRecords ? bin_end - kPrefetchRecords : bin;
+    const std::uint32_t* reduce_at = count - ti > kLaneCountBoxes ? bin + kLaneCountBoxes : bin_end;
+    (void)prefetch_end;
+    for (; bin != bin_end; ++bin) {
         if constexpr (kSmallLaneCounts<DK, true>) {
-            if (ti == reduce_at) {
+            if (bin == reduce_at) {
                 reduce_small_counts(n);
-                reduce_at = count - ti > kLaneCountBoxes ? ti + kLaneCountBoxes : count;
+                reduce_at = bin_end - bin > kLaneCountBoxes ? bin + kLaneCountBoxes : bin_end;
             }
         }
-        const auto* tri = reinterpret_cast<const pr::TriangleRecord*>(records + bins[ti] * stride);
+        const auto* tri = reinterpret_cast<const pr::TriangleRecord*>(records + *bin * stride);
 #if defined(__GNUC__)
         // Records are visited in bin order, scattered over the arena: fetch ahead (the first
         // line only: a painting kernel reads no plane).
-        if (ti + kPrefetchRecords < count) __builtin_prefetch(records + bins[ti + kPrefetchRecords] * stride);
+        if (bin < prefetch_end) __builtin_prefetch(records + bin[kPrefetchRecords] * stride);
 #endif
         const std::int32_t rx0 = tri->min_x > x0 ? tri->min_x : x0;
         const std::int32_t ry0 = tri->min_y > y0 ? tri->min_y : y0;
@@ -1188,7 +1194,9 @@ inline std::int32_t small_paint_boxes(SmallJob& sj, std::int32_t ti) {
         // the int32 edge values are exact (raster.h), and z is (t + dy j) + dx fl(o + i) with
         // o + i the lane's offset in the tile, as for aligned blocks.
         const std::int32_t nb = static_cast<std::int32_t>(static_cast<std::uint32_t>(rx1 - rx0 + kN - 1) / kN);
-        const std::int32_t bx_begin = rx0 + nb * kN <= x1 ? rx0 : x1 - nb * kN;
+        // (rx0 + nb kN <= x1 as rx0 <= x1 - nb kN: a minimum.)
+        const std::int32_t bx_last = x1 - nb * kN;
+        const std::int32_t bx_begin = rx0 < bx_last ? rx0 : bx_last;
         // (No chunk bound: a painting pass writes no RowMasks.)
         if (!tri->small || nb > kSmallBlocks || bx_begin < x0) break;
         if (nb == 1) small_box<DK, F, true, true, Write>(c, *tri, bx_begin, 1, ry0, ry1 - ry0, n);
@@ -1197,7 +1205,7 @@ inline std::int32_t small_paint_boxes(SmallJob& sj, std::int32_t ti) {
     if constexpr (kSmallLaneCounts<DK, true>) reduce_small_counts(n);
     sj.failed += n.failed;
     sj.painted += n.painted;
-    return ti;
+    return static_cast<std::int32_t>(bin - bins);
 }
 
 template <DepthKind DK, int F>
