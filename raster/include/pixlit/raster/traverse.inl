@@ -1042,13 +1042,20 @@ PIXLIT_RASTER_INLINE void small_box(const SmallCtx<DK>& c, const pr::TriangleRec
         using RowF = typename RowFloat<kAvx2Lanes>::type;
         RowF fj = row_splat(static_cast<float>(j0), RowF{});
         const RowF zt_r = row_splat(zt, RowF{}), zdy_r = row_splat(zdy, RowF{}), one = row_splat(1.0f, RowF{});
-        // Paint: the loop ends at the colour address past the last row (an integer: that
-        // address may lie outside the buffer), so that no row counter is kept.
+        // Paint: on the vector ISAs the rows are counted down (a subtract and a branch a row,
+        // as the compare with an end address, without forming that address per box: AVX2 -1.1
+        // and SSE2 -1.1 instructions a small triangle); the scalar lanes' loop ends at the
+        // colour address past the last row (an integer: that address may lie outside the
+        // buffer), as the countdown there cost +121 (GCC's allocation of those registers).
+        constexpr bool kCountdown = Paint && simd::kIsa != ::pixlit::Isa::scalar;
+        std::int32_t rows_left = rows;
         const std::uintptr_t color_end =
-            Paint ? reinterpret_cast<std::uintptr_t>(color) +
-                        static_cast<std::uintptr_t>(static_cast<std::ptrdiff_t>(rows) * color_stride)
-                  : 0;
-        for (std::int32_t row = 0; Paint ? reinterpret_cast<std::uintptr_t>(color) != color_end : row < rows; ++row) {
+            Paint && !kCountdown ? reinterpret_cast<std::uintptr_t>(color) +
+                                       static_cast<std::uintptr_t>(static_cast<std::ptrdiff_t>(rows) * color_stride)
+                                 : 0;
+        for (std::int32_t row = 0;
+             kCountdown ? rows_left != 0 : Paint ? reinterpret_cast<std::uintptr_t>(color) != color_end : row < rows;
+             ++row) {
             // The row term as depth_rows forms it: zt + zdy * fl(py - tile_y).
             const simd::F32 zrow = row_splat(zt_r + zdy_r * fj, simd::F32{});
             fj = fj + one;
@@ -1099,6 +1106,7 @@ PIXLIT_RASTER_INLINE void small_box(const SmallCtx<DK>& c, const pr::TriangleRec
             r2 = r2 + t2;
             if constexpr (DK != DepthKind::none) depth += depth_stride;
             if constexpr (Paint) color += color_stride;
+            if constexpr (kCountdown) --rows_left;
         }
     };
     if (OneRow || nb == 1) run(OneBlock{});
