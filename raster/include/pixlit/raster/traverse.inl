@@ -888,12 +888,16 @@ PIXLIT_RASTER_INLINE SmallCtx<DK> small_ctx(const SmallJob& sj) {
 // Lane counts of small boxes. Painting with a depth buffer, small_box counts per lane in
 // vectors (one subtract a block for the uncovered lanes and one for the passing ones, where a
 // movemask, a popcount and an add each took three), reduced by small_paint_run or small_rows:
-// covered = lanes - uncovered, failed = covered - passed. Otherwise it adds to failed and
-// painted directly. A lane counter grows by at most kSmallBlocks a row, kTileSize kSmallBlocks
-// a box; kLaneCountBoxes boxes between reductions keep it below 2^31.
+// covered = lanes - uncovered, failed = covered - passed. On AVX2 (kSmallCountCovered) the
+// covered lanes are counted instead (the edge test's mask as it is, no box total of lanes: -4
+// instructions a box). Otherwise it adds to failed and painted directly. A lane counter grows
+// by at most kSmallBlocks a row, kTileSize kSmallBlocks a box; kLaneCountBoxes boxes between
+// reductions keep it below 2^31.
+inline constexpr bool kSmallCountCovered = simd::kIsa == ::pixlit::Isa::avx2;
 struct SmallCounts {
     std::uint64_t failed = 0, painted = 0;
-    std::uint64_t lanes = 0;   // lanes of the boxes counted in the vectors
+    std::uint64_t lanes = 0;   // lanes of the boxes counted in the vectors (not kSmallCountCovered)
+    // Per lane: uncovered lanes (covered ones where kSmallCountCovered), passing lanes.
     simd::I32 uncovered = simd::set1_i32(0), passed = simd::set1_i32(0);
 };
 inline constexpr std::int32_t kLaneCountBoxes = 1 << 20;
@@ -913,7 +917,8 @@ PIXLIT_RASTER_INLINE void reduce_small_counts(SmallCounts& n) {
         uncovered += static_cast<std::uint32_t>(u[i]);
         passed += static_cast<std::uint32_t>(p[i]);
     }
-    n.failed += n.lanes - uncovered - passed;
+    if constexpr (kSmallCountCovered) n.failed += uncovered - passed;   // (covered - passed)
+    else n.failed += n.lanes - uncovered - passed;
     n.painted += passed;
     n.lanes = 0;
     n.uncovered = simd::set1_i32(0);
@@ -928,6 +933,15 @@ inline constexpr bool kAvx2Lanes = simd::kIsa == ::pixlit::Isa::avx2;
 PIXLIT_RASTER_INLINE float row_splat(float x, float) { return x; }
 PIXLIT_RASTER_INLINE simd::F32 row_splat(float x, simd::F32) { return simd::set1_f32(x); }
 PIXLIT_RASTER_INLINE simd::F32 row_splat(simd::F32 x, simd::F32) { return x; }
+// x, its value hidden from the compiler where Hide (GCC and Clang: an empty asm that may
+// change the register), so that a compare with it is not rewritten.
+template <bool Hide, class V>
+PIXLIT_RASTER_INLINE V hide_value(V x) {
+#if defined(__GNUC__)
+    if constexpr (Hide) __asm__("" : "+x"(x.v));
+#endif
+    return x;
+}
 template <bool Lanes>
 struct RowFloat {
     using type = float;
@@ -1026,6 +1040,9 @@ PIXLIT_RASTER_INLINE void small_box(const SmallCtx<DK>& c, const pr::TriangleRec
     constexpr bool kCountCovered = kFastPopcount && DK != DepthKind::none && !kLaneCounts;
     // (The depth test of a Full block ignores its input mask: it is the pass mask's.)
     const simd::I32 zero = simd::set1_i32(0);
+    // (-1 hidden where the covered lanes are counted: GCC rewrote `> -1` as `>= 0`, a min and
+    // a compare on AVX2.)
+    const simd::I32 minus1_cover = hide_value<kLaneCounts && kSmallCountCovered>(minus1);
     simd::I32 uncovered_v = counts.uncovered, passed_v = counts.passed;
     std::uint64_t failed = 0, painted = 0, covered = 0, passed = 0;
     const std::int32_t j0 = ry0 - c.tile_y;
@@ -1067,7 +1084,10 @@ PIXLIT_RASTER_INLINE void small_box(const SmallCtx<DK>& c, const pr::TriangleRec
                 // a min and a compare on AVX2): the complement folds into the depth test's AND.
                 simd::M32 cover;
                 std::uint32_t mask = 0;
-                if constexpr (kLaneCounts) {
+                if constexpr (kLaneCounts && kSmallCountCovered) {
+                    cover = (e0 | e1 | e2) > minus1_cover;
+                    uncovered_v = uncovered_v - simd::as_i32(cover);   // the covered lanes
+                } else if constexpr (kLaneCounts) {
                     const simd::M32 out = (e0 | e1 | e2) < zero;
                     cover = ~out;
                     uncovered_v = uncovered_v - simd::as_i32(out);
@@ -1120,10 +1140,12 @@ PIXLIT_RASTER_INLINE void small_box(const SmallCtx<DK>& c, const pr::TriangleRec
     (void)out_pass;
     (void)out_z;
     (void)zero;
+    (void)minus1_cover;
     if constexpr (kLaneCounts) {
         counts.uncovered = uncovered_v;
         counts.passed = passed_v;
-        counts.lanes += static_cast<std::uint64_t>(rows) * static_cast<std::uint64_t>(nb) * static_cast<std::uint64_t>(kN);
+        if constexpr (!kSmallCountCovered)
+            counts.lanes += static_cast<std::uint64_t>(rows) * static_cast<std::uint64_t>(nb) * static_cast<std::uint64_t>(kN);
     } else {
         (void)uncovered_v;
         (void)passed_v;
