@@ -993,9 +993,22 @@ PIXLIT_RASTER_INLINE void small_box(const SmallCtx<DK>& c, const pr::TriangleRec
     // The z plane of the triangle's first tile was formed at setup (same operations); other
     // tiles evaluate it here.
     float zt, zdx, zdy;
-    // (tri.min_x >> kTileShift) * kTileSize == tile_x, tile_x a multiple of kTileSize.
-    if (static_cast<std::uint32_t>(tri.min_x - c.tile_x) < static_cast<std::uint32_t>(pr::kTileSize) &&
-        static_cast<std::uint32_t>(tri.min_y - c.tile_y) < static_cast<std::uint32_t>(pr::kTileSize)) {
+    // Painting on the vector ISAs: taken where pixel (min_x, min_y) is a lane of the box's
+    // first block in its first row (min_y - ry0 is 0 or negative: ry0 >= min_y): such a lane
+    // lies in the job rectangle, hence in this tile, the record's. Other boxes of the first
+    // tile (one starting right of min_x or below min_y, in a narrower job rectangle) evaluate
+    // the plane here: the same operations, the same values. The test does not read the tile's
+    // origin (AVX2 -5.5, SSE2 -6 instructions a small triangle; the scalar lanes +141, GCC's
+    // allocation, so they and small_rows' aligned blocks keep the tile test:
+    // (tri.min_x >> kTileShift) * kTileSize == tile_x, tile_x a multiple of kTileSize).
+    constexpr bool kBoxPlaneTest = Paint && simd::kIsa != ::pixlit::Isa::scalar;
+    const bool first_tile =
+        kBoxPlaneTest
+            ? (static_cast<std::uint32_t>(tri.min_x - bx_begin) | static_cast<std::uint32_t>(tri.min_y - ry0)) <
+                  static_cast<std::uint32_t>(kN)
+            : static_cast<std::uint32_t>(tri.min_x - c.tile_x) < static_cast<std::uint32_t>(pr::kTileSize) &&
+                  static_cast<std::uint32_t>(tri.min_y - c.tile_y) < static_cast<std::uint32_t>(pr::kTileSize);
+    if (first_tile) {
         zt = tri.zt;
         zdx = tri.zdx;
         zdy = tri.zdy;
