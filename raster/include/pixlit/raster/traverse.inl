@@ -933,15 +933,10 @@ inline constexpr bool kAvx2Lanes = simd::kIsa == ::pixlit::Isa::avx2;
 PIXLIT_RASTER_INLINE float row_splat(float x, float) { return x; }
 PIXLIT_RASTER_INLINE simd::F32 row_splat(float x, simd::F32) { return simd::set1_f32(x); }
 PIXLIT_RASTER_INLINE simd::F32 row_splat(simd::F32 x, simd::F32) { return x; }
-// x, its value hidden from the compiler where Hide (GCC and Clang: an empty asm that may
-// change the register), so that a compare with it is not rewritten.
-template <bool Hide, class V>
-PIXLIT_RASTER_INLINE V hide_value(V x) {
-#if defined(__GNUC__)
-    if constexpr (Hide) __asm__("" : "+x"(x.v));
-#endif
-    return x;
-}
+// -1 in every lane, read from memory by the covered-lane count (small_box).
+alignas(64) inline constexpr std::int32_t kMinusOnes[16] = {-1, -1, -1, -1, -1, -1, -1, -1,
+                                                          -1, -1, -1, -1, -1, -1, -1, -1};
+static_assert(kN <= 16, "kMinusOnes holds a vector");
 template <bool Lanes>
 struct RowFloat {
     using type = float;
@@ -1053,9 +1048,14 @@ PIXLIT_RASTER_INLINE void small_box(const SmallCtx<DK>& c, const pr::TriangleRec
     constexpr bool kCountCovered = kFastPopcount && DK != DepthKind::none && !kLaneCounts;
     // (The depth test of a Full block ignores its input mask: it is the pass mask's.)
     const simd::I32 zero = simd::set1_i32(0);
-    // (-1 hidden where the covered lanes are counted: GCC rewrote `> -1` as `>= 0`, a min and
-    // a compare on AVX2.)
-    const simd::I32 minus1_cover = hide_value<kLaneCounts && kSmallCountCovered>(minus1);
+    // Where the covered lanes are counted, -1 is read each row through a pointer hidden from
+    // GCC (an empty asm): with its value known GCC rewrote `> -1` as `>= 0` (a min and a
+    // compare on AVX2), and with the value in a register the row steps were spilled (a memory
+    // operand of the compare instead: -2.2 instructions a small triangle).
+    const std::int32_t* minus1_p = kMinusOnes;
+#if defined(__GNUC__)
+    if constexpr (kLaneCounts && kSmallCountCovered) __asm__("" : "+r"(minus1_p));
+#endif
     simd::I32 uncovered_v = counts.uncovered, passed_v = counts.passed;
     std::uint64_t failed = 0, painted = 0, covered = 0, passed = 0;
     const std::int32_t j0 = ry0 - c.tile_y;
@@ -1098,7 +1098,7 @@ PIXLIT_RASTER_INLINE void small_box(const SmallCtx<DK>& c, const pr::TriangleRec
                 simd::M32 cover;
                 std::uint32_t mask = 0;
                 if constexpr (kLaneCounts && kSmallCountCovered) {
-                    cover = (e0 | e1 | e2) > minus1_cover;
+                    cover = (e0 | e1 | e2) > simd::load_i32(minus1_p);
                     uncovered_v = uncovered_v - simd::as_i32(cover);   // the covered lanes
                 } else if constexpr (kLaneCounts) {
                     const simd::M32 out = (e0 | e1 | e2) < zero;
@@ -1153,7 +1153,7 @@ PIXLIT_RASTER_INLINE void small_box(const SmallCtx<DK>& c, const pr::TriangleRec
     (void)out_pass;
     (void)out_z;
     (void)zero;
-    (void)minus1_cover;
+    (void)minus1_p;
     if constexpr (kLaneCounts) {
         counts.uncovered = uncovered_v;
         counts.passed = passed_v;
