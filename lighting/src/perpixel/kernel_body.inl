@@ -263,10 +263,15 @@ inline void wrap_bilinear(F u, std::int32_t size, I& i0, I& i1, F& frac) {
 // width >= 2 and both texels lie in one row), one 64-bit gather fetches a lane's (x0, x1)
 // pair, halving the gathered elements (perf: the 8-wide 32-bit gathers were about half of
 // bilinear_float's time). Other blocks take the four 32-bit gathers.
-inline void gather_taps1(const std::int32_t* base, simd1::I32 r0, simd1::I32 r1, simd1::I32 x0, simd1::I32 x1,
+// x1 (the wrap of x0 + 1) is x0 + 1 unless x0 is width - 1, so the test reads x0 alone and
+// x1 is formed (wrap_index1's integers) only on the blocks that fall back.
+inline void gather_taps1(const std::int32_t* base, simd1::I32 r0, simd1::I32 r1, simd1::I32 x0, std::int32_t width,
                          simd1::I32& t00, simd1::I32& t10, simd1::I32& t01, simd1::I32& t11) {
-    const __m256i next = _mm256_cmpeq_epi32(x1.v, _mm256_add_epi32(x0.v, _mm256_set1_epi32(1)));
-    if (_mm256_movemask_epi8(next) != -1) {
+    const __m256i last = _mm256_cmpeq_epi32(x0.v, _mm256_set1_epi32(width - 1));
+    if (_mm256_movemask_epi8(last) != 0) {
+        simd1::I32 x1;
+        x1.v = _mm256_add_epi32(x0.v, _mm256_set1_epi32(1));
+        x1.v = _mm256_min_epu32(x1.v, _mm256_sub_epi32(x1.v, _mm256_set1_epi32(width)));
         // Little-endian only (AVX2): texel_gather is the plain 32-bit gather.
         t00 = simd1::gather_i32(base, r0 + x0);
         t10 = simd1::gather_i32(base, r0 + x1);
@@ -292,18 +297,42 @@ inline void gather_taps1(const std::int32_t* base, simd1::I32 r0, simd1::I32 r1,
     t01.v = _mm256_castps_si256(_mm256_shuffle_ps(c, d, _MM_SHUFFLE(2, 0, 2, 0)));
     t11.v = _mm256_castps_si256(_mm256_shuffle_ps(c, d, _MM_SHUFFLE(3, 1, 3, 1)));
 }
+// x1 is not read (gather_taps1 forms it where needed; GCC drops the caller's).
 template <class IV>
-inline void gather_taps(const std::int32_t* base, IV r0, IV r1, IV x0, IV x1, IV& t00, IV& t10, IV& t01, IV& t11) {
+inline void gather_taps(const std::int32_t* base, IV r0, IV r1, IV x0, IV, std::int32_t width, IV& t00, IV& t10,
+                        IV& t01, IV& t11) {
     if constexpr (kPaired) {
-        gather_taps1(base, r0.lo, r1.lo, x0.lo, x1.lo, t00.lo, t10.lo, t01.lo, t11.lo);
-        gather_taps1(base, r0.hi, r1.hi, x0.hi, x1.hi, t00.hi, t10.hi, t01.hi, t11.hi);
+        gather_taps1(base, r0.lo, r1.lo, x0.lo, width, t00.lo, t10.lo, t01.lo, t11.lo);
+        gather_taps1(base, r0.hi, r1.hi, x0.hi, width, t00.hi, t10.hi, t01.hi, t11.hi);
     } else {
-        gather_taps1(base, r0, r1, x0, x1, t00, t10, t01, t11);
+        gather_taps1(base, r0, r1, x0, width, t00, t10, t01, t11);
+    }
+}
+// Row offsets r0 = y0 stride and r1 = y1 stride, y1 the wrap of y0 + 1: r1 is r0 + stride
+// unless that is height stride (y0 = height - 1), then 0, formed as an unsigned minimum as
+// in wrap_index1 (one multiply instead of two; y1 is not read). Exact for height stride <
+// 2^32, which holds wherever the gathers' int32 texel indices do.
+template <class IV>
+inline void row_offsets(IV y0, IV, std::int32_t stride, std::int32_t height, IV& r0, IV& r1) {
+    r0 = simd::mullo(y0, splat_i(stride));
+    const std::int32_t end = static_cast<std::int32_t>(static_cast<std::uint32_t>(height) * static_cast<std::uint32_t>(stride));
+    const IV n = r0 + splat_i(stride);
+    if constexpr (kPaired) {
+        r1.lo.v = _mm256_min_epu32(n.lo.v, _mm256_sub_epi32(n.lo.v, _mm256_set1_epi32(end)));
+        r1.hi.v = _mm256_min_epu32(n.hi.v, _mm256_sub_epi32(n.hi.v, _mm256_set1_epi32(end)));
+    } else {
+        r1.v = _mm256_min_epu32(n.v, _mm256_sub_epi32(n.v, _mm256_set1_epi32(end)));
     }
 }
 #else
 template <class IV>
-inline void gather_taps(const std::int32_t* base, IV r0, IV r1, IV x0, IV x1, IV& t00, IV& t10, IV& t01, IV& t11) {
+inline void row_offsets(IV y0, IV y1, std::int32_t stride, std::int32_t, IV& r0, IV& r1) {
+    r0 = simd::mullo(y0, splat_i(stride));
+    r1 = simd::mullo(y1, splat_i(stride));
+}
+template <class IV>
+inline void gather_taps(const std::int32_t* base, IV r0, IV r1, IV x0, IV x1, std::int32_t, IV& t00, IV& t10, IV& t01,
+                        IV& t11) {
     t00 = texel_gather(base, r0 + x0);
     t10 = texel_gather(base, r0 + x1);
     t01 = texel_gather(base, r1 + x0);
@@ -314,9 +343,9 @@ inline void gather_taps(const std::int32_t* base, IV r0, IV r1, IV x0, IV x1, IV
 // channel() of one block of the ISA, as a float.
 #if defined(PIXLIT_PLATFORM_SIMD_AVX2_H)
 // AVX2: byte c of each word moved to its low byte, the others zeroed, by one byte shuffle
-// (instead of a shift and a mask; channel 0 stays the mask): the same integer.
+// (instead of a shift and a mask; channel 0 too: its mask was rebuilt in a register on every
+// block, 3 instructions, where the shuffle reads a constant): the same integer.
 PIXLIT_SIMD_INLINE simd1::F32 channel_f1(simd1::I32 texel, int c) {
-    if (c == 0) return simd1::to_f32(texel & simd1::set1_i32(255));
     const std::int32_t z = static_cast<std::int32_t>(0x80808000u);   // 0x80: a zero byte
     const __m256i pick = _mm256_add_epi32(_mm256_set1_epi32(z), _mm256_setr_epi32(0, 4, 8, 12, 0, 4, 8, 12));
     const __m256i lane = _mm256_add_epi32(pick, _mm256_set1_epi32(c));
@@ -383,9 +412,10 @@ PIXLIT_SIMD_INLINE void bilinear_float(const pl::KernelTexture& t, F u, F v, F* 
     F fx, fy;
     wrap_bilinear(u, t.width, x0, x1, fx);
     wrap_bilinear(v, t.height, y0, y1, fy);
-    const I r0 = simd::mullo(y0, splat_i(t.stride_texels)), r1 = simd::mullo(y1, splat_i(t.stride_texels));
+    I r0, r1;
+    row_offsets(y0, y1, t.stride_texels, t.height, r0, r1);
     I t00, t10, t01, t11;
-    gather_taps(base, r0, r1, x0, x1, t00, t10, t01, t11);
+    gather_taps(base, r0, r1, x0, x1, t.width, t00, t10, t01, t11);
     bilinear_taps<NC>(t00, t10, t01, t11, fx, fy, out);
 }
 
@@ -503,9 +533,10 @@ PIXLIT_PP_HOT void fetch_bytes(const pl::KernelTexture& t, pl::TexFilter filter,
     const I iwx = splat_i(256) - wx, iwy = splat_i(256) - wy;
     const I w00 = simd::mullo(iwx, iwy), w10 = simd::mullo(wx, iwy);
     const I w01 = simd::mullo(iwx, wy), w11 = simd::mullo(wx, wy);
-    const I r0 = simd::mullo(y0, splat_i(t.stride_texels)), r1 = simd::mullo(y1, splat_i(t.stride_texels));
+    I r0, r1;
+    row_offsets(y0, y1, t.stride_texels, t.height, r0, r1);
     I t00, t10, t01, t11;
-    gather_taps(base, r0, r1, x0, x1, t00, t10, t01, t11);
+    gather_taps(base, r0, r1, x0, x1, t.width, t00, t10, t01, t11);
     for (int c = 0; c < 4; ++c) {
         const I s = simd::mullo(channel(t00, c), w00) + simd::mullo(channel(t10, c), w10) +
                     simd::mullo(channel(t01, c), w01) + simd::mullo(channel(t11, c), w11);
@@ -751,10 +782,15 @@ struct PerPixelShader {
                                              const pl::KernelMips& m, const B& in, F* out, std::uint32_t magnify_bit) {
         const F tu = load_v(in, kLay.uv), tv = load_v(in, kLay.uv + 1);
         if constexpr (Deriv) {
+            // Proved for the chunk (row_facts sets the bit for trilinear draws only):
+            // fetch_float_mip's level-0 branch without the lod, and without reloading the
+            // filter on every block.
+            if (proved_fact(in, magnify_bit)) {
+                bilinear_float<NC>(m.level[0], tu, tv, out);
+                return;
+            }
             if (uu.filter == pl::TexFilter::trilinear) {
-                // Proved for the chunk: fetch_float_mip's level-0 branch without the lod.
-                if (proved_fact(in, magnify_bit)) bilinear_float<NC>(m.level[0], tu, tv, out);
-                else fetch_float_mip<NC>(m, in, kLay.uv, tu, tv, out);
+                fetch_float_mip<NC>(m, in, kLay.uv, tu, tv, out);
                 return;
             }
         }
@@ -919,20 +955,26 @@ struct PerPixelShader {
             const F ndl = kDeferN ? dot(n, l) * n_inv : dot(n, l);
             F lit = simd::max(ndl, splat(0.0f));
             F ss = splat(1.0f);
+            // ss is exactly 1 (no self-shadowing, or saturated): its products are skipped
+            // (x 1 is x, NaNs included), which GCC cannot see once ss is a phi of 1 and the
+            // computed term (2 multiplies a block less).
+            bool ss_one = true;
             if constexpr (has(pl::kFeatSelfShadow)) {
                 // s = clamp(scale * L . N / |N|, 0, 1) is exactly 1 on every covered lane when
                 // scale^2 (L . N)^2 >= |N|^2 (1 + 2^-10) and L . N > 0: the rounding of the
                 // normalised form (a few ulp, amplified by cancellation at most
                 // |N| / (L . N) <= scale <= 64 times: < 2e-5) is far below the 2^-11 margin,
                 // so the block skips N's normalisation and gets the bits it would have computed.
-                const F scl = splat(uu.self_shadow_scale);
+                // The chunk's proof first: self_shadow_saturates holds only for 0 < scale <= 64,
+                // so a block with the fact set skips the per-block tests of the scale (the
+                // uniforms are reloaded on every block: the colour stores may alias them).
                 bool saturated = false;
                 if (kTm && K.rung == pl::Rung::none && proved_fact(in, kSelfShadowSaturated << i)) {
                     saturated = true;   // clamp01 of a product >= 1 (self_shadow_unit)
-                } else if (!have_n_geom && uu.self_shadow_scale > 0.0f && uu.self_shadow_scale <= 64.0f &&
-                    proved_fact(in, kSelfShadowSaturated << i)) {
+                } else if (!have_n_geom && proved_fact(in, kSelfShadowSaturated << i)) {
                     saturated = true;   // proved for the chunk (self_shadow_saturates)
                 } else if (!have_n_geom && uu.self_shadow_scale > 0.0f && uu.self_shadow_scale <= 64.0f) {
+                    const F scl = splat(uu.self_shadow_scale);
                     // Formed here, not with the rows: it is not live across the fetch.
                     const F n_row_len2 = dot(n_row, n_row);
                     const F dr = dot(n_row, l);
@@ -941,9 +983,8 @@ struct PerPixelShader {
                                   (n_row_len2 >= splat(1e-20f));
                     saturated = (simd::movemask(sat) & in.mask) == in.mask;
                 }
-                if (saturated) {
-                    ss = splat(1.0f);
-                } else {
+                ss_one = saturated;
+                if (!saturated) {
                     if (!have_n_geom) {
                         n_geom = normalize_float<pl::Rung::float_exact>(n_row);
                         have_n_geom = true;
@@ -951,10 +992,10 @@ struct PerPixelShader {
                     // Surface-local n_geom is (0, 0, 1): its dot is (0 l.x + 0 l.y) + l.z,
                     // which is l.z for finite l.x, l.y except that -0 may become +0, and
                     // clamp01's max(x, 0) gives +0 for either zero on every ISA.
-                    ss = clamp01(scl * (kTm ? dot(n_geom, l) : l.z));
+                    ss = clamp01(splat(uu.self_shadow_scale) * (kTm ? dot(n_geom, l) : l.z));
                 }
             }
-            lit = lit * ss;
+            if (!ss_one) lit = lit * ss;
             for (int c = 0; c < 3; ++c)
                 pri[c] = pri[c] + att * (splat(lt.ambient[c]) + lit * splat(lt.diffuse[c]));
             if constexpr (has(pl::kFeatSpecular)) {
@@ -965,7 +1006,7 @@ struct PerPixelShader {
                 else h = half_vector(uu, l, view);
                 const F ndh = simd::max(kDeferN ? dot(n, h) * n_inv : dot(n, h), splat(0.0f));
                 F sp = pow_uniform(ndh, uu.shininess, uu.shininess_int);
-                sp = simd::select(ndl > splat(0.0f), sp * ss * att, splat(0.0f));
+                sp = simd::select(ndl > splat(0.0f), (ss_one ? sp : sp * ss) * att, splat(0.0f));
                 // The first light's term is sec's value: 0 + x differs from x only for
                 // x = -0, which finish_float's clamp (max(x, 0)) turns into +0 either way,
                 // so the bytes and the clamped floats are the same.
