@@ -780,15 +780,18 @@ struct PerPixelShader {
     template <int NC, class B>
     PIXLIT_PP_SHADE_INLINE static void fetch(const pl::KernelUniforms& uu, const pl::KernelTexture& t,
                                              const pl::KernelMips& m, const B& in, F* out, std::uint32_t magnify_bit) {
-        const F tu = load_v(in, kLay.uv), tv = load_v(in, kLay.uv + 1);
         if constexpr (Deriv) {
             // Proved for the chunk (row_facts sets the bit for trilinear draws only):
             // fetch_float_mip's level-0 branch without the lod, and without reloading the
-            // filter on every block.
+            // filter on every block. u and v are formed in each branch: formed before it, GCC
+            // stored them on every block for the mip branch's by-reference call.
             if (proved_fact(in, magnify_bit)) {
-                bilinear_float<NC>(m.level[0], tu, tv, out);
+                bilinear_float<NC>(m.level[0], load_v(in, kLay.uv), load_v(in, kLay.uv + 1), out);
                 return;
             }
+        }
+        const F tu = load_v(in, kLay.uv), tv = load_v(in, kLay.uv + 1);
+        if constexpr (Deriv) {
             if (uu.filter == pl::TexFilter::trilinear) {
                 fetch_float_mip<NC>(m, in, kLay.uv, tu, tv, out);
                 return;

@@ -1507,7 +1507,25 @@ PIXLIT_RASTER_INLINE std::uint64_t shade_rows_body(const Shader& shader, ShadeRo
     constexpr bool kZW = ReadsDepthW<Shader>::value;
     const std::int32_t nvary = kNV >= 0 ? kNV : r.nvary, fixed_count = r.fixed_count;
     std::uint64_t shaded = 0;
-    float vrow[pr::kMaxVaryings];
+    // The row terms t + dy fl(j) of every varying: with vector lanes, formed a whole vector
+    // of varyings at a time from copies of the planes' t and dy (once per chunk; a chunk
+    // holds up to 16 rows), the same float operations lane by lane as the per-varying loop
+    // (11 varyings: 3 lane operations a row instead of 33 scalar ones). Bare metal (one row
+    // a chunk) and scalar lanes keep the loop.
+    constexpr bool kRowVectors = kN > 1 && kChunkFloats > pr::kTileSize;
+    constexpr std::int32_t kRowFloats = (pr::kMaxVaryings + kN - 1) / kN * kN;
+    alignas(32) float vrow[kRowFloats];
+    alignas(32) float vrow_t[kRowVectors ? kRowFloats : 1];
+    alignas(32) float vrow_dy[kRowVectors ? kRowFloats : 1];
+    if constexpr (kRowVectors) {
+        if (nvary > 0) {
+            const std::int32_t nv = (nvary + kN - 1) / kN * kN;
+            for (std::int32_t k = 0; k < nv; ++k) {
+                vrow_t[k] = k < nvary ? r.vp[k].t : 0.0f;
+                vrow_dy[k] = k < nvary ? r.vp[k].dy : 0.0f;
+            }
+        }
+    }
     float qrow = 0.0f;
     std::uint32_t facts = 0;
     if constexpr (RowFacts<Shader>::value) {
@@ -1528,7 +1546,18 @@ PIXLIT_RASTER_INLINE std::uint64_t shade_rows_body(const Shader& shader, ShadeRo
         if (nvary > 0) {
             const float fj = static_cast<float>(py - tile_y);
             qrow = r.qp->t + r.qp->dy * fj;
-            for (std::int32_t k = 0; k < nvary; ++k) vrow[k] = r.vp[k].t + r.vp[k].dy * fj;
+            if constexpr (kRowVectors) {
+                const simd::F32 vj = simd::set1_f32(fj);
+                for (std::int32_t k = 0; k < nvary; k += kN)
+                    simd::store(vrow + k, simd::load_f32(vrow_t + k) + simd::load_f32(vrow_dy + k) * vj);
+#if defined(__GNUC__)
+                // Opaque to GCC: it forwarded the stored vectors to the blocks' broadcasts as
+                // two shuffles each instead of one broadcast load (+8 instructions a block).
+                __asm__("" : "+m"(vrow));
+#endif
+            } else {
+                for (std::int32_t k = 0; k < nvary; ++k) vrow[k] = r.vp[k].t + r.vp[k].dy * fj;
+            }
         }
         for (std::int32_t b = 0; b < nb; ++b) {
             const std::int32_t m = row * nb + b;
