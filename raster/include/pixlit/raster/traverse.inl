@@ -1510,9 +1510,10 @@ PIXLIT_RASTER_INLINE std::uint64_t shade_rows_body(const Shader& shader, ShadeRo
     // The row terms t + dy fl(j) of every varying: with vector lanes, formed a whole vector
     // of varyings at a time from copies of the planes' t and dy (once per chunk; a chunk
     // holds up to 16 rows), the same float operations lane by lane as the per-varying loop
-    // (11 varyings: 3 lane operations a row instead of 33 scalar ones). Bare metal (one row
-    // a chunk) and scalar lanes keep the loop.
-    constexpr bool kRowVectors = kN > 1 && kChunkFloats > pr::kTileSize;
+    // (11 varyings: 3 lane operations a row instead of 33 scalar ones). Lazy-varying shaders
+    // only (the raster's own shaders' small triangles have few rows a chunk: vary16 +0.02 %
+    // with it); bare metal (one row a chunk) and scalar lanes keep the loop.
+    constexpr bool kRowVectors = kLazy && kN > 1 && kChunkFloats > pr::kTileSize;
     constexpr std::int32_t kRowFloats = (pr::kMaxVaryings + kN - 1) / kN * kN;
     alignas(32) float vrow[kRowFloats];
     alignas(32) float vrow_t[kRowVectors ? kRowFloats : 1];
