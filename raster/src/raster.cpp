@@ -304,7 +304,7 @@ struct SetupContext {
     double depth_n, depth_f, depth_half;   // depth_half = (depth_f - depth_n) * 0.5
     std::int32_t x0, y0, x1, y1;       // writable frame rectangle
     // The batch's tile grid (Rasterizer::draw's Batch: the tiles that hold the rectangle).
-    std::int32_t tile_col0, tile_row0, tiles_x;
+    std::int32_t tile_col0, tile_row0, tiles_x, tiles_y;
     std::int32_t nv, nf;
     RasterStats* stats;
 };
@@ -590,6 +590,7 @@ bool make_context(const DrawCall& call, RasterStats* stats, SetupContext* ctx) n
     ctx->tile_col0 = x0 >> kTileShift;
     ctx->tile_row0 = y0 >> kTileShift;
     ctx->tiles_x = ((x1 - 1) >> kTileShift) - ctx->tile_col0 + 1;
+    ctx->tiles_y = ((y1 - 1) >> kTileShift) - ctx->tile_row0 + 1;
     return x0 < x1 && y0 < y1;
 }
 
@@ -1003,12 +1004,19 @@ void Rasterizer::flush(Batch& b, const DrawCall& call, const TileKernel& kernel)
             const std::int32_t tx1 = (tri->max_x >> kTileShift) - col0;
             const std::int32_t ty0 = (tri->min_y >> kTileShift) - row0;
             const std::int32_t ty1 = (tri->max_y >> kTileShift) - row0;
-            if (!decltype(keyed)::value && (tx0 ^ tx1) == 0 && (ty0 ^ ty1) == 0) {   // one tile: most small triangles
-                bins[offset[ty0 * tiles_x + tx0]++] = r;
+            std::uint32_t* const o = offset + (ty0 * tiles_x + tx0);
+            if (((tx1 - tx0) | (ty1 - ty0)) <= 1) {   // at most 2 x 2 tiles (every small triangle): no loop
+                bins[o[0]++] = r;
+                if (tx1 != tx0) bins[o[1]++] = r;
+                if (ty1 != ty0) {
+                    bins[o[tiles_x]++] = r;
+                    if (tx1 != tx0) bins[o[tiles_x + 1]++] = r;
+                }
                 continue;
             }
-            for (std::int32_t ty = ty0; ty <= ty1; ++ty)
-                for (std::int32_t tx = tx0; tx <= tx1; ++tx) bins[offset[ty * tiles_x + tx]++] = r;
+            std::uint32_t* row = o;
+            for (std::int32_t ty = ty0; ty <= ty1; ++ty, row += tiles_x)
+                for (std::int32_t tx = 0; tx <= tx1 - tx0; ++tx) bins[row[tx]++] = r;
         }
     };
     if (b.fixed_count == 0) sort(std::true_type{});
@@ -1317,12 +1325,10 @@ Status Rasterizer::draw(const DrawCall& call, const TileKernel& kernel) noexcept
     b.y0 = ctx.y0;
     b.x1 = ctx.x1;
     b.y1 = ctx.y1;
-    // Frame tiles are aligned to multiples of kTileSize (>> on negative values: arithmetic
-    // shift, which C++20 guarantees and every supported compiler does).
     b.tile_col0 = ctx.tile_col0;
     b.tile_row0 = ctx.tile_row0;
     b.tiles_x = ctx.tiles_x;
-    b.tiles_y = ((b.y1 - 1) >> kTileShift) - b.tile_row0 + 1;
+    b.tiles_y = ctx.tiles_y;
     const std::size_t tiles = static_cast<std::size_t>(b.tiles_x) * static_cast<std::size_t>(b.tiles_y);
     b.varying_count = ctx.nv;
     b.fixed_count = ctx.nf;
@@ -1342,6 +1348,34 @@ Status Rasterizer::draw(const DrawCall& call, const TileKernel& kernel) noexcept
     if (draw_parallel(b, call, kernel, ctx)) return Status::ok;
 
     const std::int32_t ntri = call.indices.count / 3;
+    // Counts the bins of a record over several tiles (or of any record where the set-up wrote
+    // no bin_tile) and returns how many; at most 2 x 2 tiles (every small triangle: its extent
+    // is below kTileSize) without a loop, the counts of tiles it does not cover adding 0 to
+    // tile (tx0, ty0)'s.
+    // (The grid as locals: the counters' stores may alias b's int32 fields, which would be
+    // reloaded after each.)
+    const std::int32_t col0 = b.tile_col0, row0 = b.tile_row0, tiles_x = b.tiles_x;
+    std::uint32_t* const tile_count = b.tile_count;
+    const auto bin_tiles = [&](const TriangleRecord* tri) {
+        const std::int32_t tx0 = (tri->min_x >> kTileShift) - col0;
+        const std::int32_t tx1 = (tri->max_x >> kTileShift) - col0;
+        const std::int32_t ty0 = (tri->min_y >> kTileShift) - row0;
+        const std::int32_t ty1 = (tri->max_y >> kTileShift) - row0;
+        const std::uint32_t dx = static_cast<std::uint32_t>(tx1 - tx0), dy = static_cast<std::uint32_t>(ty1 - ty0);
+        std::uint32_t* const c = tile_count + (ty0 * tiles_x + tx0);
+        if ((dx | dy) <= 1) {
+            const std::uint32_t row = dy * static_cast<std::uint32_t>(tiles_x);
+            ++c[0];
+            c[dx] += dx;
+            c[row] += dy;
+            c[row + dx] += dx & dy;
+            return static_cast<std::size_t>((dx + 1) * (dy + 1));
+        }
+        std::uint32_t* row = c;
+        for (std::uint32_t j = 0; j <= dy; ++j, row += tiles_x)
+            for (std::uint32_t i = 0; i <= dx; ++i) ++row[i];
+        return static_cast<std::size_t>(dx + 1) * static_cast<std::size_t>(dy + 1);
+    };
     // Counts the bins of the record just written at slot b.record_count and takes the slot.
     // Keyed (no fixed varyings): the set-up left the record's one tile in bin_tile.
     const auto bin = [&](const std::uint8_t* rec, auto keyed) {
@@ -1350,23 +1384,12 @@ Status Rasterizer::draw(const DrawCall& call, const TileKernel& kernel) noexcept
         if constexpr (decltype(keyed)::value) {
             const std::uint32_t tile = tri->bin_tile;
             if (tile != kBinManyTiles) {
-                ++b.tile_count[tile];
+                ++tile_count[tile];
                 ++b.bin_entries;
                 return;
             }
         }
-        const std::int32_t tx0 = (tri->min_x >> kTileShift) - b.tile_col0;
-        const std::int32_t tx1 = (tri->max_x >> kTileShift) - b.tile_col0;
-        const std::int32_t ty0 = (tri->min_y >> kTileShift) - b.tile_row0;
-        const std::int32_t ty1 = (tri->max_y >> kTileShift) - b.tile_row0;
-        if (!decltype(keyed)::value && (tx0 ^ tx1) == 0 && (ty0 ^ ty1) == 0) {   // one tile: most small triangles
-            ++b.tile_count[ty0 * b.tiles_x + tx0];
-            ++b.bin_entries;
-            return;
-        }
-        for (std::int32_t ty = ty0; ty <= ty1; ++ty)
-            for (std::int32_t tx = tx0; tx <= tx1; ++tx) ++b.tile_count[ty * b.tiles_x + tx];
-        b.bin_entries += static_cast<std::size_t>(tx1 - tx0 + 1) * static_cast<std::size_t>(ty1 - ty0 + 1);
+        b.bin_entries += bin_tiles(tri);
     };
     const auto emit = [&](const WindowVertex* w3[3], const ClipVertex* c3[3]) {
         // Worst case this triangle needs a record and one bin per tile.
@@ -1397,7 +1420,15 @@ Status Rasterizer::draw(const DrawCall& call, const TileKernel& kernel) noexcept
             const detail::LaneResult r = lanes(ls, t, rec, b.record_stride, scratch);
             if (!r.fast) break;
             lane_stats(r, &stats_);
-            for (std::uint32_t k = r.accepted; k > 0; --k, rec += b.record_stride) bin(rec, std::true_type{});
+            // bin() of each record (keyed), the counts of records and of one-tile bins added once.
+            b.record_count += r.accepted;
+            std::size_t bins = r.accepted;
+            for (const std::uint8_t* const end = rec + r.accepted * b.record_stride; rec != end; rec += b.record_stride) {
+                const auto* tri = reinterpret_cast<const TriangleRecord*>(rec);
+                if (tri->bin_tile != kBinManyTiles) ++tile_count[tri->bin_tile];
+                else bins += bin_tiles(tri) - 1;
+            }
+            b.bin_entries += bins;
         }
         return t;
     };
