@@ -1203,6 +1203,8 @@ inline std::int32_t small_paint_boxes(SmallJob& sj, std::int32_t ti) {
     const std::uint32_t* const bins = job.triangles;
     const std::size_t stride = static_cast<std::size_t>(job.record_stride);
     const std::int32_t x0 = job.x0, y0 = job.y0, x1 = job.x1, y1 = job.y1;
+    const std::int32_t x1_one = x1 - kN;   // the last start of a one-block box (AVX2)
+    (void)x1_one;
     SmallCounts n;
     // Bin entries by pointer (no index kept beside it): the loop's end, the last entry that
     // fetches ahead (ti + kPrefetchRecords < count) and the next lane-count reduction (every
@@ -1236,13 +1238,23 @@ inline std::int32_t small_paint_boxes(SmallJob& sj, std::int32_t ti) {
         // rectangle (written by this thread only: whole-vector blends) and in the tile, where
         // the int32 edge values are exact (raster.h), and z is (t + dy j) + dx fl(o + i) with
         // o + i the lane's offset in the tile, as for aligned blocks.
+        // (rx0 + nb kN <= x1 as rx0 <= x1 - nb kN: a minimum. No chunk bound: a painting pass
+        // writes no RowMasks.) On AVX2 a box of at most kN columns (one block, the common case)
+        // is tested first, without forming nb (-9.5 instructions a small triangle; on SSE2
+        // +2.7 and on the scalar lanes +115, GCC's allocation, so they keep the one test).
+        if constexpr (kAvx2Lanes) {
+            if (rx1 - rx0 <= kN) {
+                const std::int32_t bx_begin = rx0 < x1_one ? rx0 : x1_one;
+                if (!tri->small || bx_begin < x0) break;
+                small_box<DK, F, true, true, Write>(c, *tri, bx_begin, 1, ry0, ry1 - ry0, n);
+                continue;
+            }
+        }
         const std::int32_t nb = static_cast<std::int32_t>(static_cast<std::uint32_t>(rx1 - rx0 + kN - 1) / kN);
-        // (rx0 + nb kN <= x1 as rx0 <= x1 - nb kN: a minimum.)
         const std::int32_t bx_last = x1 - nb * kN;
         const std::int32_t bx_begin = rx0 < bx_last ? rx0 : bx_last;
-        // (No chunk bound: a painting pass writes no RowMasks.)
         if (!tri->small || nb > kSmallBlocks || bx_begin < x0) break;
-        if (nb == 1) small_box<DK, F, true, true, Write>(c, *tri, bx_begin, 1, ry0, ry1 - ry0, n);
+        if (!kAvx2Lanes && nb == 1) small_box<DK, F, true, true, Write>(c, *tri, bx_begin, 1, ry0, ry1 - ry0, n);
         else small_box<DK, F, true, false, Write>(c, *tri, bx_begin, nb, ry0, ry1 - ry0, n);
     }
     if constexpr (kSmallLaneCounts<DK, true>) reduce_small_counts(n);
