@@ -14,14 +14,21 @@
 namespace pixlit::test::raster {
 
 // Colour and depth with padded rows and guard bytes, not cleared: every depth byte is a mid
-// value, so that depth tests pass in a random-looking pattern from the first triangle.
+// value, so that depth tests pass in a random-looking pattern from the first triangle. The
+// row strides differ, or (same_stride, where the pixel sizes allow) are equal: the painting
+// kernels address 4-byte depth rows from the colour rows then (traverse.inl, SameRows).
 struct Frame {
     GuardedBuffer color, depth;
     ColorView cv;
     DepthView dv;
-    Frame(std::int32_t w, std::int32_t h, PixelFormat cf, DepthFormat df, std::int32_t ox, std::int32_t oy)
+    static std::int32_t depth_stride(std::int32_t w, PixelFormat cf, DepthFormat df, bool same_stride) {
+        const std::int32_t c = w * bytes_per_pixel(cf) + 20, d = w * bytes_per_depth(df);
+        return same_stride && c >= d ? c : d + 12;
+    }
+    Frame(std::int32_t w, std::int32_t h, PixelFormat cf, DepthFormat df, std::int32_t ox, std::int32_t oy,
+          bool same_stride = false)
         : color(w, h, bytes_per_pixel(cf), w * bytes_per_pixel(cf) + 20),
-          depth(w, h, bytes_per_depth(df), w * bytes_per_depth(df) + 12) {
+          depth(w, h, bytes_per_depth(df), depth_stride(w, cf, df, same_stride)) {
         color.fill_pixels(0x5A);
         depth.fill_pixels(df == DepthFormat::f32 ? 0x3F : 0x9C);
         cv = color.color_view(cf);

@@ -81,11 +81,14 @@ TEST_CASE("raster: the small-box path gives the bytes and statistics of the gene
     struct Case {
         std::int32_t w, h, ox, oy;
         Rect vp;
+        bool same_stride;   // Frame's: equal colour and depth row strides where possible
     };
     // A whole frame, a strip whose origin is not block aligned (blocks straddling the job
-    // rectangle take the general path), a viewport partly outside the view.
-    const Case cases[] = {{200, 136, 0, 0, Rect{0, 0, 200, 136}},
-                          {141, 70, 13, 5, Rect{-7, 3, 160, 96}}};
+    // rectangle take the general path), a viewport partly outside the view; the strip again
+    // with colour and depth rows of one stride.
+    const Case cases[] = {{200, 136, 0, 0, Rect{0, 0, 200, 136}, false},
+                          {141, 70, 13, 5, Rect{-7, 3, 160, 96}, false},
+                          {141, 70, 13, 5, Rect{-7, 3, 160, 96}, true}};
     pr::FlatUniforms fu;
     fu.rgba[0] = 0.9f;
     fu.rgba[1] = 0.3f;
@@ -119,7 +122,7 @@ TEST_CASE("raster: the small-box path gives the bytes and statistics of the gene
                             st.viewport = k.vp;
                             st.depth_func = f;
                             st.depth_write = write != 0;
-                            Frame ref(k.w, k.h, cf, df, k.ox, k.oy);
+                            Frame ref(k.w, k.h, cf, df, k.ox, k.oy, k.same_stride);
                             const pr::DrawCall rc = make_call(m, ref.cv, &ref.dv, st);
                             ref_r.r.reset_stats();
                             REQUIRE((shader == 0 ? small_box_test_general::draw_flat(ref_r.r, rc, fu)
@@ -128,7 +131,7 @@ TEST_CASE("raster: the small-box path gives the bytes and statistics of the gene
                             for (Isa isa : isas)
                                 for (int threads = 1; threads <= (PIXLIT_HAVE_THREADS ? 2 : 1); ++threads) {
                                     REQUIRE(r.r.set_threads(threads) == Status::ok);
-                                    Frame out(k.w, k.h, cf, df, k.ox, k.oy);
+                                    Frame out(k.w, k.h, cf, df, k.ox, k.oy, k.same_stride);
                                     const pr::DrawCall c = make_call(m, out.cv, &out.dv, st);
                                     r.r.reset_stats();
                                     REQUIRE((shader == 0 ? pr::draw_flat(r.r, c, fu, isa)
@@ -136,7 +139,7 @@ TEST_CASE("raster: the small-box path gives the bytes and statistics of the gene
                                     INFO("isa " << isa_name(isa) << " threads " << threads << " format "
                                                 << static_cast<int>(cf) << " depth " << static_cast<int>(df) << " func "
                                                 << static_cast<int>(f) << " write " << write << " shader " << shader
-                                                << " case " << k.w << "x" << k.h);
+                                                << " case " << k.w << "x" << k.h << " same stride " << k.same_stride);
                                     CHECK(same_bytes(out.color, ref.color));
                                     CHECK(same_bytes(out.depth, ref.depth));
                                     CHECK(out.color.check_guards().ok());
@@ -148,6 +151,6 @@ TEST_CASE("raster: the small-box path gives the bytes and statistics of the gene
                             (void)r.r.set_threads(1);
                         }
     }
-    CHECK(compared >= 2 * 2 * 3 * 4 * 2 * 2);
+    CHECK(compared >= 3 * 2 * 3 * 4 * 2 * 2);
     CHECK(shaded > 0);   // something was drawn
 }

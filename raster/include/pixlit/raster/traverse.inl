@@ -839,6 +839,7 @@ struct SmallCtx {
     std::ptrdiff_t color_stride = 0;
     std::uintptr_t depth = 0;
     std::ptrdiff_t depth_stride = 0;
+    std::uintptr_t depth_offset = 0;   // depth - color (small_box's SameRows)
     bool depth_write = true;
     pr::DepthFunc func = pr::DepthFunc::less;
     std::uint32_t* out_cover = nullptr;
@@ -869,6 +870,7 @@ PIXLIT_RASTER_INLINE SmallCtx<DK> small_ctx(const SmallJob& sj) {
         c.depth = reinterpret_cast<std::uintptr_t>(job.depth.data) -
                   static_cast<std::uintptr_t>(static_cast<std::ptrdiff_t>(job.color.origin_y) * c.depth_stride +
                                               static_cast<std::ptrdiff_t>(job.depth.origin_x) * kDepthBytes);
+        c.depth_offset = c.depth - c.color;
     }
     c.depth_write = job.depth_write;
     c.func = job.depth_func;
@@ -946,7 +948,10 @@ struct RowFloat<true> {
     using type = simd::F32;
 };
 
-template <DepthKind DK, int F, bool Paint, bool OneRow = false, int Write = -1>
+// SameRows (painting, small_paint_run tests it): a 4-byte depth whose rows are the colour
+// rows' stride apart, so that a depth address is the colour address plus the job's
+// depth_offset: one pointer steps a row (AVX2 -6.6, SSE2 -6.4 instructions a small triangle).
+template <DepthKind DK, int F, bool Paint, bool OneRow = false, int Write = -1, bool SameRows = false>
 PIXLIT_RASTER_INLINE void small_box(const SmallCtx<DK>& c, const pr::TriangleRecord& tri, std::int32_t bx_begin,
                                     std::int32_t nb, std::int32_t ry0, std::int32_t rows, SmallCounts& counts) {
     constexpr std::ptrdiff_t kDepthBytes = DK == DepthKind::d16 ? 2 : 4;
@@ -1022,8 +1027,9 @@ PIXLIT_RASTER_INLINE void small_box(const SmallCtx<DK>& c, const pr::TriangleRec
         for (std::int32_t b = 0; b < nb; ++b)
             zx[b] = d * (simd::set1_f32(static_cast<float>(o_begin + b * kN)) + lane_f);
     }
+    static_assert(!SameRows || (Paint && kDepthBytes == 4), "SameRows: painting, 4-byte depth");
     std::uint8_t* depth = nullptr;
-    if constexpr (DK != DepthKind::none)
+    if constexpr (DK != DepthKind::none && !SameRows)
         depth = reinterpret_cast<std::uint8_t*>(
             c.depth + static_cast<std::uintptr_t>(static_cast<std::ptrdiff_t>(ry0) * c.depth_stride +
                                                   static_cast<std::ptrdiff_t>(bx_begin) * kDepthBytes));
@@ -1090,6 +1096,8 @@ PIXLIT_RASTER_INLINE void small_box(const SmallCtx<DK>& c, const pr::TriangleRec
             const simd::F32 zrow = row_splat(zt_r + zdy_r * fj, simd::F32{});
             fj = fj + one;
             simd::I32 e0 = r0, e1 = r1, e2 = r2;
+            if constexpr (SameRows)
+                depth = reinterpret_cast<std::uint8_t*>(reinterpret_cast<std::uintptr_t>(color) + c.depth_offset);
             for (std::int32_t b = 0; b < nbk; ++b) {
                 // Every e >= 0: no sign bit in the OR. Painting with a depth test and a popcount
                 // instruction counts the uncovered lanes (covered = lanes - uncovered at the end)
@@ -1137,7 +1145,7 @@ PIXLIT_RASTER_INLINE void small_box(const SmallCtx<DK>& c, const pr::TriangleRec
             r0 = r0 + t0;
             r1 = r1 + t1;
             r2 = r2 + t2;
-            if constexpr (DK != DepthKind::none) depth += depth_stride;
+            if constexpr (DK != DepthKind::none && !SameRows) depth += depth_stride;
             if constexpr (Paint) color += color_stride;
             if constexpr (kCountdown) --rows_left;
         }
@@ -1194,7 +1202,7 @@ PIXLIT_RASTER_INLINE const pr::TriangleRecord* job_record(const pr::TileJob& job
 // no test of it and fewer values live across the row loop per triangle, AVX2 -4 and SSE2 -17
 // instructions a small triangle; the scalar lanes' registers were allocated worse, +121.
 // Not forced inline: forced, the scalar lanes' run cost +150 a triangle even with Write -1.)
-template <DepthKind DK, int F, int Write>
+template <DepthKind DK, int F, int Write, bool SameRows = false>
 inline std::int32_t small_paint_boxes(SmallJob& sj, std::int32_t ti) {
     const pr::TileJob& job = *sj.job;
     const SmallCtx<DK> c = small_ctx<DK, true>(sj);
@@ -1246,7 +1254,7 @@ inline std::int32_t small_paint_boxes(SmallJob& sj, std::int32_t ti) {
             if (rx1 - rx0 <= kN) {
                 const std::int32_t bx_begin = rx0 < x1_one ? rx0 : x1_one;
                 if (!tri->small || bx_begin < x0) break;
-                small_box<DK, F, true, true, Write>(c, *tri, bx_begin, 1, ry0, ry1 - ry0, n);
+                small_box<DK, F, true, true, Write, SameRows>(c, *tri, bx_begin, 1, ry0, ry1 - ry0, n);
                 continue;
             }
         }
@@ -1254,8 +1262,8 @@ inline std::int32_t small_paint_boxes(SmallJob& sj, std::int32_t ti) {
         const std::int32_t bx_last = x1 - nb * kN;
         const std::int32_t bx_begin = rx0 < bx_last ? rx0 : bx_last;
         if (!tri->small || nb > kSmallBlocks || bx_begin < x0) break;
-        if (!kAvx2Lanes && nb == 1) small_box<DK, F, true, true, Write>(c, *tri, bx_begin, 1, ry0, ry1 - ry0, n);
-        else small_box<DK, F, true, false, Write>(c, *tri, bx_begin, nb, ry0, ry1 - ry0, n);
+        if (!kAvx2Lanes && nb == 1) small_box<DK, F, true, true, Write, SameRows>(c, *tri, bx_begin, 1, ry0, ry1 - ry0, n);
+        else small_box<DK, F, true, false, Write, SameRows>(c, *tri, bx_begin, nb, ry0, ry1 - ry0, n);
     }
     if constexpr (kSmallLaneCounts<DK, true>) reduce_small_counts(n);
     sj.failed += n.failed;
@@ -1265,9 +1273,17 @@ inline std::int32_t small_paint_boxes(SmallJob& sj, std::int32_t ti) {
 
 template <DepthKind DK, int F>
 inline std::int32_t small_paint_run(SmallJob& sj, std::int32_t ti) {
-    if constexpr (DK == DepthKind::none || simd::kIsa == ::pixlit::Isa::scalar) return small_paint_boxes<DK, F, -1>(sj, ti);
-    else if (sj.job->depth_write) return small_paint_boxes<DK, F, 1>(sj, ti);
-    else return small_paint_boxes<DK, F, 0>(sj, ti);
+    if constexpr (DK == DepthKind::none || simd::kIsa == ::pixlit::Isa::scalar) {
+        return small_paint_boxes<DK, F, -1>(sj, ti);
+    } else {
+        constexpr bool kSame = DK != DepthKind::d16;   // 4-byte depth
+        if (kSame && sj.job->depth.stride_bytes == sj.job->color.stride_bytes) {
+            if (sj.job->depth_write) return small_paint_boxes<DK, F, 1, kSame>(sj, ti);
+            return small_paint_boxes<DK, F, 0, kSame>(sj, ti);
+        }
+        if (sj.job->depth_write) return small_paint_boxes<DK, F, 1>(sj, ti);
+        return small_paint_boxes<DK, F, 0>(sj, ti);
+    }
 }
 
 using DepthRowsFn = std::uint64_t (*)(RowBlocks&, RowMasks&);
