@@ -1005,7 +1005,7 @@ void Rasterizer::flush(Batch& b, const DrawCall& call, const TileKernel& kernel)
             const std::int32_t ty0 = (tri->min_y >> kTileShift) - row0;
             const std::int32_t ty1 = (tri->max_y >> kTileShift) - row0;
             std::uint32_t* const o = offset + (ty0 * tiles_x + tx0);
-            if (((tx1 - tx0) | (ty1 - ty0)) <= 1) {   // at most 2 x 2 tiles (every small triangle): no loop
+            if (((tx1 - tx0) | (ty1 - ty0)) <= 1) {   // at most 2 x 2 tiles (every small record): no loop
                 bins[o[0]++] = r;
                 if (tx1 != tx0) bins[o[1]++] = r;
                 if (ty1 != ty0) {
@@ -1348,14 +1348,14 @@ Status Rasterizer::draw(const DrawCall& call, const TileKernel& kernel) noexcept
     if (draw_parallel(b, call, kernel, ctx)) return Status::ok;
 
     const std::int32_t ntri = call.indices.count / 3;
-    // Counts the bins of a record over several tiles (or of any record where the set-up wrote
-    // no bin_tile) and returns how many; at most 2 x 2 tiles (every small triangle: its extent
-    // is below kTileSize) without a loop, the counts of tiles it does not cover adding 0 to
-    // tile (tx0, ty0)'s.
-    // (The grid as locals: the counters' stores may alias b's int32 fields, which would be
-    // reloaded after each.)
+    // The grid as locals: the counters' stores may alias b's int32 fields, which would be
+    // reloaded after each.
     const std::int32_t col0 = b.tile_col0, row0 = b.tile_row0, tiles_x = b.tiles_x;
     std::uint32_t* const tile_count = b.tile_count;
+    // Counts the bins of a record over several tiles (or of any record where the set-up wrote
+    // no bin_tile) and returns how many; at most 2 x 2 tiles (every small record: vertex
+    // extents <= kSmallExtent, 64 pixels, give at most 65 pixel columns and rows) without a
+    // loop, the counts of tiles it does not cover adding 0 to tile (tx0, ty0)'s.
     const auto bin_tiles = [&](const TriangleRecord* tri) {
         const std::int32_t tx0 = (tri->min_x >> kTileShift) - col0;
         const std::int32_t tx1 = (tri->max_x >> kTileShift) - col0;
