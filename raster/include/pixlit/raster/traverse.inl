@@ -950,7 +950,8 @@ struct RowFloat<true> {
 
 // SameRows (painting, small_paint_run tests it): a 4-byte depth whose rows are the colour
 // rows' stride apart, so that a depth address is the colour address plus the job's
-// depth_offset: one pointer steps a row (AVX2 -6.6, SSE2 -6.4 instructions a small triangle).
+// depth_offset: the box forms no depth pointer and one pointer steps a row (AVX2 -6.6, SSE2
+// -6.4 instructions a small triangle; GCC still forms the row's depth address, an lea).
 template <DepthKind DK, int F, bool Paint, bool OneRow = false, int Write = -1, bool SameRows = false>
 PIXLIT_RASTER_INLINE void small_box(const SmallCtx<DK>& c, const pr::TriangleRecord& tri, std::int32_t bx_begin,
                                     std::int32_t nb, std::int32_t ry0, std::int32_t rows, SmallCounts& counts) {
