@@ -532,6 +532,21 @@ PIXLIT_RASTER_INLINE void prefetch_span(const std::uint8_t* p, std::ptrdiff_t by
     }
     for (std::ptrdiff_t o = 0; o < bytes; o += 64) __builtin_prefetch(p + o, 1);
 }
+
+// The same for two spans of one length (a row's colour and 4-byte depth beside 4-byte colour):
+// the lines of both, one jump.
+PIXLIT_RASTER_INLINE void prefetch_span2(const std::uint8_t* p, const std::uint8_t* q, std::ptrdiff_t bytes) {
+    switch ((bytes + 63) >> 6) {
+        case 4: __builtin_prefetch(p + 192, 1); __builtin_prefetch(q + 192, 1); [[fallthrough]];
+        case 3: __builtin_prefetch(p + 128, 1); __builtin_prefetch(q + 128, 1); [[fallthrough]];
+        case 2: __builtin_prefetch(p + 64, 1); __builtin_prefetch(q + 64, 1); [[fallthrough]];
+        case 1: __builtin_prefetch(p, 1); __builtin_prefetch(q, 1); [[fallthrough]];
+        case 0: return;
+        default: break;
+    }
+    prefetch_span(p, bytes);
+    prefetch_span(q, bytes);
+}
 #endif
 
 // Pass 1 for the rows of one chunk. Returns the number of covered lanes that failed the
@@ -552,7 +567,14 @@ inline std::uint64_t depth_rows_n(RowBlocks& r, RowMasks& out) {
     constexpr bool Edges = Live > 0;
     constexpr std::ptrdiff_t kDepthBytes = DK == DepthKind::d16 ? 2 : 4;
     const simd::I32 lane_i = simd::iota_i32(0);
-    const simd::I32 minus1 = simd::set1_i32(-1);
+    // e > -1 with a known -1 becomes e >= 0, which AVX2 forms as min(e, 0) == 0 (two
+    // instructions a vector); hidden from the optimiser it stays one compare (AVX2 only: the
+    // scalar lanes' sign tests are cheaper with the constant known).
+    std::int32_t minus1_s = -1;
+#if defined(__GNUC__)
+    if constexpr (simd::kIsa == ::pixlit::Isa::avx2) __asm__("" : "+r"(minus1_s));
+#endif
+    const simd::I32 minus1 = simd::set1_i32(minus1_s);
     std::uint64_t failed = 0;
     simd::I32 r0 = simd::set1_i32(0x3FFFFFFF), r1 = r0, r2 = r0;   // row starts
     simd::I32 s0 = simd::set1_i32(0), s1 = s0, s2 = s0;            // block steps
@@ -610,7 +632,7 @@ inline std::uint64_t depth_rows_n(RowBlocks& r, RowMasks& out) {
     std::uint64_t painted = 0;
     // Paint: passing lanes of block b get the colour (pass: the passing lanes as a vector,
     // valid when the block is inside the job rectangle).
-    const auto paint_lanes = [&](std::int32_t b, std::uint32_t mask, simd::M32 pass, bool full) PIXLIT_RASTER_LAMBDA_INLINE {
+    const auto paint_lanes = [&](std::ptrdiff_t b, std::uint32_t mask, simd::M32 pass, bool full) PIXLIT_RASTER_LAMBDA_INLINE {
         std::uint8_t* c = color + static_cast<std::ptrdiff_t>(b) * kN * 4;
         if (full) {
             // No branch on the mask (see depth_block); the load costs no extra traffic (the
@@ -627,7 +649,7 @@ inline std::uint64_t depth_rows_n(RowBlocks& r, RowMasks& out) {
             }
         }
     };
-    const auto paint_block = [&](std::int32_t b, std::uint32_t mask, simd::M32 pass, bool full) PIXLIT_RASTER_LAMBDA_INLINE {
+    const auto paint_block = [&](std::ptrdiff_t b, std::uint32_t mask, simd::M32 pass, bool full) PIXLIT_RASTER_LAMBDA_INLINE {
         paint_lanes(b, mask, pass, full);
         painted += count_bits(mask);
     };
@@ -639,14 +661,22 @@ inline std::uint64_t depth_rows_n(RowBlocks& r, RowMasks& out) {
     if (f1 < f0) f1 = f0;
     if (f0 > nb) f0 = f1 = nb;
 
+#if defined(__GNUC__)
+    const bool pf_pair = depth_pf != nullptr && depth_bytes == color_bytes;
+#endif
     for (std::int32_t row = 0; row < rows; ++row) {
         const std::int32_t py = py0 + row;
 #if defined(__GNUC__)
         // Tile rows are a stride apart, which hardware prefetchers follow poorly: fetch the
         // colour and depth bytes of the row kPrefetchRows ahead.
         if (py + kPrefetchRows < pf_end) {
-            prefetch_span(color_pf + kPrefetchRows * color_stride, color_bytes);
-            if (depth_pf != nullptr) prefetch_span(depth_pf + kPrefetchRows * depth_stride, depth_bytes);
+            if (pf_pair) {
+                prefetch_span2(color_pf + kPrefetchRows * color_stride, depth_pf + kPrefetchRows * depth_stride,
+                               color_bytes);
+            } else {
+                prefetch_span(color_pf + kPrefetchRows * color_stride, color_bytes);
+                if (depth_pf != nullptr) prefetch_span(depth_pf + kPrefetchRows * depth_stride, depth_bytes);
+            }
         }
         color_pf += color_stride;
         if (depth_pf != nullptr) depth_pf += depth_stride;
@@ -692,7 +722,7 @@ inline std::uint64_t depth_rows_n(RowBlocks& r, RowMasks& out) {
                     const int hi = rx1 - bx < kN ? rx1 - bx : kN;
                     mask = depth_block<DK, F, false>(lane0, cover, mask, z, depth_write, lo, hi, func, pass);
                 }
-                if (kFastPopcount || before != mask) failed += count_bits(before & ~mask);
+                if (kFastPopcount || before != mask) failed += count_bits(before ^ mask);   // mask is in before
             }
             if constexpr (Paint) {
                 if (mask != 0) paint_block(b, mask, pass, full);
@@ -707,7 +737,8 @@ inline std::uint64_t depth_rows_n(RowBlocks& r, RowMasks& out) {
         std::uint64_t passed = 0;
         std::int32_t b = 0;
         for (; b < f0; ++b) general(b);
-        for (; b < f1; ++b) {
+        // A pointer-width index: the int32 b * kN would be sign-extended on every block.
+        for (std::ptrdiff_t bi = b; bi < f1; ++bi) {
             simd::M32 cover = simd::mask_true();
             std::uint32_t mask = kAll;
             if constexpr (Edges) {
@@ -722,33 +753,33 @@ inline std::uint64_t depth_rows_n(RowBlocks& r, RowMasks& out) {
                 mask = simd::movemask(cover);
                 if (mask == 0) {
                     if constexpr (!Paint) {
-                        cov[b] = 0;
-                        pas[b] = 0;
+                        cov[bi] = 0;
+                        pas[bi] = 0;
                     }
                     continue;
                 }
             }
-            if constexpr (!Paint) cov[b] = mask;
-            simd::F32 z = zrow + simd::load_f32(zx + b * kN);
+            if constexpr (!Paint) cov[bi] = mask;
+            simd::F32 z = zrow + simd::load_f32(zx + bi * kN);
             z = simd::max(simd::min(z, zmax), zmin);
-            if constexpr (!Paint) simd::store(zo + b * kN, z);
+            if constexpr (!Paint) simd::store(zo + bi * kN, z);
             simd::M32 pass = cover;
             if constexpr (DK != DepthKind::none) {
                 const std::uint32_t before = mask;
-                mask = depth_block<DK, F, true>(depth + b * kN * kDepthBytes, cover, mask, z, depth_write, 0, kN, func,
+                mask = depth_block<DK, F, true>(depth + bi * kN * kDepthBytes, cover, mask, z, depth_write, 0, kN, func,
                                                 pass);
                 if constexpr (!kSumPassed) {
-                    if (kFastPopcount || before != mask) failed += count_bits(before & ~mask);
+                    if (kFastPopcount || before != mask) failed += count_bits(before ^ mask);   // mask is in before
                 } else {
                     (void)before;
                 }
             }
             if constexpr (kSumPassed) passed += count_bits(mask);
             if constexpr (Paint) {
-                if constexpr (kSumPassed) paint_lanes(b, mask, pass, true);
-                else paint_block(b, mask, pass, true);
+                if constexpr (kSumPassed) paint_lanes(bi, mask, pass, true);
+                else paint_block(bi, mask, pass, true);
             } else {
-                pas[b] = mask;
+                pas[bi] = mask;
             }
         }
         if constexpr (kSumPassed) {
@@ -757,6 +788,7 @@ inline std::uint64_t depth_rows_n(RowBlocks& r, RowMasks& out) {
             if constexpr (Paint) painted += passed;
         }
         (void)passed;
+        b = f1;
         for (; b < nb; ++b) general(b);
         if constexpr (Edges) r0 = r0 + t0;
         if constexpr (Live > 1) {
