@@ -562,6 +562,12 @@ PIXLIT_RASTER_INLINE void prefetch_span2(const std::uint8_t* p, const std::uint8
 // the common case: a mesh triangle's diagonal crossing the tile), 3 tests all three. The
 // masks are the same (the dead edges' constant is positive), with 2 ORs, 4 adds and the row
 // state of two edges less per block and row in the first.
+// A compile-time bool for the generic lambdas of the row loops.
+template <bool B>
+struct BoolTag {
+    static constexpr bool value = B;
+};
+
 template <DepthKind DK, int F, int Live, bool Paint>
 inline std::uint64_t depth_rows_n(RowBlocks& r, RowMasks& out) {
     constexpr bool Edges = Live > 0;
@@ -664,7 +670,10 @@ inline std::uint64_t depth_rows_n(RowBlocks& r, RowMasks& out) {
 #if defined(__GNUC__)
     const bool pf_pair = depth_pf != nullptr && depth_bytes == color_bytes;
 #endif
-    for (std::int32_t row = 0; row < rows; ++row) {
+    // fl(py - tile_y) by a float counter: the rows lie in one tile (|py - tile_y| < 2^24, so
+    // each sum of 1.0f is exact and equals the conversion).
+    float fy = static_cast<float>(py0 - tile_y);
+    for (std::int32_t row = 0; row < rows; ++row, fy += 1.0f) {
         const std::int32_t py = py0 + row;
 #if defined(__GNUC__)
         // Tile rows are a stride apart, which hardware prefetchers follow poorly: fetch the
@@ -681,7 +690,7 @@ inline std::uint64_t depth_rows_n(RowBlocks& r, RowMasks& out) {
         color_pf += color_stride;
         if (depth_pf != nullptr) depth_pf += depth_stride;
 #endif
-        const simd::F32 zrow = simd::set1_f32(zt + zdy * static_cast<float>(py - tile_y));
+        const simd::F32 zrow = simd::set1_f32(zt + zdy * fy);
         simd::I32 e0 = r0, e1 = r1, e2 = r2;
         std::uint32_t* const cov = out_cover + row * nb;
         std::uint32_t* const pas = out_pass + row * nb;
@@ -738,50 +747,57 @@ inline std::uint64_t depth_rows_n(RowBlocks& r, RowMasks& out) {
         std::int32_t b = 0;
         for (; b < f0; ++b) general(b);
         // A pointer-width index: the int32 b * kN would be sign-extended on every block.
-        for (std::ptrdiff_t bi = b; bi < f1; ++bi) {
-            simd::M32 cover = simd::mask_true();
-            std::uint32_t mask = kAll;
-            if constexpr (Edges) {
-                if constexpr (Live > 1) {
-                    cover = (e0 | e1 | e2) > minus1;   // every e >= 0: no sign bit in the OR
-                    e1 = e1 + s1;
-                    e2 = e2 + s2;
-                } else {
-                    cover = e0 > minus1;
-                }
-                e0 = e0 + s0;
-                mask = simd::movemask(cover);
-                if (mask == 0) {
-                    if constexpr (!Paint) {
-                        cov[bi] = 0;
-                        pas[bi] = 0;
+        // Unswitched on depth_write (a test and branch a block otherwise).
+        const auto full_blocks = [&](auto write_tag) PIXLIT_RASTER_LAMBDA_INLINE {
+            constexpr bool kWrite = decltype(write_tag)::value;
+            for (std::ptrdiff_t bi = b; bi < f1; ++bi) {
+                simd::M32 cover = simd::mask_true();
+                std::uint32_t mask = kAll;
+                if constexpr (Edges) {
+                    if constexpr (Live > 1) {
+                        cover = (e0 | e1 | e2) > minus1;   // every e >= 0: no sign bit in the OR
+                        e1 = e1 + s1;
+                        e2 = e2 + s2;
+                    } else {
+                        cover = e0 > minus1;
                     }
-                    continue;
+                    e0 = e0 + s0;
+                    mask = simd::movemask(cover);
+                    if (mask == 0) {
+                        if constexpr (!Paint) {
+                            cov[bi] = 0;
+                            pas[bi] = 0;
+                        }
+                        continue;
+                    }
                 }
-            }
-            if constexpr (!Paint) cov[bi] = mask;
-            simd::F32 z = zrow + simd::load_f32(zx + bi * kN);
-            z = simd::max(simd::min(z, zmax), zmin);
-            if constexpr (!Paint) simd::store(zo + bi * kN, z);
-            simd::M32 pass = cover;
-            if constexpr (DK != DepthKind::none) {
-                const std::uint32_t before = mask;
-                mask = depth_block<DK, F, true>(depth + bi * kN * kDepthBytes, cover, mask, z, depth_write, 0, kN, func,
-                                                pass);
-                if constexpr (!kSumPassed) {
-                    if (kFastPopcount || before != mask) failed += count_bits(before ^ mask);   // mask is in before
+                if constexpr (!Paint) cov[bi] = mask;
+                simd::F32 z = zrow + simd::load_f32(zx + bi * kN);
+                z = simd::max(simd::min(z, zmax), zmin);
+                if constexpr (!Paint) simd::store(zo + bi * kN, z);
+                simd::M32 pass = cover;
+                if constexpr (DK != DepthKind::none) {
+                    const std::uint32_t before = mask;
+                    mask = depth_block<DK, F, true>(depth + bi * kN * kDepthBytes, cover, mask, z, kWrite, 0, kN, func,
+                                                    pass);
+                    if constexpr (!kSumPassed) {
+                        if (kFastPopcount || before != mask) failed += count_bits(before ^ mask);   // mask is in before
+                    } else {
+                        (void)before;
+                    }
+                }
+                if constexpr (kSumPassed) passed += count_bits(mask);
+                if constexpr (Paint) {
+                    if constexpr (kSumPassed) paint_lanes(bi, mask, pass, true);
+                    else paint_block(bi, mask, pass, true);
                 } else {
-                    (void)before;
+                    pas[bi] = mask;
                 }
             }
-            if constexpr (kSumPassed) passed += count_bits(mask);
-            if constexpr (Paint) {
-                if constexpr (kSumPassed) paint_lanes(bi, mask, pass, true);
-                else paint_block(bi, mask, pass, true);
-            } else {
-                pas[bi] = mask;
-            }
-        }
+        };
+        if constexpr (DK == DepthKind::none) full_blocks(BoolTag<true>{});
+        else if (depth_write) full_blocks(BoolTag<true>{});
+        else full_blocks(BoolTag<false>{});
         if constexpr (kSumPassed) {
             const std::uint64_t lanes = static_cast<std::uint64_t>(f1 - f0) * static_cast<std::uint64_t>(kN);
             if constexpr (DK != DepthKind::none) failed += lanes - passed;
