@@ -814,6 +814,16 @@ detail::LaneGroupFn lane_setup_fn(const SetupContext& ctx) noexcept {
     return nullptr;
 }
 
+// The lanes' run of groups for draw's serial set-up, or null (as lane_setup_fn).
+detail::LaneRunFn lane_run_fn(const SetupContext& ctx) noexcept {
+#if PIXLIT_ENABLE_AVX2
+    if (ctx.nv == 0 && ctx.nf == 0 && isa_supported(Isa::avx2)) return &detail::setup_run_avx2;
+#else
+    (void)ctx;
+#endif
+    return nullptr;
+}
+
 detail::LaneSetup lane_setup(const SetupContext& ctx) noexcept {
     detail::LaneSetup s;
     s.vp_x = ctx.vp_x;
@@ -1403,34 +1413,41 @@ Status Rasterizer::draw(const DrawCall& call, const TileKernel& kernel) noexcept
         else bin(rec, std::false_type{});
         return true;
     };
-    const detail::LaneGroupFn lanes = lane_setup_fn(ctx);
+    const detail::LaneRunFn lanes = lane_run_fn(ctx);
     detail::LaneSetup ls{};
     if (lanes != nullptr) ls = lane_setup(ctx);
     alignas(8) std::uint8_t scratch[sizeof(TriangleRecord)];
     constexpr std::uint32_t L = detail::kSetupLanes;
-    // Groups in lanes from t while they surely fit (no flush inside a group: every triangle
-    // of it would have found room by emit's test) and pass the fast test; returns the first
-    // triangle not set up.
+    // Room for the worst group: every triangle of it would have found room by emit's test,
+    // so no flush falls inside a group.
+    const std::size_t group_need = L * b.record_stride + L * tiles * sizeof(std::uint32_t);
+    // Groups in lanes from t while they surely fit and pass the fast test (the lanes count
+    // their records' bins as bin() does); returns the first triangle not set up.
     const auto lane_run = [&](std::int32_t t) {
-        for (; t + static_cast<std::int32_t>(L) <= ntri; t += static_cast<std::int32_t>(L)) {
-            if (static_cast<std::size_t>(b.record_count + L) * b.record_stride +
-                    (b.bin_entries + L * tiles) * sizeof(std::uint32_t) > b.space)
-                break;
-            std::uint8_t* rec = b.records + b.record_count * b.record_stride;
-            const detail::LaneResult r = lanes(ls, t, rec, b.record_stride, scratch);
-            if (!r.fast) break;
-            lane_stats(r, &stats_);
-            // bin() of each record (keyed), the counts of records and of one-tile bins added once.
-            b.record_count += r.accepted;
-            std::size_t bins = r.accepted;
-            for (const std::uint8_t* const end = rec + r.accepted * b.record_stride; rec != end; rec += b.record_stride) {
-                const auto* tri = reinterpret_cast<const TriangleRecord*>(rec);
-                if (tri->bin_tile != kBinManyTiles) ++tile_count[tri->bin_tile];
-                else bins += bin_tiles(tri) - 1;
-            }
-            b.bin_entries += bins;
-        }
-        return t;
+        if (b.space < group_need) return t;
+        detail::LaneRun run;
+        run.t = t;
+        run.t_end = ntri;
+        run.records = b.records;
+        run.stride = b.record_stride;
+        run.record_count = b.record_count;
+        run.bin_entries = b.bin_entries;
+        run.room = b.space - group_need;
+        run.tile_count = tile_count;
+        run.tiles_x = tiles_x;
+        run.tile_col0 = col0;
+        run.tile_row0 = row0;
+        run.scratch = scratch;
+        lanes(ls, run);
+        const std::size_t setup = run.record_count - b.record_count;
+        PIXLIT_RASTER_STAT(&stats_, triangles_in, run.t - t);
+        PIXLIT_RASTER_STAT(&stats_, rejected_zero_area, run.zero_area);
+        PIXLIT_RASTER_STAT(&stats_, triangles_culled, run.culled);
+        PIXLIT_RASTER_STAT(&stats_, triangles_setup, setup);
+        (void)setup;
+        b.record_count = static_cast<std::uint32_t>(run.record_count);
+        b.bin_entries = run.bin_entries;
+        return run.t;
     };
     for (std::int32_t t = 0; t < ntri;) {
         if (lanes != nullptr) t = lane_run(t);

@@ -180,8 +180,37 @@ static_assert(2 * kCoordBits + 2 < 62, "edge C' range of the lanes' floor");
 
 // The whole set-up of a group from its vertex pointers: p[i][l] is clip-space vertex i (x, y,
 // z, w floats) of triangle l (inline in setup_group_avx2).
+// Counts the bins of a record over several tiles in run's tile_count and returns how many,
+// as raster.cpp's draw does (at most 2 x 2 tiles without a loop, the counts of tiles it does
+// not cover adding 0).
+inline std::size_t run_bin_tiles(const LaneRun& run, const std::uint8_t* rec) noexcept {
+    const auto* tri = reinterpret_cast<const TriangleRecord*>(rec);
+    const std::int32_t tx0 = (tri->min_x >> kTileShift) - run.tile_col0;
+    const std::int32_t tx1 = (tri->max_x >> kTileShift) - run.tile_col0;
+    const std::int32_t ty0 = (tri->min_y >> kTileShift) - run.tile_row0;
+    const std::int32_t ty1 = (tri->max_y >> kTileShift) - run.tile_row0;
+    const std::uint32_t dx = static_cast<std::uint32_t>(tx1 - tx0), dy = static_cast<std::uint32_t>(ty1 - ty0);
+    std::uint32_t* const c = run.tile_count + (ty0 * run.tiles_x + tx0);
+    if ((dx | dy) <= 1) {
+        const std::uint32_t row = dy * static_cast<std::uint32_t>(run.tiles_x);
+        ++c[0];
+        c[dx] += dx;
+        c[row] += dy;
+        c[row + dx] += dx & dy;
+        return static_cast<std::size_t>((dx + 1) * (dy + 1));
+    }
+    std::uint32_t* row = c;
+    for (std::uint32_t j = 0; j <= dy; ++j, row += run.tiles_x)
+        for (std::uint32_t i = 0; i <= dx; ++i) ++row[i];
+    return static_cast<std::size_t>(dx + 1) * static_cast<std::size_t>(dy + 1);
+}
+
+// kBin (setup_run_avx2): also counts the accepted records' bins in run's tile_count and adds
+// those beyond one a record to *extra_bins.
+template <bool kBin>
 PIXLIT_LANES_INLINE LaneResult lanes_body(const LaneSetup& s, const float* const p[3][kSetupLanes], std::uint8_t* rec0,
-                                          std::size_t stride, std::uint8_t* scratch) noexcept {
+                                          std::size_t stride, std::uint8_t* scratch, const LaneRun* run = nullptr,
+                                          std::size_t* extra_bins = nullptr) noexcept {
     const LaneVertex v0 = lane_vertex(s, p[0]);
     LaneVertex v1 = lane_vertex(s, p[1]);
     LaneVertex v2 = lane_vertex(s, p[2]);
@@ -274,6 +303,19 @@ PIXLIT_LANES_INLINE LaneResult lanes_body(const LaneSetup& s, const float* const
     const __m128i bin_tile = _mm_or_si128(tile, _mm_xor_si128(one_tile, _mm_set1_epi32(-1)));
     static_assert(kBinManyTiles == 0xFFFFFFFFu, "bin_tile: all ones for several tiles");
 
+    if constexpr (kBin) {
+        // One-tile accepted lanes add 1 at their bin_tile, the others 0 at tile 0.
+        const __m128i lane_bits = _mm_setr_epi32(1, 2, 4, 8);
+        const __m128i good = _mm_and_si128(
+            one_tile, _mm_cmpeq_epi32(_mm_and_si128(_mm_set1_epi32(static_cast<int>(accepted)), lane_bits), lane_bits));
+        const __m128i at = _mm_and_si128(good, tile);
+        const __m128i add = _mm_srli_epi32(good, 31);
+        std::uint32_t* const tc = run->tile_count;
+        tc[_mm_cvtsi128_si32(at)] += static_cast<std::uint32_t>(_mm_cvtsi128_si32(add));
+        tc[_mm_extract_epi32(at, 1)] += static_cast<std::uint32_t>(_mm_extract_epi32(add, 1));
+        tc[_mm_extract_epi32(at, 2)] += static_cast<std::uint32_t>(_mm_extract_epi32(add, 2));
+        tc[_mm_extract_epi32(at, 3)] += static_cast<std::uint32_t>(_mm_extract_epi32(add, 3));
+    }
     // Lane l's record: rec0 + rank * stride, or scratch.
     std::uint8_t* dst[kSetupLanes];
     {
@@ -348,6 +390,13 @@ PIXLIT_LANES_INLINE LaneResult lanes_body(const LaneSetup& s, const float* const
     _mm_storel_pd(reinterpret_cast<double*>(dst[2] + 120), dy_hi);
     _mm_storeh_pd(reinterpret_cast<double*>(dst[3] + 120), dy_hi);
 
+    if constexpr (kBin) {
+        // Records over several tiles (read back: their bounds were stored above).
+        const unsigned many = accepted & ~static_cast<unsigned>(_mm_movemask_ps(_mm_castsi128_ps(one_tile)));
+        if (many != 0)
+            for (int l = 0; l < kSetupLanes; ++l)
+                if (((many >> l) & 1u) != 0) *extra_bins += run_bin_tiles(*run, dst[l]) - 1;
+    }
     return LaneResult{true, count4(accepted), count4(zero_area), count4(culled)};
 }
 
@@ -390,7 +439,45 @@ LaneResult setup_group_avx2(const LaneSetup& s, std::int32_t t, std::uint8_t* re
     const std::size_t first = 3u * static_cast<std::size_t>(t);
     if (s.index_u16 != 0) lane_pointers(s, static_cast<const std::uint16_t*>(s.indices) + first, p);
     else lane_pointers(s, static_cast<const std::uint32_t*>(s.indices) + first, p);
-    return lanes_body(s, p, rec0, stride, scratch);
+    return lanes_body<false>(s, p, rec0, stride, scratch);
+}
+
+namespace {
+
+template <class Index>
+inline void run_groups(const LaneSetup& s, LaneRun& run) noexcept {
+    std::int32_t t = run.t;
+    const std::int32_t last = run.t_end - kSetupLanes;
+    const std::size_t stride = run.stride;
+    std::size_t count = run.record_count, entries = run.bin_entries;
+    std::uint8_t* rec = run.records + count * stride;
+    std::uint64_t zero_area = 0, culled = 0;
+    const Index* const ix = static_cast<const Index*>(s.indices);
+    for (; t <= last; t += kSetupLanes) {
+        if (count * stride + entries * sizeof(std::uint32_t) > run.room) break;
+        const float* p[3][kSetupLanes];
+        lane_pointers(s, ix + 3u * static_cast<std::size_t>(t), p);
+        std::size_t extra = 0;
+        const LaneResult r = lanes_body<true>(s, p, rec, stride, run.scratch, &run, &extra);
+        if (!r.fast) break;
+        count += r.accepted;
+        entries += r.accepted + extra;
+        rec += r.accepted * stride;
+        zero_area += r.zero_area;
+        culled += r.culled;
+    }
+    run.t = t;
+    run.record_count = count;
+    run.bin_entries = entries;
+    run.zero_area = zero_area;
+    run.culled = culled;
+}
+
+}  // namespace
+
+void setup_run_avx2(const LaneSetup& s, LaneRun& run) noexcept {
+    if (s.index_u16 != 0) run_groups<std::uint16_t>(s, run);
+    else run_groups<std::uint32_t>(s, run);
 }
 
 // The largest of p[0..count) (0 if count <= 0): raster.cpp's any_index_at_least scan, eight

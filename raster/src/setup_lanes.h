@@ -52,7 +52,27 @@ struct LaneResult {
 using LaneGroupFn = LaneResult (*)(const LaneSetup& s, std::int32_t t, std::uint8_t* rec0, std::size_t stride,
                                    std::uint8_t* scratch);
 
+// A run of groups of draw's serial set-up (setup_run_avx2): the batch's counts in and out.
+// Groups [t, t + kSetupLanes) run while t + kSetupLanes <= t_end, the group passes the fast
+// test and record_count * stride + bin_entries * 4 <= room (the caller's room less one
+// group's worst case: 4 records and 4 bins a tile, so no flush falls inside a group). Each
+// record is binned as draw bins it: one count of tile_count[bin_tile], or its tiles' counts
+// from its bounds (kBinManyTiles).
+struct LaneRun {
+    std::int32_t t, t_end;                 // in: first triangle; out: first not set up
+    std::uint8_t* records;                 // the batch's records (slot record_count is next)
+    std::size_t stride;                    // record bytes
+    std::size_t record_count, bin_entries; // in and out
+    std::size_t room;
+    std::uint32_t* tile_count;             // the batch's per-tile counts (tiles_x a row)
+    std::int32_t tiles_x, tile_col0, tile_row0;
+    std::uint8_t* scratch;                 // one record: the stores of lanes not accepted
+    std::uint64_t zero_area, culled;       // out: the run's statistics (triangles_in = 4 groups)
+};
+using LaneRunFn = void (*)(const LaneSetup& s, LaneRun& run);
+
 #if PIXLIT_ENABLE_AVX2
+void setup_run_avx2(const LaneSetup& s, LaneRun& run) noexcept;
 LaneResult setup_group_avx2(const LaneSetup& s, std::int32_t t, std::uint8_t* rec0, std::size_t stride,
                             std::uint8_t* scratch) noexcept;
 // The largest index of p[0..count), 0 for count <= 0 (validate()'s range check; scalar twin:
