@@ -394,6 +394,7 @@ PIXLIT_LANES_INLINE LaneResult lanes_body(const LaneSetup& s, const float* const
         // Records over several tiles (read back: their bounds were stored above).
         const unsigned many = accepted & ~static_cast<unsigned>(_mm_movemask_ps(_mm_castsi128_ps(one_tile)));
         if (many != 0)
+#pragma GCC unroll 4
             for (int l = 0; l < kSetupLanes; ++l)
                 if (((many >> l) & 1u) != 0) *extra_bins += run_bin_tiles(*run, dst[l]) - 1;
     }
@@ -451,7 +452,8 @@ inline void run_groups(const LaneSetup& s, LaneRun& run) noexcept {
     const std::size_t stride = run.stride;
     std::size_t count = run.record_count, entries = run.bin_entries;
     std::uint8_t* rec = run.records + count * stride;
-    std::uint64_t zero_area = 0, culled = 0;
+    // Zero-area triangles + culled ones << 32 (each at most t_end < 2^31: no carry).
+    std::uint64_t counts = 0;
     const Index* const ix = static_cast<const Index*>(s.indices);
     for (; t <= last; t += kSetupLanes) {
         if (count * stride + entries * sizeof(std::uint32_t) > run.room) break;
@@ -463,14 +465,13 @@ inline void run_groups(const LaneSetup& s, LaneRun& run) noexcept {
         count += r.accepted;
         entries += r.accepted + extra;
         rec += r.accepted * stride;
-        zero_area += r.zero_area;
-        culled += r.culled;
+        counts += r.zero_area + (std::uint64_t{r.culled} << 32);
     }
     run.t = t;
     run.record_count = count;
     run.bin_entries = entries;
-    run.zero_area = zero_area;
-    run.culled = culled;
+    run.zero_area = counts & 0xFFFFFFFFu;
+    run.culled = counts >> 32;
 }
 
 }  // namespace
