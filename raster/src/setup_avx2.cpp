@@ -40,32 +40,26 @@ static_assert(offsetof(TriangleRecord, bin_tile) == 96, "bin_tile at 96");
 static_assert(offsetof(TriangleRecord, z) == 104 && offsetof(PlaneSetup, dx) == 8 && offsetof(PlaneSetup, dy) == 16,
               "z plane: 3 doubles at 104");
 
-// Per-lane dword rows r0..r3 -> lane l's 4 dwords (r0[l], r1[l], r2[l], r3[l]).
-inline void transpose4(__m128i& r0, __m128i& r1, __m128i& r2, __m128i& r3) noexcept {
-    const __m128i t0 = _mm_unpacklo_epi32(r0, r1), t1 = _mm_unpackhi_epi32(r0, r1);
-    const __m128i t2 = _mm_unpacklo_epi32(r2, r3), t3 = _mm_unpackhi_epi32(r2, r3);
-    r0 = _mm_unpacklo_epi64(t0, t2);
-    r1 = _mm_unpackhi_epi64(t0, t2);
-    r2 = _mm_unpacklo_epi64(t1, t3);
-    r3 = _mm_unpackhi_epi64(t1, t3);
-}
-
-// Four int32 rows whose values fit int16 -> lane l's 4 int16 (a[l], b[l], c[l], d[l]) in the
-// low 64 bits of lo (lanes 0, 1) and hi (lanes 2, 3).
-inline void pack16x4(__m128i a, __m128i b, __m128i c, __m128i d, __m128i* lo, __m128i* hi) noexcept {
-    const __m128i m0 = _mm_packs_epi32(a, c);   // a0..a3 c0..c3 (exact: every value fits int16)
-    const __m128i m1 = _mm_packs_epi32(b, d);
-    const __m128i u = _mm_unpacklo_epi16(m0, m1);   // (a, b) per lane
-    const __m128i v = _mm_unpackhi_epi16(m0, m1);   // (c, d) per lane
-    *lo = _mm_unpacklo_epi32(u, v);
-    *hi = _mm_unpackhi_epi32(u, v);
+// Eight dword rows -> lane l's 8 dwords (r0[l], ..., r7[l]) at p[l] + off: the 4 x 4
+// transpose in each 128-bit half of (r0..r3 | r4..r7).
+inline void store_rows8(std::uint8_t* const p[4], __m128i r0, __m128i r1, __m128i r2, __m128i r3, __m128i r4,
+                        __m128i r5, __m128i r6, __m128i r7, std::size_t off) noexcept {
+    const __m256i y0 = _mm256_inserti128_si256(_mm256_castsi128_si256(r0), r4, 1);
+    const __m256i y1 = _mm256_inserti128_si256(_mm256_castsi128_si256(r1), r5, 1);
+    const __m256i y2 = _mm256_inserti128_si256(_mm256_castsi128_si256(r2), r6, 1);
+    const __m256i y3 = _mm256_inserti128_si256(_mm256_castsi128_si256(r3), r7, 1);
+    const __m256i t0 = _mm256_unpacklo_epi32(y0, y1), t1 = _mm256_unpackhi_epi32(y0, y1);
+    const __m256i t2 = _mm256_unpacklo_epi32(y2, y3), t3 = _mm256_unpackhi_epi32(y2, y3);
+    _mm256_storeu_si256(reinterpret_cast<__m256i*>(p[0] + off), _mm256_unpacklo_epi64(t0, t2));
+    _mm256_storeu_si256(reinterpret_cast<__m256i*>(p[1] + off), _mm256_unpackhi_epi64(t0, t2));
+    _mm256_storeu_si256(reinterpret_cast<__m256i*>(p[2] + off), _mm256_unpacklo_epi64(t1, t3));
+    _mm256_storeu_si256(reinterpret_cast<__m256i*>(p[3] + off), _mm256_unpackhi_epi64(t1, t3));
 }
 
 inline void store8(std::uint8_t* p, __m128i v) noexcept { _mm_storel_epi64(reinterpret_cast<__m128i*>(p), v); }
 inline void store8h(std::uint8_t* p, __m128i v) noexcept {
     _mm_storeh_pd(reinterpret_cast<double*>(p), _mm_castsi128_pd(v));
 }
-inline void store16(std::uint8_t* p, __m128i v) noexcept { _mm_storeu_si128(reinterpret_cast<__m128i*>(p), v); }
 
 // Sign-extended int64 lanes of four int32.
 inline __m256i wide(__m128i v) noexcept { return _mm256_cvtepi32_epi64(v); }
@@ -327,42 +321,18 @@ PIXLIT_LANES_INLINE LaneResult lanes_body(const LaneSetup& s, const float* const
         }
     }
 
-    __m128i lo, hi;
-    pack16x4(px0, py0, px1, py1, &lo, &hi);
-    store8(dst[0], lo);
-    store8h(dst[1], lo);
-    store8(dst[2], hi);
-    store8h(dst[3], hi);
-
-    __m128i r0 = e0.A, r1 = e1.A, r2 = e2.A, r3 = e0.B;
-    transpose4(r0, r1, r2, r3);
-    store16(dst[0] + 8, r0);
-    store16(dst[1] + 8, r1);
-    store16(dst[2] + 8, r2);
-    store16(dst[3] + 8, r3);
-    r0 = e1.B, r1 = e2.B, r2 = e0.lo, r3 = e1.lo;
-    transpose4(r0, r1, r2, r3);
-    store16(dst[0] + 24, r0);
-    store16(dst[1] + 24, r1);
-    store16(dst[2] + 24, r2);
-    store16(dst[3] + 24, r3);
-    r0 = e2.lo, r1 = zt_f, r2 = zdx_f, r3 = zdy_f;
-    transpose4(r0, r1, r2, r3);
-    store16(dst[0] + 40, r0);
-    store16(dst[1] + 40, r1);
-    store16(dst[2] + 40, r2);
-    store16(dst[3] + 40, r3);
-
-    // front_facing and small as bytes 0 / 1, then ec_hi[0..2].
+    // Bytes 0..63 as 16 dwords a lane: the bounds as int16 pairs, ea, eb, ec_lo, zt, zdx,
+    // zdy, front and small as bytes 0 / 1 and ec_hi[0..2] (every value fits int16: packs
+    // is exact).
+    const __m128i P = _mm_packs_epi32(px0, px1), Q = _mm_packs_epi32(py0, py1);
+    store_rows8(dst, _mm_unpacklo_epi16(P, Q), _mm_unpackhi_epi16(P, Q), e0.A, e1.A, e2.A, e0.B, e1.B, e2.B, 0);
     const __m128i bits = _mm_setr_epi32(1, 2, 4, 8);
     const __m128i front_b = _mm_cmpeq_epi32(_mm_and_si128(_mm_set1_epi32(static_cast<int>(front)), bits), bits);
     const __m128i flags = _mm_or_si128(_mm_and_si128(front_b, _mm_set1_epi32(1)), _mm_and_si128(small, _mm_set1_epi32(0x100)));
-    pack16x4(flags, e0.hi, e1.hi, e2.hi, &lo, &hi);
-    store8(dst[0] + 56, lo);
-    store8h(dst[1] + 56, lo);
-    store8(dst[2] + 56, hi);
-    store8h(dst[3] + 56, hi);
+    const __m128i F = _mm_packs_epi32(flags, e1.hi), G = _mm_packs_epi32(e0.hi, e2.hi);
+    store_rows8(dst, e0.lo, e1.lo, e2.lo, zt_f, zdx_f, zdy_f, _mm_unpacklo_epi16(F, G), _mm_unpackhi_epi16(F, G), 32);
 
+    __m128i lo, hi;
     lo = _mm_unpacklo_epi32(v0.X, v0.Y);
     hi = _mm_unpackhi_epi32(v0.X, v0.Y);
     store8(dst[0] + 64, lo);
