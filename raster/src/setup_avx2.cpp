@@ -313,11 +313,11 @@ PIXLIT_LANES_INLINE LaneResult lanes_body(const LaneSetup& s, const float* const
     // Lane l's record: rec0 + rank * stride, or scratch.
     std::uint8_t* dst[kSetupLanes];
     {
-        std::size_t k = 0;
+        std::uint8_t* q = rec0;
         for (int l = 0; l < kSetupLanes; ++l) {
             const bool a = ((accepted >> l) & 1u) != 0;
-            dst[l] = a ? rec0 + k * stride : scratch;
-            k += a ? 1u : 0u;
+            dst[l] = a ? q : scratch;
+            q += a ? stride : 0u;
         }
     }
 
