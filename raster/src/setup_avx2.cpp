@@ -88,11 +88,11 @@ inline __m128i lane_fast(__m128 x, __m128 y, __m128 z, __m128 w) noexcept {
     const __m128 xy = _mm_and_ps(_mm_cmple_ps(_mm_mul_ps(_mm_and_ps(x, abs_mask), inv), w),
                                  _mm_cmple_ps(_mm_mul_ps(_mm_and_ps(y, abs_mask), inv), w));
     const __m128 zr = _mm_cmple_ps(_mm_and_ps(z, abs_mask), w);
-    // Unsigned d <= K (K < 2^31) as signed: 0 <= d <= K.
+    // Unsigned d <= K: max(d, K) == K.
     const __m128i d = _mm_sub_epi32(_mm_castps_si128(w), _mm_set1_epi32(0x00800000));
-    const __m128i out = _mm_or_si128(_mm_cmpgt_epi32(_mm_setzero_si128(), d),
-                                     _mm_cmpgt_epi32(d, _mm_set1_epi32(0x7F7FFFFF - 0x00800000)));
-    return _mm_andnot_si128(out, _mm_castps_si128(_mm_and_ps(xy, zr)));
+    const __m128i k = _mm_set1_epi32(0x7F7FFFFF - 0x00800000);
+    const __m128i in = _mm_cmpeq_epi32(_mm_max_epu32(d, k), k);
+    return _mm_and_si128(in, _mm_castps_si128(_mm_and_ps(xy, zr)));
 }
 
 // Bits set in a lane mask (this TU is compiled with -mpopcnt).
@@ -256,12 +256,12 @@ PIXLIT_LANES_INLINE LaneResult lanes_body(const LaneSetup& s, const float* const
         v2.X = blend32(v2.X, X1, neg);
         v2.Y = blend32(v2.Y, Y1, neg);
         v2.z = _mm256_blendv_pd(v2.z, z1, neg_d);
-        const __m256d tX = fdX1, tY = fdY1;
-        fdX1 = _mm256_blendv_pd(fdX1, fdX2, neg_d);
-        fdY1 = _mm256_blendv_pd(fdY1, fdY2, neg_d);
-        fdX2 = _mm256_blendv_pd(fdX2, tX, neg_d);
-        fdY2 = _mm256_blendv_pd(fdY2, tY, neg_d);
     }
+    // The differences of the ordered vertices, formed again (the same exact conversions).
+    fdX1 = _mm256_cvtepi32_pd(_mm_sub_epi32(v1.X, v0.X));
+    fdY1 = _mm256_cvtepi32_pd(_mm_sub_epi32(v1.Y, v0.Y));
+    fdX2 = _mm256_cvtepi32_pd(_mm_sub_epi32(v2.X, v0.X));
+    fdY2 = _mm256_cvtepi32_pd(_mm_sub_epi32(v2.Y, v0.Y));
     // |area2| as a double: exact (see the top of the file).
     const __m256d area_abs = _mm256_andnot_pd(_mm256_set1_pd(-0.0), area);
 
