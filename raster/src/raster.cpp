@@ -1422,14 +1422,15 @@ Status Rasterizer::draw(const DrawCall& call, const TileKernel& kernel) noexcept
     // so no flush falls inside a group.
     const std::size_t group_need = L * b.record_stride + L * tiles * sizeof(std::uint32_t);
     // Groups in lanes from t while they surely fit and pass the fast test (the lanes count
-    // their records' bins as bin() does); returns the first triangle not set up.
+    // their records' bins as bin() does, and step sizeof(TriangleRecord), which is
+    // b.record_stride = record_bytes(0, 0): lanes run only without varyings or fixed data);
+    // returns the first triangle not set up.
     const auto lane_run = [&](std::int32_t t) {
         if (b.space < group_need) return t;
         detail::LaneRun run;
         run.t = t;
         run.t_end = ntri;
         run.records = b.records;
-        run.stride = b.record_stride;
         run.record_count = b.record_count;
         run.bin_entries = b.bin_entries;
         run.room = b.space - group_need;

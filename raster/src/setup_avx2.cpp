@@ -419,7 +419,7 @@ template <class Index>
 inline void run_groups(const LaneSetup& s, LaneRun& run) noexcept {
     std::int32_t t = run.t;
     const std::int32_t last = run.t_end - kSetupLanes;
-    const std::size_t stride = run.stride;
+    constexpr std::size_t stride = sizeof(TriangleRecord);
     std::size_t count = run.record_count, entries = run.bin_entries;
     std::uint8_t* rec = run.records + count * stride;
     // Zero-area triangles + culled ones << 32 (each at most t_end < 2^31: no carry).

@@ -60,8 +60,9 @@ using LaneGroupFn = LaneResult (*)(const LaneSetup& s, std::int32_t t, std::uint
 // from its bounds (kBinManyTiles).
 struct LaneRun {
     std::int32_t t, t_end;                 // in: first triangle; out: first not set up
-    std::uint8_t* records;                 // the batch's records (slot record_count is next)
-    std::size_t stride;                    // record bytes
+    // The batch's records (slot record_count is next), sizeof(TriangleRecord) bytes apart:
+    // record_bytes(0, 0) of a draw without varyings or fixed data, the only draws in lanes.
+    std::uint8_t* records;
     std::size_t record_count, bin_entries; // in and out
     std::size_t room;
     std::uint32_t* tile_count;             // the batch's per-tile counts (tiles_x a row)
