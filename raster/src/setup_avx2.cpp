@@ -140,22 +140,22 @@ inline LaneEdge lane_edge(__m128i Xi, __m128i Yi, __m128i Xj, __m128i Yj) noexce
     e.A = _mm_sub_epi32(Yi, Yj);
     e.B = _mm_sub_epi32(Xj, Xi);
     // C = -A Xi - B Yi, exact in int64 (|A|, |B| < 2^25, |Xi|, |Yi| < 2^24).
-    const __m256i C = _mm256_sub_epi64(_mm256_setzero_si256(),
-                                       _mm256_add_epi64(_mm256_mul_epi32(wide(e.A), wide(Xi)),
-                                                        _mm256_mul_epi32(wide(e.B), wide(Yi))));
-    // owned = A > 0 || (A == 0 && B > 0); bias = owned ? 0 : 1 = mask + 1.
+    const __m256i prod = _mm256_add_epi64(_mm256_mul_epi32(wide(e.A), wide(Xi)), _mm256_mul_epi32(wide(e.B), wide(Yi)));
+    // owned = A > 0 || (A == 0 && B > 0); bias = owned ? 0 : 1 = 1 + owned's mask (0 or -1).
     const __m128i zero = _mm_setzero_si128();
     const __m128i owned = _mm_or_si128(_mm_cmpgt_epi32(e.A, zero),
                                        _mm_and_si128(_mm_cmpeq_epi32(e.A, zero), _mm_cmpgt_epi32(e.B, zero)));
-    const __m128i bias = _mm_add_epi32(owned, _mm_set1_epi32(1));
-    // C' = 128 (A + B) + C - bias (A + B fits int32).
-    const __m256i Cp = _mm256_sub_epi64(_mm256_add_epi64(_mm256_slli_epi64(wide(_mm_add_epi32(e.A, e.B)), kSubpixelBits - 1), C),
-                                        wide(bias));
-    // floor(C' / 256) for |C'| < 2^62 without an arithmetic 64-bit shift (AVX2 has none):
-    // (C' + 2^62) >> 8 (logical, of a non-negative value) - 2^54.
-    const __m256i q = _mm256_sub_epi64(
-        _mm256_srli_epi64(_mm256_add_epi64(Cp, _mm256_set1_epi64x(std::int64_t{1} << 62)), kSubpixelBits),
-        _mm256_set1_epi64x(std::int64_t{1} << (62 - kSubpixelBits)));
+    // C' = 128 (A + B) + C - bias (A + B fits int32). floor(C' / 256) for |C'| < 2^62 without
+    // an arithmetic 64-bit shift (AVX2 has none): (C' + 2^62) >> 8 (logical, of a
+    // non-negative value) - 2^54, with C' + 2^62 = 128 (A + B) + (2^62 - 1) - prod - mask:
+    // int64 sums that wrap alike in any order, and the value fits.
+    const __m256i Cq = _mm256_sub_epi64(
+        _mm256_sub_epi64(_mm256_add_epi64(_mm256_slli_epi64(wide(_mm_add_epi32(e.A, e.B)), kSubpixelBits - 1),
+                                          _mm256_set1_epi64x((std::int64_t{1} << 62) - 1)),
+                         prod),
+        wide(owned));
+    const __m256i q = _mm256_sub_epi64(_mm256_srli_epi64(Cq, kSubpixelBits),
+                                       _mm256_set1_epi64x(std::int64_t{1} << (62 - kSubpixelBits)));
     e.lo = low_dwords(q);
     e.hi = high_dwords(q);
     return e;
