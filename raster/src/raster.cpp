@@ -1413,7 +1413,8 @@ Status Rasterizer::draw(const DrawCall& call, const TileKernel& kernel) noexcept
         else bin(rec, std::false_type{});
         return true;
     };
-    const detail::LaneRunFn lanes = lane_run_fn(ctx);
+    // The run steps its records sizeof(TriangleRecord) apart: only where that is the stride.
+    const detail::LaneRunFn lanes = b.record_stride == sizeof(TriangleRecord) ? lane_run_fn(ctx) : nullptr;
     detail::LaneSetup ls{};
     if (lanes != nullptr) ls = lane_setup(ctx);
     alignas(8) std::uint8_t scratch[sizeof(TriangleRecord)];
