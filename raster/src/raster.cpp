@@ -1362,29 +1362,9 @@ Status Rasterizer::draw(const DrawCall& call, const TileKernel& kernel) noexcept
     // reloaded after each.
     const std::int32_t col0 = b.tile_col0, row0 = b.tile_row0, tiles_x = b.tiles_x;
     std::uint32_t* const tile_count = b.tile_count;
-    // Counts the bins of a record over several tiles (or of any record where the set-up wrote
-    // no bin_tile) and returns how many; at most 2 x 2 tiles (every small record: vertex
-    // extents <= kSmallExtent, 64 pixels, give at most 65 pixel columns and rows) without a
-    // loop, the counts of tiles it does not cover adding 0 to tile (tx0, ty0)'s.
+    // A record over several tiles, or any record where the set-up wrote no bin_tile.
     const auto bin_tiles = [&](const TriangleRecord* tri) {
-        const std::int32_t tx0 = (tri->min_x >> kTileShift) - col0;
-        const std::int32_t tx1 = (tri->max_x >> kTileShift) - col0;
-        const std::int32_t ty0 = (tri->min_y >> kTileShift) - row0;
-        const std::int32_t ty1 = (tri->max_y >> kTileShift) - row0;
-        const std::uint32_t dx = static_cast<std::uint32_t>(tx1 - tx0), dy = static_cast<std::uint32_t>(ty1 - ty0);
-        std::uint32_t* const c = tile_count + (ty0 * tiles_x + tx0);
-        if ((dx | dy) <= 1) {
-            const std::uint32_t row = dy * static_cast<std::uint32_t>(tiles_x);
-            ++c[0];
-            c[dx] += dx;
-            c[row] += dy;
-            c[row + dx] += dx & dy;
-            return static_cast<std::size_t>((dx + 1) * (dy + 1));
-        }
-        std::uint32_t* row = c;
-        for (std::uint32_t j = 0; j <= dy; ++j, row += tiles_x)
-            for (std::uint32_t i = 0; i <= dx; ++i) ++row[i];
-        return static_cast<std::size_t>(dx + 1) * static_cast<std::size_t>(dy + 1);
+        return detail::count_record_bins(tri, tile_count, tiles_x, col0, row0);
     };
     // Counts the bins of the record just written at slot b.record_count and takes the slot.
     // Keyed (no fixed varyings): the set-up left the record's one tile in bin_tile.

@@ -172,34 +172,15 @@ static_assert(2 * kCoordBits + 2 < 62, "edge C' range of the lanes' floor");
 #define PIXLIT_LANES_INLINE inline
 #endif
 
-// The whole set-up of a group from its vertex pointers: p[i][l] is clip-space vertex i (x, y,
-// z, w floats) of triangle l (inline in setup_group_avx2).
-// Counts the bins of a record over several tiles in run's tile_count and returns how many,
-// as raster.cpp's draw does (at most 2 x 2 tiles without a loop, the counts of tiles it does
-// not cover adding 0).
+// A record over several tiles, in run's grid.
 inline std::size_t run_bin_tiles(const LaneRun& run, const std::uint8_t* rec) noexcept {
-    const auto* tri = reinterpret_cast<const TriangleRecord*>(rec);
-    const std::int32_t tx0 = (tri->min_x >> kTileShift) - run.tile_col0;
-    const std::int32_t tx1 = (tri->max_x >> kTileShift) - run.tile_col0;
-    const std::int32_t ty0 = (tri->min_y >> kTileShift) - run.tile_row0;
-    const std::int32_t ty1 = (tri->max_y >> kTileShift) - run.tile_row0;
-    const std::uint32_t dx = static_cast<std::uint32_t>(tx1 - tx0), dy = static_cast<std::uint32_t>(ty1 - ty0);
-    std::uint32_t* const c = run.tile_count + (ty0 * run.tiles_x + tx0);
-    if ((dx | dy) <= 1) {
-        const std::uint32_t row = dy * static_cast<std::uint32_t>(run.tiles_x);
-        ++c[0];
-        c[dx] += dx;
-        c[row] += dy;
-        c[row + dx] += dx & dy;
-        return static_cast<std::size_t>((dx + 1) * (dy + 1));
-    }
-    std::uint32_t* row = c;
-    for (std::uint32_t j = 0; j <= dy; ++j, row += run.tiles_x)
-        for (std::uint32_t i = 0; i <= dx; ++i) ++row[i];
-    return static_cast<std::size_t>(dx + 1) * static_cast<std::size_t>(dy + 1);
+    return count_record_bins(reinterpret_cast<const TriangleRecord*>(rec), run.tile_count, run.tiles_x, run.tile_col0,
+                             run.tile_row0);
 }
 
-// kBin (setup_run_avx2): also counts the accepted records' bins in run's tile_count and adds
+// The whole set-up of a group from its vertex pointers: p[i][l] is clip-space vertex i (x, y,
+// z, w floats) of triangle l (inline in setup_group_avx2 and setup_run_avx2). kBin
+// (setup_run_avx2): also counts the accepted records' bins in run's tile_count and adds
 // those beyond one a record to *extra_bins.
 template <bool kBin>
 PIXLIT_LANES_INLINE LaneResult lanes_body(const LaneSetup& s, const float* const p[3][kSetupLanes], std::uint8_t* rec0,

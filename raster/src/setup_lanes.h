@@ -72,6 +72,34 @@ struct LaneRun {
 };
 using LaneRunFn = void (*)(const LaneSetup& s, LaneRun& run);
 
+// Adds 1 to the count of each tile of the grid (tiles_x a row, tile (col0, row0) at
+// tile_count[0]) that record tri's bounds touch, and returns how many. At most 2 x 2 tiles
+// (every small record: vertex extents <= kSmallExtent, 64 pixels, give at most 65 pixel
+// columns and rows) without a loop: the tiles it does not touch get + 0 at its first tile.
+// Internal linkage: raster.cpp and the -mavx2 setup_avx2.cpp both include this header, and
+// the linker must not merge an AVX2 copy into baseline code.
+static inline std::size_t count_record_bins(const TriangleRecord* tri, std::uint32_t* tile_count,
+                                            std::int32_t tiles_x, std::int32_t col0, std::int32_t row0) noexcept {
+    const std::int32_t tx0 = (tri->min_x >> kTileShift) - col0;
+    const std::int32_t tx1 = (tri->max_x >> kTileShift) - col0;
+    const std::int32_t ty0 = (tri->min_y >> kTileShift) - row0;
+    const std::int32_t ty1 = (tri->max_y >> kTileShift) - row0;
+    const std::uint32_t dx = static_cast<std::uint32_t>(tx1 - tx0), dy = static_cast<std::uint32_t>(ty1 - ty0);
+    std::uint32_t* const c = tile_count + (ty0 * tiles_x + tx0);
+    if ((dx | dy) <= 1) {
+        const std::uint32_t row = dy * static_cast<std::uint32_t>(tiles_x);
+        ++c[0];
+        c[dx] += dx;
+        c[row] += dy;
+        c[row + dx] += dx & dy;
+        return static_cast<std::size_t>((dx + 1) * (dy + 1));
+    }
+    std::uint32_t* row = c;
+    for (std::uint32_t j = 0; j <= dy; ++j, row += tiles_x)
+        for (std::uint32_t i = 0; i <= dx; ++i) ++row[i];
+    return static_cast<std::size_t>(dx + 1) * static_cast<std::size_t>(dy + 1);
+}
+
 #if PIXLIT_ENABLE_AVX2
 void setup_run_avx2(const LaneSetup& s, LaneRun& run) noexcept;
 LaneResult setup_group_avx2(const LaneSetup& s, std::int32_t t, std::uint8_t* rec0, std::size_t stride,
