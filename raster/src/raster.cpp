@@ -814,10 +814,11 @@ detail::LaneGroupFn lane_setup_fn(const SetupContext& ctx) noexcept {
     return nullptr;
 }
 
-// The lanes' run of groups for draw's serial set-up, or null (as lane_setup_fn).
+// The lanes' run of groups for draw's serial set-up, where lane_setup_fn has lanes; null too
+// unless a record without varyings is sizeof(TriangleRecord), the run's step.
 detail::LaneRunFn lane_run_fn(const SetupContext& ctx) noexcept {
 #if PIXLIT_ENABLE_AVX2
-    if (ctx.nv == 0 && ctx.nf == 0 && isa_supported(Isa::avx2)) return &detail::setup_run_avx2;
+    if (lane_setup_fn(ctx) != nullptr && record_bytes(0, 0) == sizeof(TriangleRecord)) return &detail::setup_run_avx2;
 #else
     (void)ctx;
 #endif
@@ -1393,8 +1394,7 @@ Status Rasterizer::draw(const DrawCall& call, const TileKernel& kernel) noexcept
         else bin(rec, std::false_type{});
         return true;
     };
-    // The run steps its records sizeof(TriangleRecord) apart: only where that is the stride.
-    const detail::LaneRunFn lanes = b.record_stride == sizeof(TriangleRecord) ? lane_run_fn(ctx) : nullptr;
+    const detail::LaneRunFn lanes = lane_run_fn(ctx);
     detail::LaneSetup ls{};
     if (lanes != nullptr) ls = lane_setup(ctx);
     alignas(8) std::uint8_t scratch[sizeof(TriangleRecord)];

@@ -172,12 +172,6 @@ static_assert(2 * kCoordBits + 2 < 62, "edge C' range of the lanes' floor");
 #define PIXLIT_LANES_INLINE inline
 #endif
 
-// A record over several tiles, in run's grid.
-inline std::size_t run_bin_tiles(const LaneRun& run, const std::uint8_t* rec) noexcept {
-    return count_record_bins(reinterpret_cast<const TriangleRecord*>(rec), run.tile_count, run.tiles_x, run.tile_col0,
-                             run.tile_row0);
-}
-
 // The whole set-up of a group from its vertex pointers: p[i][l] is clip-space vertex i (x, y,
 // z, w floats) of triangle l (inline in setup_group_avx2 and setup_run_avx2). kBin
 // (setup_run_avx2): also counts the accepted records' bins in run's tile_count and adds
@@ -347,7 +341,10 @@ PIXLIT_LANES_INLINE LaneResult lanes_body(const LaneSetup& s, const float* const
         if (many != 0)
 #pragma GCC unroll 4
             for (int l = 0; l < kSetupLanes; ++l)
-                if (((many >> l) & 1u) != 0) *extra_bins += run_bin_tiles(*run, dst[l]) - 1;
+                if (((many >> l) & 1u) != 0)
+                    *extra_bins += count_record_bins(reinterpret_cast<const TriangleRecord*>(dst[l]), run->tile_count,
+                                                     run->tiles_x, run->tile_col0, run->tile_row0) -
+                                   1;
     }
     return LaneResult{true, count4(accepted), count4(zero_area), count4(culled)};
 }
