@@ -1073,8 +1073,17 @@ PIXLIT_RASTER_INLINE void small_box(const SmallCtx<DK>& c, const pr::TriangleRec
         const simd::F32 lane_f = simd::iota_f32(0.0f);
         const simd::F32 d = simd::set1_f32(zdx);
         const std::int32_t o_begin = bx_begin - c.tile_x;
-        for (std::int32_t b = 0; b < nb; ++b)
-            zx[b] = d * (simd::set1_f32(static_cast<float>(o_begin + b * kN)) + lane_f);
+        // On AVX2 fl(o + i) is converted from the lanes' int32 offsets: the same value as
+        // fl(o) + i (both exact: 0 <= o + i < kTileSize).
+        if constexpr (kAvx2Lanes) {
+            (void)lane_f;
+            (void)o_begin;
+            const simd::I32 o = lanes_x - simd::set1_i32(c.tile_x);
+            for (std::int32_t b = 0; b < nb; ++b) zx[b] = d * simd::to_f32(o + simd::set1_i32(b * kN));
+        } else {
+            for (std::int32_t b = 0; b < nb; ++b)
+                zx[b] = d * (simd::set1_f32(static_cast<float>(o_begin + b * kN)) + lane_f);
+        }
     }
     static_assert(!SameRows || (Paint && kDepthBytes == 4), "SameRows: painting, 4-byte depth");
     std::uint8_t* depth = nullptr;
@@ -1125,7 +1134,10 @@ PIXLIT_RASTER_INLINE void small_box(const SmallCtx<DK>& c, const pr::TriangleRec
         // broadcast a row (-4 instructions a small triangle; +2 on SSE2, +160 on the scalar
         // lanes).
         using RowF = typename RowFloat<kAvx2Lanes>::type;
-        RowF fj = row_splat(static_cast<float>(j0), RowF{});
+        // (AVX2: converted from the ry0 vector the edge start values use, exact as fl(j0).)
+        RowF fj;
+        if constexpr (kAvx2Lanes) fj = simd::to_f32(ry0_v - simd::set1_i32(c.tile_y));
+        else fj = row_splat(static_cast<float>(j0), RowF{});
         const RowF zt_r = row_splat(zt, RowF{}), zdy_r = row_splat(zdy, RowF{}), one = row_splat(1.0f, RowF{});
         // Paint: on the vector ISAs the rows are counted down (a subtract and a branch a row,
         // as the compare with an end address, without forming that address per box: AVX2 -1.1
