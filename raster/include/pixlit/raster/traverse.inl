@@ -876,6 +876,10 @@ struct SmallJob {
 // The job's values that small_box reads, as locals (formed once per small_rows call, or once
 // per run of triangles in small_paint_run, where they stay in registers or the stack frame
 // across triangles: stores through the SIMD types may alias any field read through a pointer).
+// tile_x, tile_y in every lane (AVX2 small_box; none elsewhere: two more vectors in the
+// scalar lanes' SmallCtx cost +145 instructions a small triangle, GCC's allocation).
+struct NoTileLanes {};
+using TileLanes = std::conditional_t<simd::kIsa == ::pixlit::Isa::avx2, simd::I32, NoTileLanes>;
 template <DepthKind DK>
 struct SmallCtx {
     std::int32_t tile_x = 0, tile_y = 0;
@@ -893,6 +897,7 @@ struct SmallCtx {
     std::uint32_t* out_cover = nullptr;
     std::uint32_t* out_pass = nullptr;
     float* out_z = nullptr;
+    TileLanes tile_x_v, tile_y_v;
 };
 
 template <DepthKind DK, bool Paint>
@@ -902,6 +907,10 @@ PIXLIT_RASTER_INLINE SmallCtx<DK> small_ctx(const SmallJob& sj) {
     SmallCtx<DK> c;
     c.tile_x = job.tile_x;
     c.tile_y = job.tile_y;
+    if constexpr (simd::kIsa == ::pixlit::Isa::avx2) {
+        c.tile_x_v = simd::set1_i32(job.tile_x);
+        c.tile_y_v = simd::set1_i32(job.tile_y);
+    }
     c.zmin = simd::set1_f32(job.depth_min);
     c.zmax = simd::set1_f32(job.depth_max);
     c.paint_v = simd::set1_i32(static_cast<std::int32_t>(sj.paint));
@@ -1078,7 +1087,7 @@ PIXLIT_RASTER_INLINE void small_box(const SmallCtx<DK>& c, const pr::TriangleRec
         if constexpr (kAvx2Lanes) {
             (void)lane_f;
             (void)o_begin;
-            const simd::I32 o = lanes_x - simd::set1_i32(c.tile_x);
+            const simd::I32 o = lanes_x - c.tile_x_v;
             for (std::int32_t b = 0; b < nb; ++b) zx[b] = d * simd::to_f32(o + simd::set1_i32(b * kN));
         } else {
             for (std::int32_t b = 0; b < nb; ++b)
@@ -1136,7 +1145,7 @@ PIXLIT_RASTER_INLINE void small_box(const SmallCtx<DK>& c, const pr::TriangleRec
         using RowF = typename RowFloat<kAvx2Lanes>::type;
         // (AVX2: converted from the ry0 vector the edge start values use, exact as fl(j0).)
         RowF fj;
-        if constexpr (kAvx2Lanes) fj = simd::to_f32(ry0_v - simd::set1_i32(c.tile_y));
+        if constexpr (kAvx2Lanes) fj = simd::to_f32(ry0_v - c.tile_y_v);
         else fj = row_splat(static_cast<float>(j0), RowF{});
         const RowF zt_r = row_splat(zt, RowF{}), zdy_r = row_splat(zdy, RowF{}), one = row_splat(1.0f, RowF{});
         // Paint: on the vector ISAs the rows are counted down (a subtract and a branch a row,
