@@ -1286,14 +1286,20 @@ inline std::int32_t small_paint_boxes(SmallJob& sj, std::int32_t ti) {
     SmallCounts n;
     // Bin entries by pointer (no index kept beside it): the loop's end, the last entry that
     // fetches ahead (ti + kPrefetchRecords < count) and the next lane-count reduction (every
-    // kLaneCountBoxes triangles, their bound, and at the end).
+    // kLaneCountBoxes triangles, their bound, and at the end). On the vector ISAs a call takes
+    // at most kLaneCountBoxes entries (the lane counters' bound) and reduces once, at its end:
+    // rasterize_tile takes the entry there through its general path (small_rows, the same
+    // operations) and calls again, where a second bound was tested every box (-2 instructions
+    // a box). The scalar lanes keep that test (with the chunks of one call, +145 a small triangle).
+    constexpr bool kCallBound = kSmallLaneCounts<DK, true> && simd::kIsa != ::pixlit::Isa::scalar;
     const std::uint32_t* bin = bins + ti;
-    const std::uint32_t* const bin_end = bins + count;
-    const std::uint32_t* const prefetch_end = count - ti > kPrefetchRecords ? bin_end - kPrefetchRecords : bin;
+    const std::uint32_t* const bin_end = bins + (kCallBound && count - ti > kLaneCountBoxes ? ti + kLaneCountBoxes : count);
+    const std::uint32_t* const prefetch_end = count - ti > kPrefetchRecords ? (kCallBound ? bins + count : bin_end) - kPrefetchRecords : bin;
     const std::uint32_t* reduce_at = count - ti > kLaneCountBoxes ? bin + kLaneCountBoxes : bin_end;
     (void)prefetch_end;
+    (void)reduce_at;
     for (; bin != bin_end; ++bin) {
-        if constexpr (kSmallLaneCounts<DK, true>) {
+        if constexpr (kSmallLaneCounts<DK, true> && !kCallBound) {
             if (bin == reduce_at) {
                 reduce_small_counts(n);
                 reduce_at = bin_end - bin > kLaneCountBoxes ? bin + kLaneCountBoxes : bin_end;
