@@ -154,3 +154,58 @@ TEST_CASE("raster: the small-box path gives the bytes and statistics of the gene
     CHECK(compared >= 3 * 2 * 3 * 4 * 2 * 2);
     CHECK(shaded > 0);   // something was drawn
 }
+
+// A tile with more small boxes in one flush than the lane counters may add up between two
+// reductions (traverse.inl's kLaneCountBoxes): the vector kernels split the tile's entries
+// into calls of at most that many there, the scalar lanes reduce within the call. Bytes and
+// statistics must be those of the general path drawing the same triangles in flushes of 4096.
+TEST_CASE("raster: a tile with more than kLaneCountBoxes small triangles in one flush") {
+    constexpr std::int32_t kBound = small_box_test_general::raster_traverse::kLaneCountBoxes;
+    static_assert(kBound == (1 << 20), "the traversal's reduction bound is what this test crosses");
+    const int triangles = kBound + 1000;
+    const Rect vp{0, 0, 16, 16};   // one tile: every triangle's box is in it
+    // Triangles index a 17 x 17 grid of pixel corners with random z (so that the depth test
+    // both passes and fails), at most 3 pixels across: every box takes the small path.
+    Rng rng(2026);
+    Mesh m;
+    for (int y = 0; y <= 16; ++y)
+        for (int x = 0; x <= 16; ++x)
+            m.add(ndc_x(x, vp), ndc_y(y, vp), static_cast<float>(rng.uniform(-0.9, 0.9)), 1.0f);
+    for (int t = 0; t < triangles; ++t) {
+        const int x = static_cast<int>(rng.uniform(0.0, 14.0)), y = static_cast<int>(rng.uniform(0.0, 14.0));
+        const std::uint32_t a = static_cast<std::uint32_t>(y * 17 + x);
+        const std::uint32_t b = a + 1 + static_cast<std::uint32_t>(rng.uniform(0.0, 2.0));
+        const std::uint32_t c = a + 17 * (1 + static_cast<std::uint32_t>(rng.uniform(0.0, 2.0)));
+        if ((t & 1) != 0) m.tri(a, b, c); else m.tri(a, c, b);
+    }
+    pr::FlatUniforms fu;
+    fu.rgba[0] = 0.2f;
+    fu.rgba[1] = 0.7f;
+    fu.rgba[2] = 0.4f;
+    fu.rgba[3] = 1.0f;
+    pr::RasterState st;
+    st.viewport = vp;
+    st.depth_func = pr::DepthFunc::lequal;
+    st.depth_write = true;
+    TestRasterizer ref_r(pr::Rasterizer::arena_bytes_for(16, 16, 4096, 0));
+    TestRasterizer big(pr::Rasterizer::arena_bytes_for(16, 16, triangles, 0));
+    Frame ref(16, 16, PixelFormat::rgba8888, DepthFormat::d32, 0, 0);
+    REQUIRE(small_box_test_general::draw_flat(ref_r.r, make_call(m, ref.cv, &ref.dv, st), fu) == Status::ok);
+    CHECK(ref_r.r.stats().flushes > 1);
+    CHECK(ref_r.r.stats().pixels_depth_failed > 0);
+    for (Isa isa : supported_isas()) {
+        Frame out(16, 16, PixelFormat::rgba8888, DepthFormat::d32, 0, 0);
+        big.r.reset_stats();
+        REQUIRE(pr::draw_flat(big.r, make_call(m, out.cv, &out.dv, st), fu, isa) == Status::ok);
+        INFO("isa " << isa_name(isa));
+        REQUIRE(big.r.stats().flushes == 1);   // one flush: the tile holds every triangle
+        CHECK(big.r.stats().triangles_setup > static_cast<std::uint64_t>(kBound));
+        CHECK(big.r.stats().triangles_setup == ref_r.r.stats().triangles_setup);
+        CHECK(same_bytes(out.color, ref.color));
+        CHECK(same_bytes(out.depth, ref.depth));
+        CHECK(out.color.check_guards().ok());
+        CHECK(out.depth.check_guards().ok());
+        CHECK(big.r.stats().pixels_shaded == ref_r.r.stats().pixels_shaded);
+        CHECK(big.r.stats().pixels_depth_failed == ref_r.r.stats().pixels_depth_failed);
+    }
+}
