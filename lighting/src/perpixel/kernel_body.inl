@@ -164,17 +164,39 @@ inline F pow_lanes(F x, float e) {
 // an operand's error, so the result's relative error is <= (n - 1) u (1 + n u), i.e.
 // <= 7.6e-6 for n = 128, 1.4e-6 for n = 24; results below 2^-126 may flush to 0 (absolute
 // error <= 2^-126). Measured by perpixel_kernels_test against double.
-// The squarings below the lowest set bit run first in a loop of their own (no test of a bit
-// per squaring): the same multiplies in the same order as one loop over every bit, so the
-// same bits (n = 24: 3 squarings, then one squaring and one product).
+// The squarings below the lowest set bit (at most 7 for n <= 128) run first, entered by one
+// jump into a chain of them (their loop tested a bit and shifted per squaring: about 11
+// scalar instructions a call for n = 24 on AVX2); then the bits above it. The same multiplies
+// in the same order as one loop over every bit, so the same bits (n = 24: 3 squarings, then
+// one squaring and one product).
 PIXLIT_SIMD_INLINE F pow_int_lanes(F x, std::int32_t n) {
     if (n <= 0) return splat(1.0f);
+    const auto un = static_cast<std::uint32_t>(n);
+#if defined(__GNUC__)
+    const int tz = __builtin_ctz(un);
+#else
+    int tz = 0;
+    while (((un >> tz) & 1u) == 0) ++tz;
+#endif
     F b = x;
-    for (; (n & 1) == 0; n >>= 1) b = b * b;
+    if (tz > 7) {
+        for (int k = 0; k < tz; ++k) b = b * b;
+    } else {
+        switch (tz) {
+            case 7: b = b * b; [[fallthrough]];
+            case 6: b = b * b; [[fallthrough]];
+            case 5: b = b * b; [[fallthrough]];
+            case 4: b = b * b; [[fallthrough]];
+            case 3: b = b * b; [[fallthrough]];
+            case 2: b = b * b; [[fallthrough]];
+            case 1: b = b * b; [[fallthrough]];
+            default: break;
+        }
+    }
     F r = b;
-    for (n >>= 1; n != 0; n >>= 1) {
+    for (std::uint32_t m = un >> (tz + 1); m != 0; m >>= 1) {
         b = b * b;
-        if ((n & 1) != 0) r = r * b;
+        if ((m & 1u) != 0) r = r * b;
     }
     return r;
 }
@@ -734,6 +756,11 @@ struct PerPixelShader {
     // Per-draw constants of the uniforms (draw_variant runs it on its copy).
     static void prepare(pl::KernelUniforms& uu) {
         uu.shininess_int = integer_exponent(uu.shininess);
+        {
+            alignas(32) float tmp[kN];
+            simd::store(tmp, clamp01(splat(uu.alpha)));
+            uu.alpha_clamped = tmp[0];
+        }
         for (int i = 0; i < K.light_count; ++i) {
             pl::KernelLight& lt = uu.light[i];
             lt.spot_exponent_int = integer_exponent(lt.spot_exponent);
@@ -813,7 +840,6 @@ struct PerPixelShader {
 
     template <class B>
     void finish_float(const B& in, F pri[3], F sec[3], Out& out) const {
-        F alpha = splat(u->alpha);
         for (int c = 0; c < 3; ++c) {
             pri[c] = clamp01(pri[c]);
             sec[c] = clamp01(sec[c]);
@@ -826,14 +852,22 @@ struct PerPixelShader {
                 if constexpr (has(pl::kFeatSeparateSpecular)) pri[c] = pri[c] * (tex[c] * k) + sec[c];
                 else pri[c] = clamp01(pri[c] + sec[c]) * (tex[c] * k);
             }
-            alpha = alpha * (tex[3] * k);
+            const F alpha = splat(u->alpha) * (tex[3] * k);
+            simd::store(out.r, clamp01(pri[0]));
+            simd::store(out.g, clamp01(pri[1]));
+            simd::store(out.b, clamp01(pri[2]));
+            simd::store(out.a, clamp01(alpha));
         } else {
-            for (int c = 0; c < 3; ++c) pri[c] = pri[c] + sec[c];
+            // clamp01 gives +0..1, never NaN or -0 (max(a, b) is a > b ? a : b on every ISA),
+            // so the sum of two is +0..2 and its max(x, 0) returns it unchanged: only the
+            // minimum remains. alpha's clamp is prepare()'s (alpha_clamped): the same lane
+            // operations on the same uniform.
+            for (int c = 0; c < 3; ++c) pri[c] = simd::min(pri[c] + sec[c], splat(1.0f));
+            simd::store(out.r, pri[0]);
+            simd::store(out.g, pri[1]);
+            simd::store(out.b, pri[2]);
+            simd::store(out.a, splat(u->alpha_clamped));
         }
-        simd::store(out.r, clamp01(pri[0]));
-        simd::store(out.g, clamp01(pri[1]));
-        simd::store(out.b, clamp01(pri[2]));
-        simd::store(out.a, clamp01(alpha));
     }
 
     void shade_per_vertex(const Block& in, Out& out) const {

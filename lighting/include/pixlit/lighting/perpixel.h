@@ -80,6 +80,7 @@ struct KernelUniforms {
     KernelLight light[kMaxPerPixelLights];
     float base[3] = {0, 0, 0};     // e_cm + a_cm * a_cs
     float alpha = 1.0f;            // d_cm.a
+    float alpha_clamped = 1.0f;    // set by the kernel: clamp01(alpha) by the lane operations
     float shininess = 0.0f;
     std::int32_t shininess_int = 0;   // set by the kernel: shininess if an integer 1..128, else 0
     // Set by the kernel for lights whose half vector is a per-draw constant (directional

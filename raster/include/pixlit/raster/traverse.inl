@@ -549,6 +549,12 @@ PIXLIT_RASTER_INLINE void prefetch_span2(const std::uint8_t* p, const std::uint8
 }
 #endif
 
+// A compile-time bool for the generic lambdas of the row loops.
+template <bool B>
+struct BoolTag {
+    static constexpr bool value = B;
+};
+
 // Pass 1 for the rows of one chunk. Returns the number of covered lanes that failed the
 // depth test. Edges: false when every edge is trivially accepted over the box (no edge test
 // at all); true tests three edges, the trivially accepted ones replaced by a constant
@@ -562,12 +568,6 @@ PIXLIT_RASTER_INLINE void prefetch_span2(const std::uint8_t* p, const std::uint8
 // the common case: a mesh triangle's diagonal crossing the tile), 3 tests all three. The
 // masks are the same (the dead edges' constant is positive), with 2 ORs, 4 adds and the row
 // state of two edges less per block and row in the first.
-// A compile-time bool for the generic lambdas of the row loops.
-template <bool B>
-struct BoolTag {
-    static constexpr bool value = B;
-};
-
 template <DepthKind DK, int F, int Live, bool Paint>
 inline std::uint64_t depth_rows_n(RowBlocks& r, RowMasks& out) {
     constexpr bool Edges = Live > 0;
