@@ -235,10 +235,26 @@ inline I channel(I texel, int c) {
     return r & splat_i(255);
 }
 
+// A texture's KernelTexDims, formed from its fields (prepare() stores those of the draw's
+// textures in the uniforms; mip levels and the integer rungs form theirs where they fetch).
+// width_f is the conversion that to_f32(splat_i(width)) makes per lane: the same float.
+inline pl::KernelTexDims tex_dims(const pl::KernelTexture& t) {
+    pl::KernelTexDims d;
+    d.width_f = static_cast<float>(t.width);
+    d.height_f = static_cast<float>(t.height);
+    d.width = t.width;
+    d.height = t.height;
+    d.stride_texels = t.stride_texels;
+    d.last_x = t.width - 1;
+    d.last_y = t.height - 1;
+    d.row_end = static_cast<std::int32_t>(static_cast<std::uint32_t>(t.height) * static_cast<std::uint32_t>(t.stride_texels));
+    return d;
+}
+
 // Wrapped integer texel coordinates for nearest (x0) or bilinear (x0, x1, frac in [0, 1)).
-inline I wrap_nearest(F u, std::int32_t size) {
+inline I wrap_nearest(F u, float size_f, std::int32_t last) {
     const F fu = u - simd::floor(u);
-    return simd::min(simd::trunc_i32(fu * simd::to_f32(splat_i(size))), splat_i(size - 1));
+    return simd::min(simd::trunc_i32(fu * splat(size_f)), splat_i(last));
 }
 // The wrap of i0 = trunc(floor(x)) in [-1, size - 1] to [0, size - 1] and of i1 = i0 + 1
 // from size to 0.
@@ -269,8 +285,8 @@ inline void wrap_index(I& i0, I& i1, std::int32_t size) {
     i1 = simd::select(i1 >= splat_i(size), i1 - splat_i(size), i1);
 }
 #endif
-inline void wrap_bilinear(F u, std::int32_t size, I& i0, I& i1, F& frac) {
-    const F x = (u - simd::floor(u)) * simd::to_f32(splat_i(size)) - splat(0.5f);
+inline void wrap_bilinear(F u, float size_f, std::int32_t size, I& i0, I& i1, F& frac) {
+    const F x = (u - simd::floor(u)) * splat(size_f) - splat(0.5f);
     const F xf = simd::floor(x);
     frac = x - xf;
     i0 = simd::trunc_i32(xf);
@@ -288,8 +304,8 @@ inline void wrap_bilinear(F u, std::int32_t size, I& i0, I& i1, F& frac) {
 // x1 (the wrap of x0 + 1) is x0 + 1 unless x0 is width - 1, so the test reads x0 alone and
 // x1 is formed (wrap_index1's integers) only on the blocks that fall back.
 inline void gather_taps1(const std::int32_t* base, simd1::I32 r0, simd1::I32 r1, simd1::I32 x0, std::int32_t width,
-                         simd1::I32& t00, simd1::I32& t10, simd1::I32& t01, simd1::I32& t11) {
-    const __m256i last = _mm256_cmpeq_epi32(x0.v, _mm256_set1_epi32(width - 1));
+                         std::int32_t last_x, simd1::I32& t00, simd1::I32& t10, simd1::I32& t01, simd1::I32& t11) {
+    const __m256i last = _mm256_cmpeq_epi32(x0.v, _mm256_set1_epi32(last_x));
     if (_mm256_movemask_epi8(last) != 0) {
         simd1::I32 x1;
         x1.v = _mm256_add_epi32(x0.v, _mm256_set1_epi32(1));
@@ -321,23 +337,23 @@ inline void gather_taps1(const std::int32_t* base, simd1::I32 r0, simd1::I32 r1,
 }
 // x1 is not read (gather_taps1 forms it where needed; GCC drops the caller's).
 template <class IV>
-inline void gather_taps(const std::int32_t* base, IV r0, IV r1, IV x0, IV, std::int32_t width, IV& t00, IV& t10,
-                        IV& t01, IV& t11) {
+inline void gather_taps(const std::int32_t* base, IV r0, IV r1, IV x0, IV, std::int32_t width, std::int32_t last_x,
+                        IV& t00, IV& t10, IV& t01, IV& t11) {
     if constexpr (kPaired) {
-        gather_taps1(base, r0.lo, r1.lo, x0.lo, width, t00.lo, t10.lo, t01.lo, t11.lo);
-        gather_taps1(base, r0.hi, r1.hi, x0.hi, width, t00.hi, t10.hi, t01.hi, t11.hi);
+        gather_taps1(base, r0.lo, r1.lo, x0.lo, width, last_x, t00.lo, t10.lo, t01.lo, t11.lo);
+        gather_taps1(base, r0.hi, r1.hi, x0.hi, width, last_x, t00.hi, t10.hi, t01.hi, t11.hi);
     } else {
-        gather_taps1(base, r0, r1, x0, width, t00, t10, t01, t11);
+        gather_taps1(base, r0, r1, x0, width, last_x, t00, t10, t01, t11);
     }
 }
 // Row offsets r0 = y0 stride and r1 = y1 stride, y1 the wrap of y0 + 1: r1 is r0 + stride
-// unless that is height stride (y0 = height - 1), then 0, formed as an unsigned minimum as
-// in wrap_index1 (one multiply instead of two; y1 is not read). Exact for height stride <
-// 2^32, which holds wherever the gathers' int32 texel indices do.
+// unless that is height stride (y0 = height - 1; end = KernelTexDims::row_end), then 0,
+// formed as an unsigned minimum as in wrap_index1 (one multiply instead of two; y1 is not
+// read). Exact for height stride < 2^32, which holds wherever the gathers' int32 texel
+// indices do.
 template <class IV>
-inline void row_offsets(IV y0, IV, std::int32_t stride, std::int32_t height, IV& r0, IV& r1) {
+inline void row_offsets(IV y0, IV, std::int32_t stride, std::int32_t end, IV& r0, IV& r1) {
     r0 = simd::mullo(y0, splat_i(stride));
-    const std::int32_t end = static_cast<std::int32_t>(static_cast<std::uint32_t>(height) * static_cast<std::uint32_t>(stride));
     const IV n = r0 + splat_i(stride);
     if constexpr (kPaired) {
         r1.lo.v = _mm256_min_epu32(n.lo.v, _mm256_sub_epi32(n.lo.v, _mm256_set1_epi32(end)));
@@ -353,8 +369,8 @@ inline void row_offsets(IV y0, IV y1, std::int32_t stride, std::int32_t, IV& r0,
     r1 = simd::mullo(y1, splat_i(stride));
 }
 template <class IV>
-inline void gather_taps(const std::int32_t* base, IV r0, IV r1, IV x0, IV x1, std::int32_t, IV& t00, IV& t10, IV& t01,
-                        IV& t11) {
+inline void gather_taps(const std::int32_t* base, IV r0, IV r1, IV x0, IV x1, std::int32_t, std::int32_t, IV& t00,
+                        IV& t10, IV& t01, IV& t11) {
     t00 = texel_gather(base, r0 + x0);
     t10 = texel_gather(base, r0 + x1);
     t01 = texel_gather(base, r1 + x0);
@@ -392,8 +408,9 @@ PIXLIT_SIMD_INLINE F channel_f(IV texel, int c) {
 }
 // The first NC channels (RGBA order) in [0, 255] as floats, from one level.
 template <int NC>
-PIXLIT_SIMD_INLINE void nearest_float(const pl::KernelTexture& t, F u, F v, F* out) {
-    const I idx = simd::mullo(wrap_nearest(v, t.height), splat_i(t.stride_texels)) + wrap_nearest(u, t.width);
+PIXLIT_SIMD_INLINE void nearest_float(const pl::KernelTexture& t, const pl::KernelTexDims& d, F u, F v, F* out) {
+    const I idx = simd::mullo(wrap_nearest(v, d.height_f, d.last_y), splat_i(d.stride_texels)) +
+                  wrap_nearest(u, d.width_f, d.last_x);
     const I tx = texel_gather(texel_base(t), idx);
     for (int c = 0; c < NC; ++c) out[c] = channel_f(tx, c);
 }
@@ -428,17 +445,21 @@ PIXLIT_SIMD_INLINE void bilinear_taps(IV t00, IV t10, IV t01, IV t11, FV fx, FV 
     }
 }
 template <int NC>
-PIXLIT_SIMD_INLINE void bilinear_float(const pl::KernelTexture& t, F u, F v, F* out) {
+PIXLIT_SIMD_INLINE void bilinear_float(const pl::KernelTexture& t, const pl::KernelTexDims& d, F u, F v, F* out) {
     const std::int32_t* base = texel_base(t);
     I x0, x1, y0, y1;
     F fx, fy;
-    wrap_bilinear(u, t.width, x0, x1, fx);
-    wrap_bilinear(v, t.height, y0, y1, fy);
+    wrap_bilinear(u, d.width_f, d.width, x0, x1, fx);
+    wrap_bilinear(v, d.height_f, d.height, y0, y1, fy);
     I r0, r1;
-    row_offsets(y0, y1, t.stride_texels, t.height, r0, r1);
+    row_offsets(y0, y1, d.stride_texels, d.row_end, r0, r1);
     I t00, t10, t01, t11;
-    gather_taps(base, r0, r1, x0, x1, t.width, t00, t10, t01, t11);
+    gather_taps(base, r0, r1, x0, x1, d.width, d.last_x, t00, t10, t01, t11);
     bilinear_taps<NC>(t00, t10, t01, t11, fx, fy, out);
+}
+template <int NC>
+PIXLIT_SIMD_INLINE void bilinear_float(const pl::KernelTexture& t, F u, F v, F* out) {
+    bilinear_float<NC>(t, tex_dims(t), u, v, out);
 }
 
 // RGBA in [0, 255] as floats (nearest or bilinear on level 0; trilinear without
@@ -446,9 +467,10 @@ PIXLIT_SIMD_INLINE void bilinear_float(const pl::KernelTexture& t, F u, F v, F* 
 // paired lanes, whose 64-byte vectors then went through memory per block (nearest float
 // rungs 5-9 % slower).
 template <int NC = 4>
-PIXLIT_SIMD_INLINE void fetch_float(const pl::KernelTexture& t, pl::TexFilter filter, F u, F v, F* out) {
-    if (filter == pl::TexFilter::nearest) nearest_float<NC>(t, u, v, out);
-    else bilinear_float<NC>(t, u, v, out);
+PIXLIT_SIMD_INLINE void fetch_float(const pl::KernelTexture& t, const pl::KernelTexDims& d, pl::TexFilter filter, F u,
+                                    F v, F* out) {
+    if (filter == pl::TexFilter::nearest) nearest_float<NC>(t, d, u, v, out);
+    else bilinear_float<NC>(t, d, u, v, out);
 }
 
 // ---- mipmaps (trilinear) -------------------------------------------------------------------
@@ -541,24 +563,26 @@ Texels<NC> fetch_float_blend(const pl::KernelMips& m, std::uint32_t mask, const 
 // conversion, as the texture units of the GeForce2 did.
 PIXLIT_PP_HOT void fetch_bytes(const pl::KernelTexture& t, pl::TexFilter filter, F u, F v, I rgba[4]) {
     const std::int32_t* base = texel_base(t);
+    const pl::KernelTexDims d = tex_dims(t);
     if (filter == pl::TexFilter::nearest) {
-        const I idx = simd::mullo(wrap_nearest(v, t.height), splat_i(t.stride_texels)) + wrap_nearest(u, t.width);
+        const I idx = simd::mullo(wrap_nearest(v, d.height_f, d.last_y), splat_i(d.stride_texels)) +
+                      wrap_nearest(u, d.width_f, d.last_x);
         const I tx = texel_gather(base, idx);
         for (int c = 0; c < 4; ++c) rgba[c] = channel(tx, c);
         return;
     }
     I x0, x1, y0, y1;
     F fx, fy;
-    wrap_bilinear(u, t.width, x0, x1, fx);
-    wrap_bilinear(v, t.height, y0, y1, fy);
+    wrap_bilinear(u, d.width_f, d.width, x0, x1, fx);
+    wrap_bilinear(v, d.height_f, d.height, y0, y1, fy);
     const I wx = simd::trunc_i32(fx * splat(256.0f)), wy = simd::trunc_i32(fy * splat(256.0f));
     const I iwx = splat_i(256) - wx, iwy = splat_i(256) - wy;
     const I w00 = simd::mullo(iwx, iwy), w10 = simd::mullo(wx, iwy);
     const I w01 = simd::mullo(iwx, wy), w11 = simd::mullo(wx, wy);
     I r0, r1;
-    row_offsets(y0, y1, t.stride_texels, t.height, r0, r1);
+    row_offsets(y0, y1, d.stride_texels, d.row_end, r0, r1);
     I t00, t10, t01, t11;
-    gather_taps(base, r0, r1, x0, x1, t.width, t00, t10, t01, t11);
+    gather_taps(base, r0, r1, x0, x1, d.width, d.last_x, t00, t10, t01, t11);
     for (int c = 0; c < 4; ++c) {
         const I s = simd::mullo(channel(t00, c), w00) + simd::mullo(channel(t10, c), w10) +
                     simd::mullo(channel(t01, c), w01) + simd::mullo(channel(t11, c), w11);
@@ -756,6 +780,10 @@ struct PerPixelShader {
     // Per-draw constants of the uniforms (draw_variant runs it on its copy).
     static void prepare(pl::KernelUniforms& uu) {
         uu.shininess_int = integer_exponent(uu.shininess);
+        uu.normal_map_dims = tex_dims(uu.normal_map);
+        uu.base_texture_dims = tex_dims(uu.base_texture);
+        uu.normal_map_level0_dims = tex_dims(uu.normal_map_mips.level[0]);
+        uu.base_texture_level0_dims = tex_dims(uu.base_texture_mips.level[0]);
         {
             alignas(32) float tmp[kN];
             simd::store(tmp, clamp01(splat(uu.alpha)));
@@ -805,15 +833,17 @@ struct PerPixelShader {
     // Forced inline into the shader: GCC left the trilinear texel-matrix fetch out of line
     // once it had two branches (the texels then came back through memory).
     template <int NC, class B>
+    // d, d0: prepare()'s dims of t and of m.level[0].
     PIXLIT_PP_SHADE_INLINE static void fetch(const pl::KernelUniforms& uu, const pl::KernelTexture& t,
-                                             const pl::KernelMips& m, const B& in, F* out, std::uint32_t magnify_bit) {
+                                             const pl::KernelTexDims& d, const pl::KernelMips& m,
+                                             const pl::KernelTexDims& d0, const B& in, F* out, std::uint32_t magnify_bit) {
         if constexpr (Deriv) {
             // Proved for the chunk (row_facts sets the bit for trilinear draws only):
             // fetch_float_mip's level-0 branch without the lod, and without reloading the
             // filter on every block. u and v are formed in each branch: formed before it, GCC
             // stored them on every block for the mip branch's by-reference call.
             if (proved_fact(in, magnify_bit)) {
-                bilinear_float<NC>(m.level[0], load_v(in, kLay.uv), load_v(in, kLay.uv + 1), out);
+                bilinear_float<NC>(m.level[0], d0, load_v(in, kLay.uv), load_v(in, kLay.uv + 1), out);
                 return;
             }
         }
@@ -824,7 +854,7 @@ struct PerPixelShader {
                 return;
             }
         }
-        fetch_float<NC>(t, uu.filter, tu, tv, out);
+        fetch_float<NC>(t, d, uu.filter, tu, tv, out);
     }
 
     // A LazyBlock reaches only the float texel-matrix and surface-local paths (kLazyVaryings).
@@ -846,7 +876,8 @@ struct PerPixelShader {
         }
         if constexpr (has(pl::kFeatBaseTexture)) {
             F tex[4];
-            fetch<4>(*u, u->base_texture, u->base_texture_mips, in, tex, kMagnifiesBaseTexture);
+            fetch<4>(*u, u->base_texture, u->base_texture_dims, u->base_texture_mips, u->base_texture_level0_dims, in, tex,
+                     kMagnifiesBaseTexture);
             const F k = splat(1.0f / 255.0f);
             for (int c = 0; c < 3; ++c) {
                 if constexpr (has(pl::kFeatSeparateSpecular)) pri[c] = pri[c] * (tex[c] * k) + sec[c];
@@ -903,7 +934,9 @@ struct PerPixelShader {
             // but they are not live across it (with paired lanes they were 24 ymm values,
             // spilled and reloaded on every block).
             F tx[3];
-            if constexpr (has(pl::kFeatNormalMap)) fetch<3>(uu, uu.normal_map, uu.normal_map_mips, in, tx, kMagnifiesNormalMap);
+            if constexpr (has(pl::kFeatNormalMap))
+                fetch<3>(uu, uu.normal_map, uu.normal_map_dims, uu.normal_map_mips, uu.normal_map_level0_dims, in, tx,
+                         kMagnifiesNormalMap);
             const V3 t_row = load_v3(in, kLay.frame);
             const V3 b_row = load_v3(in, kLay.frame + 3);
             n_row = load_v3(in, kLay.frame + 6);
@@ -936,7 +969,8 @@ struct PerPixelShader {
             n_geom = {splat(0.0f), splat(0.0f), splat(1.0f)};
             if constexpr (has(pl::kFeatNormalMap)) {
                 F tx[3];
-                fetch<3>(uu, uu.normal_map, uu.normal_map_mips, in, tx, kMagnifiesNormalMap);
+                fetch<3>(uu, uu.normal_map, uu.normal_map_dims, uu.normal_map_mips, uu.normal_map_level0_dims, in, tx,
+                         kMagnifiesNormalMap);
                 const F k = splat(1.0f / 255.0f);
                 n = {(tx[0] + tx[0] - splat(255.0f)) * k, (tx[1] + tx[1] - splat(255.0f)) * k,
                      (tx[2] + tx[2] - splat(255.0f)) * k};

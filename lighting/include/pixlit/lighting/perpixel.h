@@ -34,6 +34,17 @@ struct KernelTexture {
     std::int32_t stride_texels = 0;
 };
 
+// A texture's sizes as the float kernels' fetches read them, formed once per draw by the
+// kernel (prepare()): each is then one broadcast from memory a block, where the texture's
+// fields took a load and a conversion, a product or a subtraction on every block (the colour
+// stores may alias the uniforms, so GCC keeps nothing across blocks).
+struct KernelTexDims {
+    float width_f = 0.0f, height_f = 0.0f;   // width, height as floats (exact below 2^24)
+    std::int32_t width = 0, height = 0, stride_texels = 0;
+    std::int32_t last_x = 0, last_y = 0;     // width - 1, height - 1
+    std::int32_t row_end = 0;                // height * stride_texels (mod 2^32)
+};
+
 // A texture and its mip chain as the kernel reads it: level[0] is the texture itself, level i
 // is max(1, size >> i) per axis (sampling.h's build_mip_chain); count 1: no chain.
 struct KernelMips {
@@ -95,6 +106,8 @@ struct KernelUniforms {
     KernelTexture base_texture;
     KernelMips normal_map_mips;    // level[0] == normal_map
     KernelMips base_texture_mips;  // level[0] == base_texture
+    // Set by the kernel: the dims of normal_map, base_texture and of their mips' level 0.
+    KernelTexDims normal_map_dims, base_texture_dims, normal_map_level0_dims, base_texture_level0_dims;
     TexFilter filter = TexFilter::bilinear;
     const std::uint8_t* cube_texels = nullptr;   // cube_map.h RGB8 layout
     std::int32_t cube_size = 0;
