@@ -169,19 +169,27 @@ void write_color_row_lanes(::pixlit::PixelFormat format, std::uint8_t* row, std:
 // The whole-vector path is forced inline at the call site and the per-lane formats stay out
 // of line: as one function, GCC stopped inlining it into the row loop once the kernels'
 // translation units grew, and the call per block cost the float shaders 7-10 %.
+// The whole-vector path stores packed 32-bit lanes as they sit in memory, which is the
+// RGBA8888 byte order only on little-endian hosts; big-endian hosts take the per-byte path.
+#if defined(__BYTE_ORDER__) && __BYTE_ORDER__ == __ORDER_BIG_ENDIAN__
+constexpr bool kLanesInByteOrder = false;
+#else
+constexpr bool kLanesInByteOrder = true;
+#endif
+
+// Whether write_color_row may take its whole-vector path for this view format (the format
+// is per draw: pass 2 tests it once, not per block).
+inline bool whole_vector_format(::pixlit::PixelFormat format) {
+    return kLanesInByteOrder &&
+           (format == ::pixlit::PixelFormat::rgba8888 || format == ::pixlit::PixelFormat::bgra8888);
+}
+
 // kLocalBlock: c is a ColorBlock local to the caller's block (local_blocks()).
-template <class Shader, bool kLocalBlock = false>
+// kFullTested: full already implies whole_vector_format(format) (the caller tested it).
+template <class Shader, bool kLocalBlock = false, bool kFullTested = false>
 PIXLIT_RASTER_INLINE void write_color_row(::pixlit::PixelFormat format, std::uint8_t* row, std::int32_t vx0,
                                           std::uint32_t mask, bool full, const pr::ColorBlock<kN>& c) {
-    // The whole-vector path stores packed 32-bit lanes as they sit in memory, which is the
-    // RGBA8888 byte order only on little-endian hosts; big-endian hosts take the per-byte path.
-#if defined(__BYTE_ORDER__) && __BYTE_ORDER__ == __ORDER_BIG_ENDIAN__
-    constexpr bool kLanesInByteOrder = false;
-#else
-    constexpr bool kLanesInByteOrder = true;
-#endif
-    if (kLanesInByteOrder && full &&
-        (format == ::pixlit::PixelFormat::rgba8888 || format == ::pixlit::PixelFormat::bgra8888)) {
+    if (full && (kFullTested || whole_vector_format(format))) {
         // Every lane is inside the view: blend with the old pixels and store whole vectors.
         simd::I32 v;
         if constexpr (Shader::kOutput == pr::ColorOutput::rgba8) {
@@ -1607,6 +1615,10 @@ PIXLIT_RASTER_INLINE std::uint64_t shade_rows_body(const Shader& shader, ShadeRo
     const std::ptrdiff_t color_stride = r.color_stride;
     const std::int32_t vx_begin = r.vx_begin;
     const ::pixlit::PixelFormat format = r.format;
+    // Blocks b with (unsigned)(b - full_b0) < full_n take the colour store's whole-vector
+    // path: inside the job rect and a whole-vector format, tested here once, not per block.
+    const std::uint32_t full_n =
+        whole_vector_format(format) && full_b1 > full_b0 ? static_cast<std::uint32_t>(full_b1 - full_b0) : 0u;
     constexpr std::int32_t kNV = VaryingCount<Shader>::value;
     constexpr bool kZW = ReadsDepthW<Shader>::value;
     const std::int32_t nvary = kNV >= 0 ? kNV : r.nvary, fixed_count = r.fixed_count;
@@ -1711,7 +1723,8 @@ PIXLIT_RASTER_INLINE std::uint64_t shade_rows_body(const Shader& shader, ShadeRo
                     lb.w = simd::set1_f32(1.0f) / qs;
                 }
                 shader.shade(lb, cb);
-                write_color_row<Shader, kLocal>(format, crow, vx_begin + b * kN, mask, b >= full_b0 && b < full_b1, cb);
+                write_color_row<Shader, kLocal, true>(format, crow, vx_begin + b * kN, mask,
+                                                     static_cast<std::uint32_t>(b - full_b0) < full_n, cb);
                 shaded += count_bits(mask);
                 continue;
             }
@@ -1755,7 +1768,8 @@ PIXLIT_RASTER_INLINE std::uint64_t shade_rows_body(const Shader& shader, ShadeRo
             }
 
             shader.shade(fb, cb);
-            write_color_row<Shader, kLocal>(format, crow, vx_begin + b * kN, mask, b >= full_b0 && b < full_b1, cb);
+            write_color_row<Shader, kLocal, true>(format, crow, vx_begin + b * kN, mask,
+                                                     static_cast<std::uint32_t>(b - full_b0) < full_n, cb);
             shaded += count_bits(mask);
         }
         crow += color_stride;
