@@ -748,6 +748,9 @@ struct PerPixelShader {
     static constexpr std::int32_t kFixedCount = 0;
     // finish_float stores clamp01 of every channel (to_u8's clamp: the raster skips its own).
     static constexpr bool kOutputClamped = !kInt && K.path != pl::Path::reference;
+    // Without a base texture finish_float stores alpha_clamped in every lane of out.a.
+    static constexpr bool kUniformAlpha = kOutputClamped && (K.features & pl::kFeatBaseTexture) == 0;
+    float uniform_alpha() const { return u->alpha_clamped; }
     // The float paths read their varyings from a LazyBlock (formed where read: not live
     // across the normal-map fetch), the trilinear kernels their uv derivatives too.
     static constexpr bool kLazyVaryings =

@@ -139,16 +139,40 @@ PIXLIT_RASTER_INLINE simd::I32 clamped_to_u8(simd::F32 c) {
     return simd::trunc_i32(c * simd::set1_f32(255.0f) + simd::set1_f32(0.5f));
 }
 
+// Optional, with kOutputClamped: static constexpr bool kUniformAlpha = true and
+// float uniform_alpha() const: shade() stores this value (clamped as kOutputClamped says) in
+// every lane of c.a for the whole draw. Pass 2 then packs it once per chunk (alpha_word) and
+// its whole-vector colour store ors that word in instead of packing c.a on every block.
+template <class Shader, class = void>
+struct UniformAlpha {
+    static constexpr bool value = false;
+};
 template <class Shader>
-PIXLIT_RASTER_INLINE void pack_rgba8(const pr::ColorBlock<kN>& c, std::uint32_t* out) {
+struct UniformAlpha<Shader, decltype(void(Shader::kUniformAlpha))> {
+    static constexpr bool value = Shader::kUniformAlpha && OutputClamped<Shader>::value;
+};
+
+// The packed alpha byte in bits 24..31, by the lane operations pack_rgba8 applies to c.a.
+PIXLIT_RASTER_INLINE std::uint32_t alpha_word(float a) {
+    alignas(32) std::int32_t w[kN];
+    simd::store(w, simd::sll<24>(clamped_to_u8(simd::set1_f32(a))));
+    return static_cast<std::uint32_t>(w[0]);
+}
+
+// kAlphaWord: UniformAlpha<Shader>, and alpha_w is alpha_word(shader.uniform_alpha()).
+template <class Shader, bool kAlphaWord = false>
+PIXLIT_RASTER_INLINE void pack_rgba8(const pr::ColorBlock<kN>& c, std::uint32_t* out, std::uint32_t alpha_w = 0) {
+    (void)alpha_w;
     if constexpr (Shader::kOutput == pr::ColorOutput::rgba8) {
         for (int i = 0; i < kN; ++i) out[i] = c.rgba8[i];
     } else if constexpr (OutputClamped<Shader>::value) {
         const simd::I32 r = clamped_to_u8(simd::load_f32(c.r));
         const simd::I32 g = clamped_to_u8(simd::load_f32(c.g));
         const simd::I32 b = clamped_to_u8(simd::load_f32(c.b));
-        const simd::I32 a = clamped_to_u8(simd::load_f32(c.a));
-        const simd::I32 v = r | simd::sll<8>(g) | simd::sll<16>(b) | simd::sll<24>(a);
+        simd::I32 a_hi;
+        if constexpr (kAlphaWord) a_hi = simd::set1_i32(static_cast<std::int32_t>(alpha_w));
+        else a_hi = simd::sll<24>(clamped_to_u8(simd::load_f32(c.a)));
+        const simd::I32 v = r | simd::sll<8>(g) | simd::sll<16>(b) | a_hi;
         simd::store(reinterpret_cast<std::int32_t*>(out), v);
     } else {
         const simd::I32 r = to_u8(simd::load_f32(c.r));
@@ -186,9 +210,11 @@ inline bool whole_vector_format(::pixlit::PixelFormat format) {
 
 // kLocalBlock: c is a ColorBlock local to the caller's block (local_blocks()).
 // kFullTested: full already implies whole_vector_format(format) (the caller tested it).
-template <class Shader, bool kLocalBlock = false, bool kFullTested = false>
+// kAlphaWord: alpha_w is the shader's uniform alpha packed (pack_rgba8).
+template <class Shader, bool kLocalBlock = false, bool kFullTested = false, bool kAlphaWord = false>
 PIXLIT_RASTER_INLINE void write_color_row(::pixlit::PixelFormat format, std::uint8_t* row, std::int32_t vx0,
-                                          std::uint32_t mask, bool full, const pr::ColorBlock<kN>& c) {
+                                          std::uint32_t mask, bool full, const pr::ColorBlock<kN>& c,
+                                          std::uint32_t alpha_w = 0) {
     if (full && (kFullTested || whole_vector_format(format))) {
         // Every lane is inside the view: blend with the old pixels and store whole vectors.
         simd::I32 v;
@@ -197,7 +223,7 @@ PIXLIT_RASTER_INLINE void write_color_row(::pixlit::PixelFormat format, std::uin
             v = simd::load_i32(reinterpret_cast<const std::int32_t*>(c.rgba8));
         } else {
             alignas(32) std::uint32_t px[kN];
-            pack_rgba8<Shader>(c, px);
+            pack_rgba8<Shader, kAlphaWord>(c, px, alpha_w);
             v = simd::load_i32(reinterpret_cast<const std::int32_t*>(px));
         }
         if (format == ::pixlit::PixelFormat::bgra8888)
@@ -1619,6 +1645,9 @@ PIXLIT_RASTER_INLINE std::uint64_t shade_rows_body(const Shader& shader, ShadeRo
     // path: inside the job rect and a whole-vector format, tested here once, not per block.
     const std::uint32_t full_n =
         whole_vector_format(format) && full_b1 > full_b0 ? static_cast<std::uint32_t>(full_b1 - full_b0) : 0u;
+    constexpr bool kUA = UniformAlpha<Shader>::value;
+    std::uint32_t alpha_w = 0;
+    if constexpr (kUA) alpha_w = alpha_word(shader.uniform_alpha());
     constexpr std::int32_t kNV = VaryingCount<Shader>::value;
     constexpr bool kZW = ReadsDepthW<Shader>::value;
     const std::int32_t nvary = kNV >= 0 ? kNV : r.nvary, fixed_count = r.fixed_count;
@@ -1723,8 +1752,8 @@ PIXLIT_RASTER_INLINE std::uint64_t shade_rows_body(const Shader& shader, ShadeRo
                     lb.w = simd::set1_f32(1.0f) / qs;
                 }
                 shader.shade(lb, cb);
-                write_color_row<Shader, kLocal, true>(format, crow, vx_begin + b * kN, mask,
-                                                     static_cast<std::uint32_t>(b - full_b0) < full_n, cb);
+                write_color_row<Shader, kLocal, true, kUA>(format, crow, vx_begin + b * kN, mask,
+                                                          static_cast<std::uint32_t>(b - full_b0) < full_n, cb, alpha_w);
                 shaded += count_bits(mask);
                 continue;
             }
@@ -1768,8 +1797,8 @@ PIXLIT_RASTER_INLINE std::uint64_t shade_rows_body(const Shader& shader, ShadeRo
             }
 
             shader.shade(fb, cb);
-            write_color_row<Shader, kLocal, true>(format, crow, vx_begin + b * kN, mask,
-                                                     static_cast<std::uint32_t>(b - full_b0) < full_n, cb);
+            write_color_row<Shader, kLocal, true, kUA>(format, crow, vx_begin + b * kN, mask,
+                                                          static_cast<std::uint32_t>(b - full_b0) < full_n, cb, alpha_w);
             shaded += count_bits(mask);
         }
         crow += color_stride;
