@@ -1631,10 +1631,15 @@ struct ReadsDepthW<Shader, decltype(void(Shader::kReadsDepthW))> {
 // Pass 2 for the rows of one chunk: varyings, shader, colour for every block with a passing
 // lane. fb.front_facing is set by the caller. Returns the lanes shaded.
 template <class Shader>
-PIXLIT_RASTER_INLINE std::uint64_t shade_rows_body(const Shader& shader, ShadeRows& r, const RowMasks& rm,
+PIXLIT_RASTER_INLINE std::uint64_t shade_rows_body(const Shader& shader_ref, ShadeRows& r, const RowMasks& rm,
                                                 pr::FragmentBlock<kN>& fb_shared, pr::ColorBlock<kN>& cb_shared) {
     constexpr bool kLocal = local_blocks<Shader>();
     constexpr bool kLazy = LazyVaryings<Shader>::value;
+    // Lazy-varying shaders (the per-pixel kernels: a pointer to their uniforms) work on a
+    // local copy, which the colour stores cannot alias: its members stay in registers
+    // instead of being reloaded through shader_ref on every block.
+    constexpr bool kCopy = kLazy && std::is_trivially_copyable<Shader>::value && sizeof(Shader) <= 16;
+    std::conditional_t<kCopy, const Shader, const Shader&> shader = shader_ref;
     const std::int32_t bx_begin = r.bx_begin, nb = r.nb, full_b0 = r.full_b0, full_b1 = r.full_b1;
     const std::int32_t py0 = r.py, rows = r.rows, tile_y = r.tile_y;
     std::uint8_t* crow = r.crow;
