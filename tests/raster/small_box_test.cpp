@@ -159,6 +159,9 @@ TEST_CASE("raster: the small-box path gives the bytes and statistics of the gene
 // reductions (traverse.inl's kLaneCountBoxes): the vector kernels split the tile's entries
 // into calls of at most that many there, the scalar lanes reduce within the call. Bytes and
 // statistics must be those of the general path drawing the same triangles in flushes of 4096.
+// Not on bare metal: the one flush needs an arena of about 70 MB (the MPS2 boards have 16 MB),
+// and those builds have only the scalar lanes, which test the bound at every box.
+#if !PIXLIT_BARE_METAL
 TEST_CASE("raster: a tile with more than kLaneCountBoxes small triangles in one flush") {
     constexpr std::int32_t kBound = small_box_test_general::raster_traverse::kLaneCountBoxes;
     static_assert(kBound == (1 << 20), "the traversal's reduction bound is what this test crosses");
@@ -209,3 +212,4 @@ TEST_CASE("raster: a tile with more than kLaneCountBoxes small triangles in one 
         CHECK(big.r.stats().pixels_depth_failed == ref_r.r.stats().pixels_depth_failed);
     }
 }
+#endif
