@@ -240,10 +240,6 @@ PIXLIT_LANES_INLINE LaneResult lanes_body(const LaneSetup& s, const float* const
     // |area2| as a double: exact (see the top of the file).
     const __m256d area_abs = _mm256_andnot_pd(_mm256_set1_pd(-0.0), area);
 
-    const LaneEdge e0 = lane_edge(v0.X, v0.Y, v1.X, v1.Y);
-    const LaneEdge e1 = lane_edge(v1.X, v1.Y, v2.X, v2.Y);
-    const LaneEdge e2 = lane_edge(v2.X, v2.Y, v0.X, v0.Y);
-
     // z plane through the snapped vertices, then traverse.inl's tile_plane for the tile that
     // holds (min_x, min_y), as setup_triangle does.
     const __m256d inv_area = _mm256_div_pd(_mm256_set1_pd(1.0), area_abs);
@@ -261,6 +257,11 @@ PIXLIT_LANES_INLINE LaneResult lanes_body(const LaneSetup& s, const float* const
     const __m128i zt_f = _mm_castps_si128(_mm256_cvtpd_ps(zt));
     const __m128i zdx_f = _mm_castps_si128(_mm256_cvtpd_ps(_mm256_mul_pd(zdx, sub)));
     const __m128i zdy_f = _mm_castps_si128(_mm256_cvtpd_ps(_mm256_mul_pd(zdy, sub)));
+
+    // The edges after the z plane: the ordered vertices' differences die before them.
+    const LaneEdge e0 = lane_edge(v0.X, v0.Y, v1.X, v1.Y);
+    const LaneEdge e1 = lane_edge(v1.X, v1.Y, v2.X, v2.Y);
+    const LaneEdge e2 = lane_edge(v2.X, v2.Y, v0.X, v0.Y);
 
     // bin_tile as setup_triangle forms it: the tile of a record whose bounds lie in one,
     // else kBinManyTiles (the compares' all-ones lanes select the index).
