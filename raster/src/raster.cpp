@@ -1419,6 +1419,9 @@ Status Rasterizer::draw(const DrawCall& call, const TileKernel& kernel) noexcept
         run.tiles_x = tiles_x;
         run.tile_col0 = col0;
         run.tile_row0 = row0;
+        // tile_count[tiles] is tile_offset[0] (the arena's layout above): flush sets it
+        // before it reads it.
+        run.spare_tile = static_cast<std::uint32_t>(tiles);
         run.scratch = scratch;
         lanes(ls, run);
         const std::size_t setup = run.record_count - b.record_count;

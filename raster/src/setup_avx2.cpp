@@ -274,17 +274,19 @@ PIXLIT_LANES_INLINE LaneResult lanes_body(const LaneSetup& s, const float* const
     static_assert(kBinManyTiles == 0xFFFFFFFFu, "bin_tile: all ones for several tiles");
 
     if constexpr (kBin) {
-        // One-tile accepted lanes add 1 at their bin_tile, the others 0 at tile 0.
+        // One-tile accepted lanes add 1 at their bin_tile, the others 1 at the run's spare
+        // counter (a blend and four adds of 1, where the others added 0 at tile 0: the
+        // amounts were four more extracts).
         const __m128i lane_bits = _mm_setr_epi32(1, 2, 4, 8);
         const __m128i good = _mm_and_si128(
             one_tile, _mm_cmpeq_epi32(_mm_and_si128(_mm_set1_epi32(static_cast<int>(accepted)), lane_bits), lane_bits));
-        const __m128i at = _mm_and_si128(good, tile);
-        const __m128i add = _mm_srli_epi32(good, 31);
+        const __m128i at = _mm_blendv_epi8(_mm_set1_epi32(static_cast<int>(run->spare_tile)), tile, good);
         std::uint32_t* const tc = run->tile_count;
-        tc[_mm_cvtsi128_si32(at)] += static_cast<std::uint32_t>(_mm_cvtsi128_si32(add));
-        tc[_mm_extract_epi32(at, 1)] += static_cast<std::uint32_t>(_mm_extract_epi32(add, 1));
-        tc[_mm_extract_epi32(at, 2)] += static_cast<std::uint32_t>(_mm_extract_epi32(add, 2));
-        tc[_mm_extract_epi32(at, 3)] += static_cast<std::uint32_t>(_mm_extract_epi32(add, 3));
+        // Unsigned indices (at >= 0): the extract's zero extension, no sign extension.
+        ++tc[static_cast<std::uint32_t>(_mm_cvtsi128_si32(at))];
+        ++tc[static_cast<std::uint32_t>(_mm_extract_epi32(at, 1))];
+        ++tc[static_cast<std::uint32_t>(_mm_extract_epi32(at, 2))];
+        ++tc[static_cast<std::uint32_t>(_mm_extract_epi32(at, 3))];
     }
     // Lane l's record: rec0 + rank * stride, or scratch.
     std::uint8_t* dst[kSetupLanes];

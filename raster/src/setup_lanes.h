@@ -67,6 +67,9 @@ struct LaneRun {
     std::size_t room;
     std::uint32_t* tile_count;             // the batch's per-tile counts (tiles_x a row)
     std::int32_t tiles_x, tile_col0, tile_row0;
+    // A counter past the grid that nothing reads before the flush sets it (tile_count +
+    // spare_tile is the batch's tile_offset[0]): lanes that count no bin add 1 there.
+    std::uint32_t spare_tile;
     std::uint8_t* scratch;                 // one record: the stores of lanes not accepted
     std::uint64_t zero_area, culled;       // out: the run's statistics (triangles_in = 4 groups)
 };
