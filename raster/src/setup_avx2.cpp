@@ -401,25 +401,27 @@ inline void run_groups(const LaneSetup& s, LaneRun& run) noexcept {
     std::int32_t t = run.t;
     const std::int32_t last = run.t_end - kSetupLanes;
     constexpr std::size_t stride = sizeof(TriangleRecord);
-    std::size_t count = run.record_count, entries = run.bin_entries;
-    std::uint8_t* rec = run.records + count * stride;
+    std::size_t entries = run.bin_entries;
+    std::uint8_t* rec = run.records + run.record_count * stride;
+    // The room test as rec + 4 entries <= records + room (both within the batch's space:
+    // the caller's room leaves a group's worst case), the record count from rec at the end.
+    const std::uint8_t* const limit = run.records + run.room;
     // Zero-area triangles + culled ones << 32 (each at most t_end < 2^31: no carry).
     std::uint64_t counts = 0;
     const Index* const ix = static_cast<const Index*>(s.indices);
     for (; t <= last; t += kSetupLanes) {
-        if (count * stride + entries * sizeof(std::uint32_t) > run.room) break;
+        if (rec + entries * sizeof(std::uint32_t) > limit) break;
         const float* p[3][kSetupLanes];
         lane_pointers(s, ix + 3u * static_cast<std::size_t>(t), p);
         std::size_t extra = 0;
         const LaneResult r = lanes_body<true>(s, p, rec, stride, run.scratch, &run, &extra);
         if (!r.fast) break;
-        count += r.accepted;
         entries += r.accepted + extra;
         rec += r.accepted * stride;
         counts += r.zero_area + (std::uint64_t{r.culled} << 32);
     }
     run.t = t;
-    run.record_count = count;
+    run.record_count = static_cast<std::size_t>(rec - run.records) / stride;
     run.bin_entries = entries;
     run.zero_area = counts & 0xFFFFFFFFu;
     run.culled = counts >> 32;
