@@ -839,8 +839,9 @@ detail::LaneSetup lane_setup(const SetupContext& ctx) noexcept {
     s.y1 = ctx.y1;
     s.tiles_x = ctx.tiles_x;
     s.tile_base = ctx.tile_row0 * ctx.tiles_x + ctx.tile_col0;
-    s.cull = static_cast<std::uint32_t>(ctx.call->state.cull);
-    s.front_ccw = ctx.call->state.front_face == FrontFace::ccw ? 1u : 0u;
+    s.front_flip = ctx.call->state.front_face == FrontFace::ccw ? 0u : 0xFu;
+    s.cull_flip = ctx.call->state.cull == CullMode::back ? 0xFu : 0u;
+    s.cull_mask = ctx.call->state.cull == CullMode::none ? 0u : 0xFu;
     s.indices = ctx.call->indices.indices;
     s.index_u16 = ctx.call->indices.type == IndexType::u16 ? 1u : 0u;
     s.positions = reinterpret_cast<const std::uint8_t*>(ctx.call->vertices.positions);

@@ -196,11 +196,9 @@ PIXLIT_LANES_INLINE LaneResult lanes_body(const LaneSetup& s, const float* const
     const unsigned zero_area = static_cast<unsigned>(_mm256_movemask_pd(_mm256_cmp_pd(area, zero_d, _CMP_EQ_OQ)));
     const __m256d neg_d = _mm256_cmp_pd(area, zero_d, _CMP_LT_OQ);
     const unsigned ccw = static_cast<unsigned>(_mm256_movemask_pd(neg_d));
-    const unsigned front = s.front_ccw != 0 ? ccw : ~ccw & 0xFu;
-    unsigned culled = 0;
-    if (s.cull == static_cast<std::uint32_t>(CullMode::back)) culled = ~front & 0xFu;
-    if (s.cull == static_cast<std::uint32_t>(CullMode::front)) culled = front;
-    culled &= ~zero_area;
+    // The face rules without branches (LaneSetup's masks).
+    const unsigned front = ccw ^ s.front_flip;
+    const unsigned culled = (front ^ s.cull_flip) & s.cull_mask & ~zero_area;
 
     // Bounds (independent of the vertex order).
     const __m128i min_X = _mm_min_epi32(v0.X, _mm_min_epi32(v1.X, v2.X));

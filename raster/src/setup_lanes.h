@@ -22,8 +22,10 @@ struct LaneSetup {
     std::int32_t x0, y0, x1, y1;         // writable frame rectangle
     // The batch's tile grid (TriangleRecord::bin_tile): tiles in a row, tile_row0 tiles_x + tile_col0.
     std::int32_t tiles_x, tile_base;
-    std::uint32_t cull;                  // CullMode as a number
-    std::uint32_t front_ccw;             // 1 if FrontFace::ccw
+    // The face rules as lane masks (bit l: lane l): front = ccw ^ front_flip, culled = (front
+    // ^ cull_flip) & cull_mask (back: 0xF, 0xF; front: 0, 0xF; none: 0, 0).
+    std::uint32_t front_flip;            // 0xF for FrontFace::cw, else 0
+    std::uint32_t cull_flip, cull_mask;
     // The draw's indices and positions (setup_group_avx2): index k's vertex at
     // positions + index * position_stride (position_stride < 2^31: validate()).
     const void* indices;
