@@ -50,6 +50,15 @@ using namespace pixlit::test::raster;
 
 namespace {
 
+pr::FlatUniforms opaque_flat(float r, float g, float b) {
+    pr::FlatUniforms u;
+    u.rgba[0] = r;
+    u.rgba[1] = g;
+    u.rgba[2] = b;
+    u.rgba[3] = 1.0f;
+    return u;
+}
+
 // Small overlapping triangles (0.3 to 14 pixels across, many on tile and block borders),
 // perspective w, 4 varyings; a few large ones so that both paths run in one draw.
 Mesh small_scene(std::uint64_t seed, int triangles, const Rect& vp) {
@@ -89,11 +98,7 @@ TEST_CASE("raster: the small-box path gives the bytes and statistics of the gene
     const Case cases[] = {{200, 136, 0, 0, Rect{0, 0, 200, 136}, false},
                           {141, 70, 13, 5, Rect{-7, 3, 160, 96}, false},
                           {141, 70, 13, 5, Rect{-7, 3, 160, 96}, true}};
-    pr::FlatUniforms fu;
-    fu.rgba[0] = 0.9f;
-    fu.rgba[1] = 0.3f;
-    fu.rgba[2] = 0.55f;
-    fu.rgba[3] = 1.0f;
+    const pr::FlatUniforms fu = opaque_flat(0.9f, 0.3f, 0.55f);
     pr::VaryingColorUniforms vu;
     const std::vector<Isa> isas = supported_isas();
     const PixelFormat formats[] = {PixelFormat::rgba8888, PixelFormat::rgb565};
@@ -181,11 +186,7 @@ TEST_CASE("raster: a tile with more than kLaneCountBoxes small triangles in one 
         const std::uint32_t c = a + 17 * (1 + static_cast<std::uint32_t>(rng.uniform(0.0, 2.0)));
         if ((t & 1) != 0) m.tri(a, b, c); else m.tri(a, c, b);
     }
-    pr::FlatUniforms fu;
-    fu.rgba[0] = 0.2f;
-    fu.rgba[1] = 0.7f;
-    fu.rgba[2] = 0.4f;
-    fu.rgba[3] = 1.0f;
+    const pr::FlatUniforms fu = opaque_flat(0.2f, 0.7f, 0.4f);
     pr::RasterState st;
     st.viewport = vp;
     st.depth_func = pr::DepthFunc::lequal;
