@@ -1039,6 +1039,36 @@ struct RowFloat<true> {
     using type = simd::F32;
 };
 
+// Painting on AVX2, small_box writes the passing lanes of a block with masked stores (vmaskmov
+// neither reads nor writes the other lanes), where the whole-vector blend loaded the block,
+// blended and stored it back: the same bytes (the block lies in the job rectangle, written by
+// this thread only), no branch on the data, two instructions fewer a block for the colour and
+// two for a 4-byte depth. A 2-byte depth keeps depth_block's blend (no 16-bit masked store).
+inline constexpr bool kSmallMaskedStores = simd::kIsa == ::pixlit::Isa::avx2;
+
+// The depth test and write of one block of a small box with masked stores (kSmallMaskedStores,
+// 4-byte depth): depth_block's Full operations on the same operands, hence the same pass mask
+// and stored values. Returns the passing lanes.
+template <DepthKind DK, int F>
+PIXLIT_RASTER_INLINE simd::M32 small_depth_masked(std::uint8_t* lane0, simd::M32 cover, simd::F32 z, bool write,
+                                                  pr::DepthFunc func) {
+    static_assert(DK == DepthKind::d32 || DK == DepthKind::f32, "4-byte depth");
+    if constexpr (DK == DepthKind::d32) {
+        std::int32_t* d = reinterpret_cast<std::int32_t*>(lane0);
+        const simd::I32 q = depth_to_d32_biased(z);
+        const simd::I32 bias = simd::set1_i32(static_cast<std::int32_t>(0x80000000u));
+        const simd::I32 old = simd::load_i32(d) ^ bias;
+        const simd::M32 pass = cover & depth_compare_fixed<F>(func, q, old);
+        if (write) simd::store_masked(d, pass, q ^ bias);
+        return pass;
+    } else {
+        float* d = reinterpret_cast<float*>(lane0);
+        const simd::M32 pass = cover & depth_compare_fixed<F>(func, z, simd::load_f32(d));
+        if (write) simd::store_masked(d, pass, z);
+        return pass;
+    }
+}
+
 // SameRows (painting, small_paint_run tests it): a 4-byte depth whose rows are the colour
 // rows' stride apart, so that a depth address is the colour address plus the job's
 // depth_offset: the box forms no depth pointer and one pointer steps a row (AVX2 -6.6, SSE2
@@ -1155,6 +1185,8 @@ PIXLIT_RASTER_INLINE void small_box(const SmallCtx<DK>& c, const pr::TriangleRec
     constexpr bool kCountCovered = kFastPopcount && DK != DepthKind::none && !kLaneCounts;
     // (The depth test of a Full block ignores its input mask: it is the pass mask's.)
     const simd::I32 zero = simd::set1_i32(0);
+    constexpr bool kMaskedColor = Paint && kSmallMaskedStores;
+    constexpr bool kMaskedDepth = kMaskedColor && kLaneCounts && (DK == DepthKind::d32 || DK == DepthKind::f32);
     // Where the covered lanes are counted, -1 is read each row through a pointer hidden from
     // GCC (an empty asm): with its value known GCC rewrote `> -1` as `>= 0` (a min and a
     // compare on AVX2), and with the value in a register the row steps were spilled (a memory
@@ -1225,7 +1257,9 @@ PIXLIT_RASTER_INLINE void small_box(const SmallCtx<DK>& c, const pr::TriangleRec
                 e2 = e2 + s2;
                 const simd::F32 z = simd::max(simd::min(zrow + zx[b], zmax), zmin);
                 simd::M32 pass = cover;
-                if constexpr (DK != DepthKind::none) {
+                if constexpr (kMaskedDepth) {
+                    pass = small_depth_masked<DK, F>(depth + b * kN * kDepthBytes, cover, z, depth_write, func);
+                } else if constexpr (DK != DepthKind::none) {
                     const std::uint32_t before = mask;
                     mask = depth_block<DK, F, true>(depth + b * kN * kDepthBytes, cover, mask, z, depth_write, 0, kN, func,
                                                     pass);
@@ -1235,7 +1269,8 @@ PIXLIT_RASTER_INLINE void small_box(const SmallCtx<DK>& c, const pr::TriangleRec
                 }
                 if constexpr (Paint) {
                     std::uint8_t* cp = color + static_cast<std::ptrdiff_t>(b) * kN * 4;
-                    simd::store_bytes(cp, simd::select(pass, paint_v, simd::load_bytes(cp)));
+                    if constexpr (kMaskedColor) simd::store_masked(reinterpret_cast<std::int32_t*>(cp), pass, paint_v);
+                    else simd::store_bytes(cp, simd::select(pass, paint_v, simd::load_bytes(cp)));
                     if constexpr (kLaneCounts) passed_v = passed_v - simd::as_i32(pass);
                     else if (kFastPopcount || mask != 0) painted += count_bits(mask);
                 } else {
