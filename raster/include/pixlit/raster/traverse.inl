@@ -1385,6 +1385,10 @@ inline std::int32_t small_paint_boxes(SmallJob& sj, std::int32_t ti) {
         const std::int32_t rx1 = tri->max_x + 1 < x1 ? tri->max_x + 1 : x1;
         const std::int32_t ry1 = tri->max_y + 1 < y1 ? tri->max_y + 1 : y1;
         if (rx0 >= rx1 || ry0 >= ry1) continue;
+        // The record's small flag tested once (AVX2: both box forms; -1.3 instructions a
+        // small triangle, where the one-block test stored the flag to the stack; on SSE2 +0.1
+        // and on the scalar lanes +1.7, GCC's allocation, so they test it with the bounds).
+        if (kAvx2Lanes && !tri->small) break;
         // Blocks start at the box (not at a multiple of kN in the tile: fewer blocks, e.g. one
         // for a box of at most kN columns), moved left as far as needed to end inside the job
         // rectangle. Same bytes: every lane of [bx_begin, bx_begin + nb kN) is inside the job
@@ -1398,7 +1402,7 @@ inline std::int32_t small_paint_boxes(SmallJob& sj, std::int32_t ti) {
         if constexpr (kAvx2Lanes) {
             if (rx1 - rx0 <= kN) {
                 const std::int32_t bx_begin = rx0 < x1_one ? rx0 : x1_one;
-                if (!tri->small || bx_begin < x0) break;
+                if (bx_begin < x0) break;
                 small_box<DK, F, true, true, Write, SameRows>(c, *tri, bx_begin, 1, ry0, ry1 - ry0, n);
                 continue;
             }
@@ -1406,7 +1410,7 @@ inline std::int32_t small_paint_boxes(SmallJob& sj, std::int32_t ti) {
         const std::int32_t nb = static_cast<std::int32_t>(static_cast<std::uint32_t>(rx1 - rx0 + kN - 1) / kN);
         const std::int32_t bx_last = x1 - nb * kN;
         const std::int32_t bx_begin = rx0 < bx_last ? rx0 : bx_last;
-        if (!tri->small || nb > kSmallBlocks || bx_begin < x0) break;
+        if ((!kAvx2Lanes && !tri->small) || nb > kSmallBlocks || bx_begin < x0) break;
         if (!kAvx2Lanes && nb == 1) small_box<DK, F, true, true, Write, SameRows>(c, *tri, bx_begin, 1, ry0, ry1 - ry0, n);
         else small_box<DK, F, true, false, Write, SameRows>(c, *tri, bx_begin, nb, ry0, ry1 - ry0, n);
     }
