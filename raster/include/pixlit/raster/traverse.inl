@@ -907,6 +907,21 @@ struct SmallJob {
     std::uint64_t failed = 0;            // small_paint_run: lanes that failed the depth test
 };
 
+// -1 in every lane, read from memory by the covered-lane count (small_box).
+alignas(64) inline constexpr std::int32_t kMinusOnes[16] = {-1, -1, -1, -1, -1, -1, -1, -1,
+                                                          -1, -1, -1, -1, -1, -1, -1, -1};
+static_assert(kN <= 16, "kMinusOnes holds a vector");
+// kMinusOnes through a pointer hidden from GCC (an empty asm): with its value known GCC
+// rewrote the covered count's `> -1` as `>= 0` (a min and a compare on AVX2). Hidden once a
+// run of boxes (SmallCtx), where small_box formed the address every box.
+PIXLIT_RASTER_INLINE const std::int32_t* kMinusOnes_ptr() {
+    const std::int32_t* p = kMinusOnes;
+#if defined(__GNUC__)
+    if constexpr (simd::kIsa == ::pixlit::Isa::avx2) __asm__("" : "+r"(p));
+#endif
+    return p;
+}
+
 // The job's values that small_box reads, as locals (formed once per small_rows call, or once
 // per run of triangles in small_paint_run, where they stay in registers or the stack frame
 // across triangles: stores through the SIMD types may alias any field read through a pointer).
@@ -914,6 +929,8 @@ struct SmallJob {
 // scalar lanes' SmallCtx cost +145 instructions a small triangle, GCC's allocation).
 struct NoTileLanes {};
 using TileLanes = std::conditional_t<simd::kIsa == ::pixlit::Isa::avx2, simd::I32, NoTileLanes>;
+// (As a pointer in every ISA's SmallCtx, scalar +1.1 instructions a small triangle.)
+using MinusOnesPtr = std::conditional_t<simd::kIsa == ::pixlit::Isa::avx2, const std::int32_t*, NoTileLanes>;
 template <DepthKind DK>
 struct SmallCtx {
     std::int32_t tile_x = 0, tile_y = 0;
@@ -932,6 +949,7 @@ struct SmallCtx {
     std::uint32_t* out_pass = nullptr;
     float* out_z = nullptr;
     TileLanes tile_x_v, tile_y_v;
+    MinusOnesPtr minus1{};   // AVX2: kMinusOnes, hidden from GCC once a run (small_box)
 };
 
 template <DepthKind DK, bool Paint>
@@ -968,6 +986,7 @@ PIXLIT_RASTER_INLINE SmallCtx<DK> small_ctx(const SmallJob& sj) {
     c.out_cover = sj.out->cover;
     c.out_pass = sj.out->pass;
     c.out_z = sj.out->z;
+    if constexpr (simd::kIsa == ::pixlit::Isa::avx2) c.minus1 = kMinusOnes_ptr();
     return c;
 }
 
@@ -1026,10 +1045,6 @@ inline constexpr bool kAvx2Lanes = simd::kIsa == ::pixlit::Isa::avx2;
 PIXLIT_RASTER_INLINE float row_splat(float x, float) { return x; }
 PIXLIT_RASTER_INLINE simd::F32 row_splat(float x, simd::F32) { return simd::set1_f32(x); }
 PIXLIT_RASTER_INLINE simd::F32 row_splat(simd::F32 x, simd::F32) { return x; }
-// -1 in every lane, read from memory by the covered-lane count (small_box).
-alignas(64) inline constexpr std::int32_t kMinusOnes[16] = {-1, -1, -1, -1, -1, -1, -1, -1,
-                                                          -1, -1, -1, -1, -1, -1, -1, -1};
-static_assert(kN <= 16, "kMinusOnes holds a vector");
 template <bool Lanes>
 struct RowFloat {
     using type = float;
@@ -1190,11 +1205,10 @@ PIXLIT_RASTER_INLINE void small_box(const SmallCtx<DK>& c, const pr::TriangleRec
     // Where the covered lanes are counted, -1 is read each row through a pointer hidden from
     // GCC (an empty asm): with its value known GCC rewrote `> -1` as `>= 0` (a min and a
     // compare on AVX2), and with the value in a register the row steps were spilled (a memory
-    // operand of the compare instead: -2.2 instructions a small triangle).
+    // operand of the compare instead: -2.2 instructions a small triangle). The pointer is
+    // SmallCtx::minus1 (kMinusOnes_ptr).
     const std::int32_t* minus1_p = kMinusOnes;
-#if defined(__GNUC__)
-    if constexpr (kLaneCounts && kSmallCountCovered) __asm__("" : "+r"(minus1_p));
-#endif
+    if constexpr (kSmallCountCovered) minus1_p = c.minus1;
     simd::I32 uncovered_v = counts.uncovered, passed_v = counts.passed;
     std::uint64_t failed = 0, painted = 0, covered = 0, passed = 0;
     const std::int32_t j0 = ry0 - c.tile_y;
