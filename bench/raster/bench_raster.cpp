@@ -1,5 +1,7 @@
 // pixlit-bench-raster: throughput of the raster with the built-in shaders.
 //   small: 100k triangles of about 10 pixels per frame at 1920x1080, depth test -> Mtri/s
+//   mesh:  the same count and size as one strip-ordered grid mesh (consecutive triangles
+//          share an edge and mostly the same blocks, as a tessellated surface does) -> Mtri/s
 //   fill:  two triangles covering 1920x1080, depth test lequal + write -> Mpixel/s
 //   vary16: the same fill with 16 perspective-correct varyings (varyings-as-colour shader),
 //           the interpolation cost a per-pixel lighting kernel pays -> Mpixel/s
@@ -7,7 +9,7 @@
 // depth buffers (the bandwidth limit) and fill rates as a fraction of it. The buffers are
 // 64-byte aligned, as frame buffers normally are (an unaligned buffer splits every other
 // 32-byte vector across two cache lines).
-// Usage: pixlit-bench-raster [--json] [--quick] [--isa scalar|sse2|avx2|neon] [--test small|fill|vary16]
+// Usage: pixlit-bench-raster [--json] [--quick] [--isa scalar|sse2|avx2|neon] [--test small|mesh|fill|vary16]
 //        [--threads N]   (the filters are for profilers: callgrind, perf record)
 #include <algorithm>
 #include <cstdint>
@@ -67,6 +69,40 @@ Scene small_triangles(int n) {
             s.pos.push_back(static_cast<float>(z));
             s.pos.push_back(1.0f);
             s.idx.push_back(static_cast<std::uint32_t>(3 * t + i));
+        }
+    }
+    return s;
+}
+
+// The small triangles' size as a grid mesh drawn in strip order: rows of 200 quads (two
+// triangles each, the second sharing the first's diagonal, the next quad's first sharing
+// the second's right edge), 230 rows a band; each further band lies over the first, shifted
+// down by a quarter pixel a band, with z falling row by row so that every row passes
+// `less` (the same pixels and depth work as `small`, where that scene's random places
+// almost never put two consecutive triangles on the same 8-pixel block).
+Scene mesh_triangles(int n) {
+    Scene s;
+    constexpr int kCols = 200, kBandRows = 230;
+    constexpr double kStep = 4.5, kX0 = 10.0, kY0 = 10.0;
+    const int rows = n / (2 * kCols);
+    for (int j = 0; j < rows; ++j) {
+        // Each quad row has its own two vertex rows (so a band's last row does not reach
+        // the next band's first), the same values where rows meet.
+        const double z = 0.9 - 0.8 * j / rows;
+        const double ytop = kY0 + (j % kBandRows) * kStep + 0.25 * (j / kBandRows);
+        const std::uint32_t base = static_cast<std::uint32_t>(s.pos.size() / 4);
+        for (int k = 0; k < 2; ++k)
+            for (int i = 0; i <= kCols; ++i) {
+                const double x = kX0 + i * kStep, y = ytop + k * kStep;
+                s.pos.push_back(static_cast<float>(x / (kW * 0.5) - 1.0));
+                s.pos.push_back(static_cast<float>(1.0 - y / (kH * 0.5)));
+                s.pos.push_back(static_cast<float>(z));
+                s.pos.push_back(1.0f);
+            }
+        for (int i = 0; i < kCols; ++i) {
+            const std::uint32_t a = base + static_cast<std::uint32_t>(i), b = a + 1, c = a + kCols + 1, d = c + 1;
+            // Both with the winding of small_triangles' (x, y), (x + 4.5, y), (x, y + 4.5).
+            for (std::uint32_t v : {a, b, c, b, d, c}) s.idx.push_back(v);
         }
     }
     return s;
@@ -152,7 +188,7 @@ int main(int argc, char** argv) {
         else if (std::strcmp(argv[i], "--threads") == 0 && has_value) only_threads = std::atoi(argv[++i]);
         else {
             std::fprintf(stderr,
-                         "usage: %s [--json] [--quick] [--isa scalar|sse2|avx2|neon] [--test small|fill|vary16] "
+                         "usage: %s [--json] [--quick] [--isa scalar|sse2|avx2|neon] [--test small|mesh|fill|vary16] "
                          "[--threads 1|2]\n",
                          argv[0]);
             return 2;
@@ -187,6 +223,7 @@ int main(int argc, char** argv) {
     const double memset_core = static_cast<double>(kW) * kH / memset_cpu * 1e-6;
 
     const Scene small = small_triangles(quick ? 20000 : 100000);
+    const Scene mesh = mesh_triangles(quick ? 20000 : 100000);
     const Scene fill = full_screen();
     std::vector<float> vary_values;
     const Scene vary = full_screen_varyings(&vary_values);
@@ -209,6 +246,18 @@ int main(int argc, char** argv) {
             }
             const double ntri = static_cast<double>(small.idx.size() / 3);
             if (want("small")) rows.push_back({"small_tri_mtri_s", isa, threads, ntri / best * 1e-6, 0.0, ntri / best_cpu * 1e-6, 0.0});
+            // The mesh, as small.
+            best = 1e30;
+            best_cpu = 1e30;
+            for (int r = 0; r < (want("mesh") ? reps : 0); ++r) {
+                std::fill(depth, depth + npix, 1.0f);
+                const double t0 = now_seconds(), c0 = cpu_seconds();
+                if (pr::draw_flat(rast, make_call(mesh, cv, &dv, pr::DepthFunc::less), u, isa) != Status::ok) return 1;
+                best = std::min(best, now_seconds() - t0);
+                best_cpu = std::min(best_cpu, cpu_seconds() - c0);
+            }
+            const double mtri = static_cast<double>(mesh.idx.size() / 3);
+            if (want("mesh")) rows.push_back({"mesh_tri_mtri_s", isa, threads, mtri / best * 1e-6, 0.0, mtri / best_cpu * 1e-6, 0.0});
             best = 1e30;
             best_cpu = 1e30;
             for (int r = 0; r < (want("fill") ? reps : 0); ++r) {
