@@ -1904,21 +1904,9 @@ PIXLIT_RASTER_INLINE void prefetch_job_rows(const pr::TileJob& job, std::ptrdiff
                                              : nullptr;
     // (Five fixed offsets per row instead of the inner loops: 57 fewer instructions per
     // small triangle, but 6 % slower while other jobs loaded the memory system; reverted.)
-    // Colour and depth rows of the same width (4-byte depth with 4-byte colour): one loop
-    // fetches the lines of both, the same lines as the two loops below.
-    if (drow != nullptr && dbytes == cbytes) {
-        for (std::int32_t y = job.y0; y < job.y1; ++y) {
-            for (std::ptrdiff_t o = 0; o < cbytes; o += 64) {
-                __builtin_prefetch(crow + o, 1);
-                __builtin_prefetch(drow + o, 1);
-            }
-            __builtin_prefetch(crow + cbytes - 1, 1);
-            __builtin_prefetch(drow + cbytes - 1, 1);
-            crow += job.color.stride_bytes;
-            drow += job.depth.stride_bytes;
-        }
-        return;
-    }
+    // (One loop over the colour and depth lines of same-width rows: 5.8 fewer instructions
+    // a small triangle, the same lines, but 5.7-6.1 % slower on the benchmark's mesh, where
+    // consecutive triangles share tiles, and no faster on its scattered triangles; reverted.)
     for (std::int32_t y = job.y0; y < job.y1; ++y) {
         for (std::ptrdiff_t o = 0; o < cbytes; o += 64) __builtin_prefetch(crow + o, 1);
         __builtin_prefetch(crow + cbytes - 1, 1);
