@@ -785,8 +785,6 @@ struct PerPixelShader {
         uu.shininess_int = integer_exponent(uu.shininess);
         uu.normal_map_dims = tex_dims(uu.normal_map);
         uu.base_texture_dims = tex_dims(uu.base_texture);
-        uu.normal_map_level0_dims = tex_dims(uu.normal_map_mips.level[0]);
-        uu.base_texture_level0_dims = tex_dims(uu.base_texture_mips.level[0]);
         {
             alignas(32) float tmp[kN];
             simd::store(tmp, clamp01(splat(uu.alpha)));
@@ -835,18 +833,18 @@ struct PerPixelShader {
 
     // Forced inline into the shader: GCC left the trilinear texel-matrix fetch out of line
     // once it had two branches (the texels then came back through memory).
+    // d: prepare()'s dims of t, which is m.level[0] too (render.cpp's kernel_mips).
     template <int NC, class B>
-    // d, d0: prepare()'s dims of t and of m.level[0].
     PIXLIT_PP_SHADE_INLINE static void fetch(const pl::KernelUniforms& uu, const pl::KernelTexture& t,
-                                             const pl::KernelTexDims& d, const pl::KernelMips& m,
-                                             const pl::KernelTexDims& d0, const B& in, F* out, std::uint32_t magnify_bit) {
+                                             const pl::KernelTexDims& d, const pl::KernelMips& m, const B& in, F* out,
+                                             std::uint32_t magnify_bit) {
         if constexpr (Deriv) {
             // Proved for the chunk (row_facts sets the bit for trilinear draws only):
             // fetch_float_mip's level-0 branch without the lod, and without reloading the
             // filter on every block. u and v are formed in each branch: formed before it, GCC
             // stored them on every block for the mip branch's by-reference call.
             if (proved_fact(in, magnify_bit)) {
-                bilinear_float<NC>(m.level[0], d0, load_v(in, kLay.uv), load_v(in, kLay.uv + 1), out);
+                bilinear_float<NC>(m.level[0], d, load_v(in, kLay.uv), load_v(in, kLay.uv + 1), out);
                 return;
             }
         }
@@ -879,8 +877,7 @@ struct PerPixelShader {
         }
         if constexpr (has(pl::kFeatBaseTexture)) {
             F tex[4];
-            fetch<4>(*u, u->base_texture, u->base_texture_dims, u->base_texture_mips, u->base_texture_level0_dims, in, tex,
-                     kMagnifiesBaseTexture);
+            fetch<4>(*u, u->base_texture, u->base_texture_dims, u->base_texture_mips, in, tex, kMagnifiesBaseTexture);
             const F k = splat(1.0f / 255.0f);
             for (int c = 0; c < 3; ++c) {
                 if constexpr (has(pl::kFeatSeparateSpecular)) pri[c] = pri[c] * (tex[c] * k) + sec[c];
@@ -938,8 +935,7 @@ struct PerPixelShader {
             // spilled and reloaded on every block).
             F tx[3];
             if constexpr (has(pl::kFeatNormalMap))
-                fetch<3>(uu, uu.normal_map, uu.normal_map_dims, uu.normal_map_mips, uu.normal_map_level0_dims, in, tx,
-                         kMagnifiesNormalMap);
+                fetch<3>(uu, uu.normal_map, uu.normal_map_dims, uu.normal_map_mips, in, tx, kMagnifiesNormalMap);
             const V3 t_row = load_v3(in, kLay.frame);
             const V3 b_row = load_v3(in, kLay.frame + 3);
             n_row = load_v3(in, kLay.frame + 6);
@@ -972,8 +968,7 @@ struct PerPixelShader {
             n_geom = {splat(0.0f), splat(0.0f), splat(1.0f)};
             if constexpr (has(pl::kFeatNormalMap)) {
                 F tx[3];
-                fetch<3>(uu, uu.normal_map, uu.normal_map_dims, uu.normal_map_mips, uu.normal_map_level0_dims, in, tx,
-                         kMagnifiesNormalMap);
+                fetch<3>(uu, uu.normal_map, uu.normal_map_dims, uu.normal_map_mips, in, tx, kMagnifiesNormalMap);
                 const F k = splat(1.0f / 255.0f);
                 n = {(tx[0] + tx[0] - splat(255.0f)) * k, (tx[1] + tx[1] - splat(255.0f)) * k,
                      (tx[2] + tx[2] - splat(255.0f)) * k};

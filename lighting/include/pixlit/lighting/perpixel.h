@@ -106,8 +106,8 @@ struct KernelUniforms {
     KernelTexture base_texture;
     KernelMips normal_map_mips;    // level[0] == normal_map
     KernelMips base_texture_mips;  // level[0] == base_texture
-    // Set by the kernel: the dims of normal_map, base_texture and of their mips' level 0.
-    KernelTexDims normal_map_dims, base_texture_dims, normal_map_level0_dims, base_texture_level0_dims;
+    // Set by the kernel: the dims of normal_map and base_texture (also their mips' level 0).
+    KernelTexDims normal_map_dims, base_texture_dims;
     TexFilter filter = TexFilter::bilinear;
     const std::uint8_t* cube_texels = nullptr;   // cube_map.h RGB8 layout
     std::int32_t cube_size = 0;
