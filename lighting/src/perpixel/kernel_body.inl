@@ -765,6 +765,18 @@ struct PerPixelShader {
         K.path == pl::Path::texel_matrix && !pl::is_integer_rung(K.rung) && (K.features & pl::kFeatSelfShadow) != 0;
     static constexpr bool kRowFacts = (Deriv || kProvesSelfShadow) && kLazyVaryings && kSimdTu;
     static constexpr bool positional(int i) { return ((K.positional_mask >> i) & 1) != 0; }
+    // Every fact row_facts can prove for this kernel: pass 2 runs chunks that have all of
+    // them in a copy of the row loop where the tests fold (traverse.inl's kHotFacts).
+    static constexpr std::uint32_t hot_facts() {
+        std::uint32_t f = 0;
+        if (kProvesSelfShadow)
+            for (int i = 0; i < K.light_count; ++i)
+                if (!positional(i)) f |= kSelfShadowSaturated << i;
+        if (Deriv && has(pl::kFeatNormalMap)) f |= kMagnifiesNormalMap;
+        if (Deriv && has(pl::kFeatBaseTexture)) f |= kMagnifiesBaseTexture;
+        return f;
+    }
+    static constexpr std::uint32_t kHotFacts = hot_facts();
     // p_eye is a varying only where a light is positional or the viewer is local.
     static constexpr bool kNeedsPosition = K.positional_mask != 0 || (K.features & pl::kFeatLocalViewer) != 0;
 

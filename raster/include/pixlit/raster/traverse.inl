@@ -1666,6 +1666,19 @@ template <class Shader>
 struct RowFacts<Shader, decltype(void(Shader::kRowFacts))> {
     static constexpr bool value = Shader::kRowFacts && LazyVaryings<Shader>::value;
 };
+// Optional, with kRowFacts: static constexpr std::uint32_t kHotFacts = ...; a chunk whose
+// row_facts are exactly kHotFacts runs its own copy of the row loop, in which
+// LazyBlock::facts is that constant, so the shader's tests of the facts fold (no test and
+// branch per block); every other chunk runs the loop with the facts as a value. The price is
+// a second copy of the row loop and of the shader inlined into it.
+template <class Shader, class = void>
+struct HotFacts {
+    static constexpr std::uint32_t value = 0;
+};
+template <class Shader>
+struct HotFacts<Shader, decltype(void(Shader::kHotFacts))> {
+    static constexpr std::uint32_t value = RowFacts<Shader>::value ? Shader::kHotFacts : 0u;
+};
 struct RowBox {
     const TilePlane* vp = nullptr;   // the varyings' planes (tile-relative, before the 1/q)
     TilePlane qp{0.0f, 0.0f, 0.0f};  // the 1/w plane
@@ -1744,123 +1757,130 @@ PIXLIT_RASTER_INLINE std::uint64_t shade_rows_body(const Shader& shader_ref, Sha
         }
     }
     (void)facts;
-    for (std::int32_t row = 0; row < rows; ++row) {
-        const std::int32_t py = py0 + row;
-        fb_shared.y = py;
-        if (nvary > 0) {
-            const float fj = static_cast<float>(py - tile_y);
-            qrow = r.qp->t + r.qp->dy * fj;
-            if constexpr (kRowVectors) {
-                const simd::F32 vj = simd::set1_f32(fj);
-                for (std::int32_t k = 0; k < nvary; k += kN)
-                    simd::store(vrow + k, simd::load_f32(vrow_t + k) + simd::load_f32(vrow_dy + k) * vj);
+    constexpr std::uint32_t kHot = HotFacts<Shader>::value;
+    // Hot: this chunk's facts are kHot (a compile-time constant in lb.facts).
+    const auto row_loop = [&](auto hot) PIXLIT_RASTER_LAMBDA_INLINE {
+        (void)hot;
+        for (std::int32_t row = 0; row < rows; ++row) {
+            const std::int32_t py = py0 + row;
+            fb_shared.y = py;
+            if (nvary > 0) {
+                const float fj = static_cast<float>(py - tile_y);
+                qrow = r.qp->t + r.qp->dy * fj;
+                if constexpr (kRowVectors) {
+                    const simd::F32 vj = simd::set1_f32(fj);
+                    for (std::int32_t k = 0; k < nvary; k += kN)
+                        simd::store(vrow + k, simd::load_f32(vrow_t + k) + simd::load_f32(vrow_dy + k) * vj);
 #if defined(__GNUC__)
-                // Opaque to GCC: it forwarded the stored vectors to the blocks' broadcasts as
-                // two shuffles each instead of one broadcast load (+8 instructions a block).
-                __asm__("" : "+m"(vrow));
+                    // Opaque to GCC: it forwarded the stored vectors to the blocks' broadcasts as
+                    // two shuffles each instead of one broadcast load (+8 instructions a block).
+                    __asm__("" : "+m"(vrow));
 #endif
-            } else {
-                for (std::int32_t k = 0; k < nvary; ++k) vrow[k] = r.vp[k].t + r.vp[k].dy * fj;
+                } else {
+                    for (std::int32_t k = 0; k < nvary; ++k) vrow[k] = r.vp[k].t + r.vp[k].dy * fj;
+                }
             }
-        }
-        for (std::int32_t b = 0; b < nb; ++b) {
-            const std::int32_t m = row * nb + b;
-            const std::uint32_t mask = rm.pass[m];
-            if (mask == 0) continue;
-            const std::int32_t bx = bx_begin + b * kN;
-            // local_blocks(): this block's own FragmentBlock and ColorBlock (see VaryingCount).
-            alignas(32) pr::FragmentBlock<kN> lfb;
-            alignas(32) pr::ColorBlock<kN> lcb;
-            pr::FragmentBlock<kN>& fb = kLocal ? lfb : fb_shared;
-            pr::ColorBlock<kN>& cb = kLocal ? lcb : cb_shared;
-            (void)lfb;
-            (void)lcb;
-            if constexpr (kLocal) {
-                fb.y = py;
-                fb.front_facing = fb_shared.front_facing;
-                fb.varying_count = fb_shared.varying_count;
-                fb.fixed_count = 0;
-            }
-            fb.x0 = bx;
-            fb.mask = mask;
-            if constexpr (kZW) simd::store(fb.z, simd::load_f32(rm.z + m * kN));
-            if constexpr (kLazy) {
-                LazyBlock lb;
-                lb.x0 = bx;
-                lb.y = py;
-                lb.mask = mask;
-                lb.front_facing = fb_shared.front_facing;
-                lb.w = simd::set1_f32(1.0f);
-                lb.vrow = vrow;
-                lb.vx = r.vx;
-                lb.ox = b * kN;
-                lb.facts = facts;
-                if constexpr (Shader::kWantsDerivatives) {
-                    lb.vp = r.vp;
-                    lb.qdx = r.qp->dx;
-                    lb.qdy = r.qp->dy;
+            for (std::int32_t b = 0; b < nb; ++b) {
+                const std::int32_t m = row * nb + b;
+                const std::uint32_t mask = rm.pass[m];
+                if (mask == 0) continue;
+                const std::int32_t bx = bx_begin + b * kN;
+                // local_blocks(): this block's own FragmentBlock and ColorBlock (see VaryingCount).
+                alignas(32) pr::FragmentBlock<kN> lfb;
+                alignas(32) pr::ColorBlock<kN> lcb;
+                pr::FragmentBlock<kN>& fb = kLocal ? lfb : fb_shared;
+                pr::ColorBlock<kN>& cb = kLocal ? lcb : cb_shared;
+                (void)lfb;
+                (void)lcb;
+                if constexpr (kLocal) {
+                    fb.y = py;
+                    fb.front_facing = fb_shared.front_facing;
+                    fb.varying_count = fb_shared.varying_count;
+                    fb.fixed_count = 0;
+                }
+                fb.x0 = bx;
+                fb.mask = mask;
+                if constexpr (kZW) simd::store(fb.z, simd::load_f32(rm.z + m * kN));
+                if constexpr (kLazy) {
+                    LazyBlock lb;
+                    lb.x0 = bx;
+                    lb.y = py;
+                    lb.mask = mask;
+                    lb.front_facing = fb_shared.front_facing;
+                    lb.w = simd::set1_f32(1.0f);
+                    lb.vrow = vrow;
+                    lb.vx = r.vx;
+                    lb.ox = b * kN;
+                    lb.facts = decltype(hot)::value ? kHot : facts;
+                    if constexpr (Shader::kWantsDerivatives) {
+                        lb.vp = r.vp;
+                        lb.qdx = r.qp->dx;
+                        lb.qdy = r.qp->dy;
+                    }
+                    if (nvary > 0) {
+                        // As the general path below; a fully covered block needs no select.
+                        const simd::F32 q = simd::set1_f32(qrow) + simd::load_f32(r.qx + lb.ox);
+                        const std::uint32_t cover = rm.cover[m];
+                        const simd::F32 qs = cover == (1u << kN) - 1u
+                                                 ? q
+                                                 : simd::select(simd::mask_from_bits(cover), q, simd::set1_f32(1.0f));
+                        lb.w = simd::set1_f32(1.0f) / qs;
+                    }
+                    shader.shade(lb, cb);
+                    write_color_row<Shader, kLocal, true, kUA>(format, crow, vx_begin + b * kN, mask,
+                                                              static_cast<std::uint32_t>(b - full_b0) < full_n, cb, alpha_w);
+                    shaded += count_bits(mask);
+                    continue;
                 }
                 if (nvary > 0) {
-                    // As the general path below; a fully covered block needs no select.
-                    const simd::F32 q = simd::set1_f32(qrow) + simd::load_f32(r.qx + lb.ox);
-                    const std::uint32_t cover = rm.cover[m];
-                    const simd::F32 qs = cover == (1u << kN) - 1u
-                                             ? q
-                                             : simd::select(simd::mask_from_bits(cover), q, simd::set1_f32(1.0f));
-                    lb.w = simd::set1_f32(1.0f) / qs;
-                }
-                shader.shade(lb, cb);
-                write_color_row<Shader, kLocal, true, kUA>(format, crow, vx_begin + b * kN, mask,
-                                                          static_cast<std::uint32_t>(b - full_b0) < full_n, cb, alpha_w);
-                shaded += count_bits(mask);
-                continue;
-            }
-            if (nvary > 0) {
-                const std::int32_t ox = b * kN;
-                const simd::F32 q = simd::set1_f32(qrow) + simd::load_f32(r.qx + ox);
-                // Uncovered lanes may hold any q (even 0 or negative): force 1 there so that
-                // every lane stays finite.
-                const simd::F32 qs = simd::select(simd::mask_from_bits(rm.cover[m]), q, simd::set1_f32(1.0f));
-                const simd::F32 w = simd::set1_f32(1.0f) / qs;
-                // The 1/w planes are scaled by 1/w_min (so their values stay <= 1 for any
-                // clip w); the true clip w is w * w_min.
-                if constexpr (kZW) simd::store(fb.w, w * simd::set1_f32(r.w_min));
-                const auto varying = [&](std::int32_t k) PIXLIT_RASTER_LAMBDA_INLINE {
-                    const simd::F32 v = varying_value(vrow[k], r.vx[k] + ox, w);
-                    simd::store(fb.v[k], v);
-                    if constexpr (Shader::kWantsDerivatives) {
-                        if (k >= derivative_varyings<Shader>()) return;
-                        const simd::F32 ddx = varying_derivative(r.vp[k].dx, v, r.qp->dx, w);
-                        const simd::F32 ddy = varying_derivative(r.vp[k].dy, v, r.qp->dy, w);
-                        simd::store(fb.dvdx[k], ddx);
-                        simd::store(fb.dvdy[k], ddy);
-                    }
-                };
-                // Unrolled only for a compile-time count: GCC also unrolls a run-time count
-                // by 16 under the pragma, which made the raster's own shaders' pass 2 twice
-                // as large on bare metal (shade_rows<VaryingColorShader> 4,384 -> 8,646
-                // bytes at -Os on Cortex-M4F).
-                if constexpr (kNV >= 0) {
+                    const std::int32_t ox = b * kN;
+                    const simd::F32 q = simd::set1_f32(qrow) + simd::load_f32(r.qx + ox);
+                    // Uncovered lanes may hold any q (even 0 or negative): force 1 there so that
+                    // every lane stays finite.
+                    const simd::F32 qs = simd::select(simd::mask_from_bits(rm.cover[m]), q, simd::set1_f32(1.0f));
+                    const simd::F32 w = simd::set1_f32(1.0f) / qs;
+                    // The 1/w planes are scaled by 1/w_min (so their values stay <= 1 for any
+                    // clip w); the true clip w is w * w_min.
+                    if constexpr (kZW) simd::store(fb.w, w * simd::set1_f32(r.w_min));
+                    const auto varying = [&](std::int32_t k) PIXLIT_RASTER_LAMBDA_INLINE {
+                        const simd::F32 v = varying_value(vrow[k], r.vx[k] + ox, w);
+                        simd::store(fb.v[k], v);
+                        if constexpr (Shader::kWantsDerivatives) {
+                            if (k >= derivative_varyings<Shader>()) return;
+                            const simd::F32 ddx = varying_derivative(r.vp[k].dx, v, r.qp->dx, w);
+                            const simd::F32 ddy = varying_derivative(r.vp[k].dy, v, r.qp->dy, w);
+                            simd::store(fb.dvdx[k], ddx);
+                            simd::store(fb.dvdy[k], ddy);
+                        }
+                    };
+                    // Unrolled only for a compile-time count: GCC also unrolls a run-time count
+                    // by 16 under the pragma, which made the raster's own shaders' pass 2 twice
+                    // as large on bare metal (shade_rows<VaryingColorShader> 4,384 -> 8,646
+                    // bytes at -Os on Cortex-M4F).
+                    if constexpr (kNV >= 0) {
 #if defined(__GNUC__) && !defined(__clang__)
 #pragma GCC unroll 16
 #endif
-                    for (std::int32_t k = 0; k < kNV; ++k) varying(k);
-                } else {
-                    for (std::int32_t k = 0; k < nvary; ++k) varying(k);
+                        for (std::int32_t k = 0; k < kNV; ++k) varying(k);
+                    } else {
+                        for (std::int32_t k = 0; k < nvary; ++k) varying(k);
+                    }
                 }
-            }
-            (void)fixed_count;
-            if constexpr (!kLocal) {
-                if (fixed_count > 0) interpolate_fixed(*r.tri, r.fixed, fixed_count, bx, py, mask, fb);
-            }
+                (void)fixed_count;
+                if constexpr (!kLocal) {
+                    if (fixed_count > 0) interpolate_fixed(*r.tri, r.fixed, fixed_count, bx, py, mask, fb);
+                }
 
-            shader.shade(fb, cb);
-            write_color_row<Shader, kLocal, true, kUA>(format, crow, vx_begin + b * kN, mask,
-                                                          static_cast<std::uint32_t>(b - full_b0) < full_n, cb, alpha_w);
-            shaded += count_bits(mask);
+                shader.shade(fb, cb);
+                write_color_row<Shader, kLocal, true, kUA>(format, crow, vx_begin + b * kN, mask,
+                                                              static_cast<std::uint32_t>(b - full_b0) < full_n, cb, alpha_w);
+                shaded += count_bits(mask);
+            }
+            crow += color_stride;
         }
-        crow += color_stride;
-    }
+    };
+    if (kHot != 0 && facts == kHot) row_loop(std::true_type{});
+    else row_loop(std::false_type{});
     r.crow = crow;
     r.py = py0 + rows;
     return shaded;
