@@ -1670,7 +1670,8 @@ struct RowFacts<Shader, decltype(void(Shader::kRowFacts))> {
 // row_facts are exactly kHotFacts runs its own copy of the row loop, in which
 // LazyBlock::facts is that constant, so the shader's tests of the facts fold (no test and
 // branch per block); every other chunk runs the loop with the facts as a value. The price is
-// a second copy of the row loop and of the shader inlined into it.
+// a second copy of the row loop and of the shader inlined into it: compiled only where
+// PIXLIT_RASTER_SPECIALIZE is on (speed over code size; off on bare metal: one row loop).
 template <class Shader, class = void>
 struct HotFacts {
     static constexpr std::uint32_t value = 0;
@@ -1879,8 +1880,13 @@ PIXLIT_RASTER_INLINE std::uint64_t shade_rows_body(const Shader& shader_ref, Sha
             crow += color_stride;
         }
     };
-    if (kHot != 0 && facts == kHot) row_loop(std::true_type{});
-    else row_loop(std::false_type{});
+    // (if constexpr: without the hot copy its instantiation is not compiled at all.)
+    if constexpr (kHot != 0 && PIXLIT_RASTER_SPECIALIZE) {
+        if (facts == kHot) row_loop(std::true_type{});
+        else row_loop(std::false_type{});
+    } else {
+        row_loop(std::false_type{});
+    }
     r.crow = crow;
     r.py = py0 + rows;
     return shaded;
