@@ -819,7 +819,14 @@ struct PerPixelShader {
 
     // kSelfShadowSaturated bits of the lights whose self-shadow test passes on the whole box,
     // and kMagnifies* bits of the textures whose every lane on the box reads level 0
-    // (trilinear mipped draws; a texture without mips reads level 0 anyway).
+    // (trilinear mipped draws; a texture without mips reads level 0 anyway). Pass 2 asks
+    // first for a triangle's rows in a tile, then per chunk only where that fails: the proofs
+    // are monotone in the box, so one that passes on the larger box would pass on each chunk
+    // (and a fact of every pixel of a box is one of every pixel of a box inside it). On a
+    // larger box an affine plane's min (lo) is lower, its max (hi) and max|P| higher, and
+    // mag = |t| + |dx| o1 + |dy| max|j| higher; every later step is monotone the safe way
+    // (q_lo, lp_lo, a_lo and lower fall; wmax, pmax, bmax, len2, q_hi and rho2 rise), and
+    // so are the doubles' roundings (round to nearest is monotone).
     std::uint32_t row_facts(const raster_traverse::RowBox& b) const {
         const pl::KernelUniforms& uu = *u;
         std::uint32_t f = 0;

@@ -1552,6 +1552,9 @@ struct ShadeRows {
     const pr::TriangleRecord* tri = nullptr;
     const std::int32_t* fixed = nullptr;
     std::int32_t fixed_count = 0;
+    // kHotFacts shaders: the row facts of all the triangle's rows in the tile, for every
+    // chunk of it (prove_triangle_facts; 0 where not proved).
+    std::uint32_t facts = 0;
 };
 
 // How many leading varyings get screen-space derivatives: Shader::kDerivativeVaryings when
@@ -1653,11 +1656,14 @@ struct LazyBlock {
 };
 // Optional, with kLazyVaryings: static constexpr bool kRowFacts = true; and
 //     std::uint32_t row_facts(const RowBox& box) const;
-// pass 2 calls it once per chunk of rows of a triangle (before the chunk's blocks, only
-// with varyings) and hands the result to each of the chunk's blocks in LazyBlock::facts:
-// what a shader can prove there for every pixel of the box from the planes alone (such
-// as a bound on the uv derivatives). The box holds every lane of the chunk's blocks,
-// covered or not; the planes are those LazyBlock::v evaluates.
+// pass 2 calls it before a chunk of rows of a triangle (only with varyings) and hands the
+// result to each of the chunk's blocks in LazyBlock::facts: what a shader can prove for
+// every pixel of the box from the planes alone (such as a bound on the uv derivatives).
+// The box holds every lane of the chunk's blocks, covered or not; the planes are those
+// LazyBlock::v evaluates. With kHotFacts (below) a triangle of several chunks is first
+// proved on all its rows in the tile (prove_triangle_facts: a fact of every pixel of that
+// box is one of every chunk's); its chunks are proved one by one only where that box did
+// not give all of kHotFacts.
 template <class Shader, class = void>
 struct RowFacts {
     static constexpr bool value = false;
@@ -1746,6 +1752,7 @@ PIXLIT_RASTER_INLINE std::uint64_t shade_rows_body(const Shader& shader_ref, Sha
     }
     float qrow = 0.0f;
     std::uint32_t facts = 0;
+    constexpr std::uint32_t kHot = HotFacts<Shader>::value;
     if constexpr (RowFacts<Shader>::value) {
         if (nvary > 0 && rows > 0) {
             RowBox box;
@@ -1754,11 +1761,11 @@ PIXLIT_RASTER_INLINE std::uint64_t shade_rows_body(const Shader& shader_ref, Sha
             box.j0 = py0 - tile_y;
             box.j1 = py0 - tile_y + rows - 1;
             box.o1 = pr::kTileSize - 1;
-            facts = shader.row_facts(box);
+            if constexpr (kHot != 0) facts = r.facts == kHot ? kHot : shader.row_facts(box);
+            else facts = shader.row_facts(box);
         }
     }
     (void)facts;
-    constexpr std::uint32_t kHot = HotFacts<Shader>::value;
     // Hot: this chunk's facts are kHot (a compile-time constant in lb.facts).
     const auto row_loop = [&](auto hot) PIXLIT_RASTER_LAMBDA_INLINE {
         (void)hot;
@@ -1890,6 +1897,31 @@ PIXLIT_RASTER_INLINE std::uint64_t shade_rows_body(const Shader& shader_ref, Sha
     r.crow = crow;
     r.py = py0 + rows;
     return shaded;
+}
+
+// kHotFacts shaders: ShadeRows::facts for a triangle of more than one chunk, once per
+// triangle and tile: row_facts of the box of all its rows in the tile (py .. py1 - 1), which
+// holds every chunk's box. shade_rows_body proves a chunk on its own only where this did
+// not give all of kHotFacts. Called after the triangle's ShadeRows fields are set.
+template <class Shader>
+PIXLIT_RASTER_INLINE void prove_triangle_facts(const Shader& shader, ShadeRows& r, std::int32_t py1) {
+    (void)shader;
+    (void)r;
+    (void)py1;
+    if constexpr (RowFacts<Shader>::value && HotFacts<Shader>::value != 0) {
+        constexpr std::int32_t kNV = VaryingCount<Shader>::value;
+        const std::int32_t nvary = kNV >= 0 ? kNV : r.nvary;
+        r.facts = 0;
+        if (nvary > 0 && (py1 - r.py) * r.nb * kN > kChunkFloats) {
+            RowBox box;
+            box.vp = r.vp;
+            box.qp = *r.qp;
+            box.j0 = r.py - r.tile_y;
+            box.j1 = py1 - 1 - r.tile_y;
+            box.o1 = pr::kTileSize - 1;
+            r.facts = shader.row_facts(box);
+        }
+    }
 }
 
 // Lazy-varying shaders (the per-pixel kernels) get pass 2 inlined into rasterize_tile
@@ -2181,6 +2213,7 @@ void rasterize_tile(const Shader& shader, const pr::TileJob& job, pr::RasterStat
             sr.w_min = tri->w_min;
             sr.tri = tri;
             sr.fixed = reinterpret_cast<const std::int32_t*>(planes + 1 + nvary);
+            prove_triangle_facts(shader, sr, ry1);
         }
         const DepthRowsFn depth_pass = depth_fns.fn[rb.live > 0 ? 1 : 0];
         // Painting keeps nothing per chunk: all rows in one call. A small box is one chunk
