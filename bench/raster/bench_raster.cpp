@@ -235,31 +235,25 @@ int main(int argc, char** argv) {
         for (int threads = 1; threads <= 2; ++threads) {
             if (only_threads != 0 && threads != only_threads) continue;
             if (rast.set_threads(threads) != Status::ok) continue;
-            // Small triangles, depth less against a cleared buffer each frame.
+            // Small triangles (scattered, then the mesh), depth less against a cleared buffer
+            // each frame.
+            const auto time_triangles = [&](const char* test, const Scene& scene, const char* row) {
+                double best_w = 1e30, best_c = 1e30;
+                for (int r = 0; r < (want(test) ? reps : 0); ++r) {
+                    std::fill(depth, depth + npix, 1.0f);
+                    const double t0 = now_seconds(), c0 = cpu_seconds();
+                    if (pr::draw_flat(rast, make_call(scene, cv, &dv, pr::DepthFunc::less), u, isa) != Status::ok)
+                        return false;
+                    best_w = std::min(best_w, now_seconds() - t0);
+                    best_c = std::min(best_c, cpu_seconds() - c0);
+                }
+                const double ntri = static_cast<double>(scene.idx.size() / 3);
+                if (want(test)) rows.push_back({row, isa, threads, ntri / best_w * 1e-6, 0.0, ntri / best_c * 1e-6, 0.0});
+                return true;
+            };
+            if (!time_triangles("small", small, "small_tri_mtri_s") || !time_triangles("mesh", mesh, "mesh_tri_mtri_s"))
+                return 1;
             double best = 1e30, best_cpu = 1e30;
-            for (int r = 0; r < (want("small") ? reps : 0); ++r) {
-                std::fill(depth, depth + npix, 1.0f);
-                const double t0 = now_seconds(), c0 = cpu_seconds();
-                if (pr::draw_flat(rast, make_call(small, cv, &dv, pr::DepthFunc::less), u, isa) != Status::ok) return 1;
-                best = std::min(best, now_seconds() - t0);
-                best_cpu = std::min(best_cpu, cpu_seconds() - c0);
-            }
-            const double ntri = static_cast<double>(small.idx.size() / 3);
-            if (want("small")) rows.push_back({"small_tri_mtri_s", isa, threads, ntri / best * 1e-6, 0.0, ntri / best_cpu * 1e-6, 0.0});
-            // The mesh, as small.
-            best = 1e30;
-            best_cpu = 1e30;
-            for (int r = 0; r < (want("mesh") ? reps : 0); ++r) {
-                std::fill(depth, depth + npix, 1.0f);
-                const double t0 = now_seconds(), c0 = cpu_seconds();
-                if (pr::draw_flat(rast, make_call(mesh, cv, &dv, pr::DepthFunc::less), u, isa) != Status::ok) return 1;
-                best = std::min(best, now_seconds() - t0);
-                best_cpu = std::min(best_cpu, cpu_seconds() - c0);
-            }
-            const double mtri = static_cast<double>(mesh.idx.size() / 3);
-            if (want("mesh")) rows.push_back({"mesh_tri_mtri_s", isa, threads, mtri / best * 1e-6, 0.0, mtri / best_cpu * 1e-6, 0.0});
-            best = 1e30;
-            best_cpu = 1e30;
             for (int r = 0; r < (want("fill") ? reps : 0); ++r) {
                 const double t0 = now_seconds(), c0 = cpu_seconds();
                 if (pr::draw_flat(rast, make_call(fill, cv, &dv, pr::DepthFunc::lequal), u, isa) != Status::ok) return 1;
