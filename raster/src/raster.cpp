@@ -1201,7 +1201,18 @@ void setup_chunk(void* p, int c) noexcept {
             const detail::LaneResult r = lanes(ls, t, rec, ps->stride, scratch);
             if (!r.fast) break;
             lane_stats(r, ctx.stats);
-            for (std::uint32_t k = r.accepted; k > 0; --k, rec += ps->stride) (void)count_bins(rec);
+            // The lanes wrote each record's bin_tile (lanes run only without fixed data), so
+            // only records over several tiles read their bounds; the test above left room.
+            ch.records += r.accepted;
+            for (std::uint32_t k = r.accepted; k > 0; --k, rec += ps->stride) {
+                const auto* tri = reinterpret_cast<const TriangleRecord*>(rec);
+                if (tri->bin_tile != kBinManyTiles) {
+                    ++ch.tile_count[tri->bin_tile];
+                    ++ch.bins;
+                } else {
+                    ch.bins += detail::count_record_bins(tri, ch.tile_count, ps->tiles_x, ps->tile_col0, ps->tile_row0);
+                }
+            }
         }
         return t;
     };
@@ -1217,10 +1228,17 @@ void setup_chunk(void* p, int c) noexcept {
 void bin_chunk(void* p, int c) noexcept {
     auto* ps = static_cast<ParallelSetup*>(p);
     SetupChunk& ch = ps->chunks[c];
+    // Without fixed data the set-up left each record's one tile in bin_tile (as flush's
+    // sort reads it), so only records over several tiles read their bounds.
+    const bool keyed = ps->ctx->nf == 0;
     for (std::uint32_t k = 0; k < ch.records; ++k) {
         const std::uint32_t slot = ch.slot0 + k;
-        const TileRange r =
-            tile_range(reinterpret_cast<const TriangleRecord*>(ps->records + static_cast<std::size_t>(slot) * ps->stride), *ps);
+        const auto* tri = reinterpret_cast<const TriangleRecord*>(ps->records + static_cast<std::size_t>(slot) * ps->stride);
+        if (keyed && tri->bin_tile != kBinManyTiles) {
+            ps->bins[ch.tile_count[tri->bin_tile]++] = slot;
+            continue;
+        }
+        const TileRange r = tile_range(tri, *ps);
         if ((r.tx0 ^ r.tx1) == 0 && (r.ty0 ^ r.ty1) == 0) {
             ps->bins[ch.tile_count[r.ty0 * ps->tiles_x + r.tx0]++] = slot;
             continue;
