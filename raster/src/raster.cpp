@@ -803,16 +803,14 @@ int process_fast(const SetupContext& ctx, std::int32_t t, Emit&& emit) noexcept 
 // so the output and RasterStats do not depend on which path ran.
 
 
-// The lane set-up function for this draw, or null (varyings, or no AVX2 on this CPU or under
-// PIXLIT_FORCE_ISA).
-detail::LaneGroupFn lane_setup_fn(const SetupContext& ctx) noexcept {
 #if PIXLIT_ENABLE_AVX2
+// The lane set-up function for this draw, or null (varyings, or no AVX2 on this CPU or under
+// PIXLIT_FORCE_ISA). Only where the lanes are compiled: builds without them have no caller.
+detail::LaneGroupFn lane_setup_fn(const SetupContext& ctx) noexcept {
     if (ctx.nv == 0 && ctx.nf == 0 && isa_supported(Isa::avx2)) return &detail::setup_group_avx2;
-#else
-    (void)ctx;
-#endif
     return nullptr;
 }
+#endif
 
 // The lanes' run of groups for draw's serial set-up, where lane_setup_fn has lanes; null too
 // unless a record without varyings is sizeof(TriangleRecord), the run's step.
@@ -1185,36 +1183,53 @@ void setup_chunk(void* p, int c) noexcept {
         }
         return true;
     };
-    const detail::LaneGroupFn lanes = lane_setup_fn(ctx);
+    const detail::LaneRunFn lanes = lane_run_fn(ctx);
     detail::LaneSetup ls{};
     if (lanes != nullptr) ls = lane_setup(ctx);
     alignas(8) std::uint8_t scratch[sizeof(TriangleRecord)];
     constexpr std::int32_t L = detail::kSetupLanes;
-    // Groups in lanes from t while they surely fit (no stop inside a group) and pass the
-    // fast test; returns the first triangle not set up.
+    constexpr std::size_t ul = static_cast<std::size_t>(L);
+    // Groups in lanes from t (draw's serial run of groups, binning as it does) while they
+    // surely fit and pass the fast test; returns the first triangle not set up. The run has
+    // one room for records and bins together: each call gets the smaller of the two budgets
+    // left (less a group's worst case: L records, L bins a tile), so a group it starts fits
+    // both. A call runs at least one group unless the fast test stops it (never more calls
+    // than groups); with draw_parallel's share (two bins a slot, so the bins' budget is the
+    // smaller while records take 128 bytes of it each) a call runs about a sixteenth of the
+    // chunk's slots left.
     const auto lane_run = [&](std::int32_t t) {
-        for (; t + L <= ch.t_end; t += L) {
-            if (ch.records + static_cast<std::uint32_t>(L) > ps->slot_cap ||
-                ch.bins + static_cast<std::size_t>(L) * static_cast<std::size_t>(ps->tiles) > ps->bin_cap)
-                break;
-            std::uint8_t* rec = ps->records + static_cast<std::size_t>(ch.slot0 + ch.records) * ps->stride;
-            const detail::LaneResult r = lanes(ls, t, rec, ps->stride, scratch);
-            if (!r.fast) break;
-            lane_stats(r, ctx.stats);
-            // The lanes wrote each record's bin_tile (lanes run only without fixed data), so
-            // only records over several tiles read their bounds; the test above left room.
-            ch.records += r.accepted;
-            for (std::uint32_t k = r.accepted; k > 0; --k, rec += ps->stride) {
-                const auto* tri = reinterpret_cast<const TriangleRecord*>(rec);
-                if (tri->bin_tile != kBinManyTiles) {
-                    ++ch.tile_count[tri->bin_tile];
-                    ++ch.bins;
-                } else {
-                    ch.bins += detail::count_record_bins(tri, ch.tile_count, ps->tiles_x, ps->tile_col0, ps->tile_row0);
-                }
-            }
+        for (;;) {
+            const std::size_t slots_left = ps->slot_cap - ch.records, bins_left = ps->bin_cap - ch.bins;
+            const std::size_t group_bins = ul * static_cast<std::size_t>(ps->tiles);
+            if (slots_left < ul || bins_left < group_bins) return t;
+            const std::size_t by_slots = (slots_left - ul) * sizeof(TriangleRecord);
+            const std::size_t by_bins = (bins_left - group_bins) * sizeof(std::uint32_t);
+            detail::LaneRun run;
+            run.t = t;
+            run.t_end = ch.t_end;
+            run.records = ps->records + static_cast<std::size_t>(ch.slot0 + ch.records) * ps->stride;
+            run.record_count = 0;
+            run.bin_entries = 0;
+            run.room = by_slots < by_bins ? by_slots : by_bins;
+            run.tile_count = ch.tile_count;
+            run.tiles_x = ps->tiles_x;
+            run.tile_col0 = ps->tile_col0;
+            run.tile_row0 = ps->tile_row0;
+            // The chunk's counter past its grid (draw_parallel's layout): nothing reads it.
+            run.spare_tile = static_cast<std::uint32_t>(ps->tiles);
+            run.scratch = scratch;
+            lanes(ls, run);
+            PIXLIT_RASTER_STAT(ctx.stats, triangles_in, run.t - t);
+            PIXLIT_RASTER_STAT(ctx.stats, rejected_zero_area, run.zero_area);
+            PIXLIT_RASTER_STAT(ctx.stats, triangles_culled, run.culled);
+            PIXLIT_RASTER_STAT(ctx.stats, triangles_setup, run.record_count);
+            ch.records += static_cast<std::uint32_t>(run.record_count);
+            ch.bins += run.bin_entries;
+            const bool out_of_room = run.t + L <= ch.t_end &&
+                                     run.record_count * sizeof(TriangleRecord) + run.bin_entries * sizeof(std::uint32_t) > run.room;
+            t = run.t;
+            if (!out_of_room) return t;
         }
-        return t;
     };
     for (std::int32_t t = ch.t_begin; t < ch.t_end;) {
         if (lanes != nullptr) t = lane_run(t);
@@ -1260,8 +1275,10 @@ bool Rasterizer::draw_parallel(Batch& b, const DrawCall& call, const TileKernel&
     const std::size_t ut = static_cast<std::size_t>(tiles);
     // Space: per-chunk tile counters, then the record slots, then the bins.
     // (The record slots start at a 64-byte boundary: `counters` includes the padding.)
+    // Each chunk's counters are tiles + 1 apart: the last is the lanes' spare counter
+    // (LaneRun::spare_tile), which nothing reads.
     const std::size_t counters =
-        align_record(static_cast<std::size_t>(chunks) * ut * sizeof(std::uint32_t));
+        align_record(static_cast<std::size_t>(chunks) * (ut + 1) * sizeof(std::uint32_t));
     if (b.space <= counters) return false;
     const std::size_t avail = b.space - counters;
     // Records take the share arena_bytes_for() gives them (a record and two bins a triangle).
@@ -1287,7 +1304,7 @@ bool Rasterizer::draw_parallel(Batch& b, const DrawCall& call, const TileKernel&
     ps.tile_row0 = b.tile_row0;
     ps.bins = reinterpret_cast<std::uint32_t*>(ps.records + record_bytes_all);
     for (int c = 0; c < chunks; ++c) {
-        ch[c].tile_count = reinterpret_cast<std::uint32_t*>(b.records) + static_cast<std::size_t>(c) * ut;
+        ch[c].tile_count = reinterpret_cast<std::uint32_t*>(b.records) + static_cast<std::size_t>(c) * (ut + 1);
         ch[c].slot0 = static_cast<std::uint32_t>(static_cast<std::size_t>(c) * slot_cap);
     }
 
