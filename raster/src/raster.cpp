@@ -1246,20 +1246,27 @@ void bin_chunk(void* p, int c) noexcept {
     // Without fixed data the set-up left each record's one tile in bin_tile (as flush's
     // sort reads it), so only records over several tiles read their bounds.
     const bool keyed = ps->ctx->nf == 0;
-    for (std::uint32_t k = 0; k < ch.records; ++k) {
-        const std::uint32_t slot = ch.slot0 + k;
-        const auto* tri = reinterpret_cast<const TriangleRecord*>(ps->records + static_cast<std::size_t>(slot) * ps->stride);
+    // Locals: the bins' and counters' uint32 stores may alias ch's and ps's int32 and uint32
+    // fields, which would be reloaded per record.
+    const std::uint32_t slot0 = ch.slot0, count = ch.records;
+    const std::uint8_t* rec = ps->records + static_cast<std::size_t>(slot0) * ps->stride;
+    const std::size_t stride = ps->stride;
+    std::uint32_t* const bins = ps->bins;
+    std::uint32_t* const cursor = ch.tile_count;
+    const std::int32_t tiles_x = ps->tiles_x;
+    for (std::uint32_t slot = slot0; slot < slot0 + count; ++slot, rec += stride) {
+        const auto* tri = reinterpret_cast<const TriangleRecord*>(rec);
         if (keyed && tri->bin_tile != kBinManyTiles) {
-            ps->bins[ch.tile_count[tri->bin_tile]++] = slot;
+            bins[cursor[tri->bin_tile]++] = slot;
             continue;
         }
         const TileRange r = tile_range(tri, *ps);
         if ((r.tx0 ^ r.tx1) == 0 && (r.ty0 ^ r.ty1) == 0) {
-            ps->bins[ch.tile_count[r.ty0 * ps->tiles_x + r.tx0]++] = slot;
+            bins[cursor[r.ty0 * tiles_x + r.tx0]++] = slot;
             continue;
         }
         for (std::int32_t ty = r.ty0; ty <= r.ty1; ++ty)
-            for (std::int32_t tx = r.tx0; tx <= r.tx1; ++tx) ps->bins[ch.tile_count[ty * ps->tiles_x + tx]++] = slot;
+            for (std::int32_t tx = r.tx0; tx <= r.tx1; ++tx) bins[cursor[ty * tiles_x + tx]++] = slot;
     }
 }
 
