@@ -872,7 +872,9 @@ inline bool gather_group(const SetupContext& ctx, std::int32_t t, const float* p
 
 #endif
 
-// The lanes' statistics (the one-triangle path counts the same per triangle).
+#if PIXLIT_ENABLE_AVX2
+// The lanes' statistics (the one-triangle path counts the same per triangle). Only
+// probe_lane_setup reads a group's result; the runs count their own.
 inline void lane_stats(const detail::LaneResult& r, RasterStats* stats) noexcept {
     PIXLIT_RASTER_STAT(stats, triangles_in, detail::kSetupLanes);
     PIXLIT_RASTER_STAT(stats, rejected_zero_area, r.zero_area);
@@ -881,6 +883,7 @@ inline void lane_stats(const detail::LaneResult& r, RasterStats* stats) noexcept
     (void)r;
     (void)stats;
 }
+#endif
 
 }  // namespace
 
