@@ -471,14 +471,18 @@ PIXLIT_RASTER_INLINE simd::M32 depth_compare_fixed(pr::DepthFunc f, T frag, T st
 
 // Depth test (and write) of one block of covered lanes `mask` (vector form `cover`), z
 // already clamped. Full: every lane is inside the job rectangle (whole-vector access);
-// otherwise only lanes [lo, hi) are touched. Returns the passing lanes.
-template <DepthKind DK, int F, bool Full>
+// otherwise only lanes [lo, hi) are touched. Masked (Full, 4-byte depth): the passing lanes
+// are written with a masked store instead of a blend of the whole block (the same bytes).
+// Returns the passing lanes.
+template <DepthKind DK, int F, bool Full, bool Masked = false>
 inline std::uint32_t depth_block(std::uint8_t* lane0, simd::M32 cover, std::uint32_t mask, simd::F32 z,
                                  bool write, int lo, int hi, pr::DepthFunc func, simd::M32& pass_out) {
     // Full blocks lie inside the job rectangle (written by this thread only): they are
     // blended and stored whatever the mask, so that no branch depends on the data (random
     // pass patterns, e.g. over an earlier scene's depth, would mispredict every block).
     pass_out = cover;   // the Full paths below narrow it to the passing lanes
+    static_assert(!Masked || (Full && (DK == DepthKind::d32 || DK == DepthKind::f32)),
+                  "masked depth stores: whole blocks of 4-byte depth (no 16-bit masked store)");
     if constexpr (DK == DepthKind::d16) {
         std::uint16_t* d = reinterpret_cast<std::uint16_t*>(lane0);
         const simd::I32 q = depth_to_d16(z);
@@ -508,7 +512,10 @@ inline std::uint32_t depth_block(std::uint8_t* lane0, simd::M32 cover, std::uint
             const simd::M32 pass = cover & depth_compare_fixed<F>(func, q, old);
             pass_out = pass;
             mask = simd::movemask(pass);
-            if (write) simd::store(reinterpret_cast<std::int32_t*>(d), simd::select(pass, q, old) ^ bias);
+            if (write) {
+                if constexpr (Masked) simd::store_masked(reinterpret_cast<std::int32_t*>(d), pass, q ^ bias);
+                else simd::store(reinterpret_cast<std::int32_t*>(d), simd::select(pass, q, old) ^ bias);
+            }
         } else {
             alignas(32) std::int32_t old[kN] = {};
             for (int i = lo; i < hi; ++i) old[i] = static_cast<std::int32_t>(d[i] ^ 0x80000000u);
@@ -527,7 +534,10 @@ inline std::uint32_t depth_block(std::uint8_t* lane0, simd::M32 cover, std::uint
             const simd::M32 pass = cover & depth_compare_fixed<F>(func, z, old);
             pass_out = pass;
             mask = simd::movemask(pass);
-            if (write) simd::store(d, simd::select(pass, z, old));
+            if (write) {
+                if constexpr (Masked) simd::store_masked(d, pass, z);
+                else simd::store(d, simd::select(pass, z, old));
+            }
         } else {
             alignas(32) float old[kN] = {};
             for (int i = lo; i < hi; ++i) old[i] = d[i];
@@ -925,12 +935,12 @@ PIXLIT_RASTER_INLINE const std::int32_t* kMinusOnes_ptr() {
 // The job's values that small_box reads, as locals (formed once per small_rows call, or once
 // per run of triangles in small_paint_run, where they stay in registers or the stack frame
 // across triangles: stores through the SIMD types may alias any field read through a pointer).
-// tile_x, tile_y in every lane (AVX2 small_box; none elsewhere: two more vectors in the
-// scalar lanes' SmallCtx cost +145 instructions a small triangle, GCC's allocation).
-struct NoTileLanes {};
-using TileLanes = std::conditional_t<simd::kIsa == ::pixlit::Isa::avx2, simd::I32, NoTileLanes>;
-// (As a pointer in every ISA's SmallCtx, scalar +1.1 instructions a small triangle.)
-using MinusOnesPtr = std::conditional_t<simd::kIsa == ::pixlit::Isa::avx2, const std::int32_t*, NoTileLanes>;
+// Fields that only AVX2's small_box reads are an empty type elsewhere: in the scalar lanes'
+// SmallCtx the tile origin as two vectors cost +145 instructions a small triangle and the
+// -1 pointer +1.1 (GCC's allocation).
+struct NotAvx2 {};
+template <class T>
+using Avx2Only = std::conditional_t<simd::kIsa == ::pixlit::Isa::avx2, T, NotAvx2>;
 template <DepthKind DK>
 struct SmallCtx {
     std::int32_t tile_x = 0, tile_y = 0;
@@ -948,8 +958,8 @@ struct SmallCtx {
     std::uint32_t* out_cover = nullptr;
     std::uint32_t* out_pass = nullptr;
     float* out_z = nullptr;
-    TileLanes tile_x_v, tile_y_v;
-    MinusOnesPtr minus1{};   // AVX2: kMinusOnes, hidden from GCC once a run (small_box)
+    Avx2Only<simd::I32> tile_x_v, tile_y_v;   // tile_x, tile_y in every lane
+    Avx2Only<const std::int32_t*> minus1{};   // kMinusOnes, hidden from GCC once a run (small_box)
 };
 
 template <DepthKind DK, bool Paint>
@@ -1058,31 +1068,9 @@ struct RowFloat<true> {
 // neither reads nor writes the other lanes), where the whole-vector blend loaded the block,
 // blended and stored it back: the same bytes (the block lies in the job rectangle, written by
 // this thread only), no branch on the data, two instructions fewer a block for the colour and
-// two for a 4-byte depth. A 2-byte depth keeps depth_block's blend (no 16-bit masked store).
+// two for a 4-byte depth (depth_block's Masked). A 2-byte depth keeps the blend (no 16-bit
+// masked store).
 inline constexpr bool kSmallMaskedStores = simd::kIsa == ::pixlit::Isa::avx2;
-
-// The depth test and write of one block of a small box with masked stores (kSmallMaskedStores,
-// 4-byte depth): depth_block's Full operations on the same operands, hence the same pass mask
-// and stored values. Returns the passing lanes.
-template <DepthKind DK, int F>
-PIXLIT_RASTER_INLINE simd::M32 small_depth_masked(std::uint8_t* lane0, simd::M32 cover, simd::F32 z, bool write,
-                                                  pr::DepthFunc func) {
-    static_assert(DK == DepthKind::d32 || DK == DepthKind::f32, "4-byte depth");
-    if constexpr (DK == DepthKind::d32) {
-        std::int32_t* d = reinterpret_cast<std::int32_t*>(lane0);
-        const simd::I32 q = depth_to_d32_biased(z);
-        const simd::I32 bias = simd::set1_i32(static_cast<std::int32_t>(0x80000000u));
-        const simd::I32 old = simd::load_i32(d) ^ bias;
-        const simd::M32 pass = cover & depth_compare_fixed<F>(func, q, old);
-        if (write) simd::store_masked(d, pass, q ^ bias);
-        return pass;
-    } else {
-        float* d = reinterpret_cast<float*>(lane0);
-        const simd::M32 pass = cover & depth_compare_fixed<F>(func, z, simd::load_f32(d));
-        if (write) simd::store_masked(d, pass, z);
-        return pass;
-    }
-}
 
 // SameRows (painting, small_paint_run tests it): a 4-byte depth whose rows are the colour
 // rows' stride apart, so that a depth address is the colour address plus the job's
@@ -1271,12 +1259,10 @@ PIXLIT_RASTER_INLINE void small_box(const SmallCtx<DK>& c, const pr::TriangleRec
                 e2 = e2 + s2;
                 const simd::F32 z = simd::max(simd::min(zrow + zx[b], zmax), zmin);
                 simd::M32 pass = cover;
-                if constexpr (kMaskedDepth) {
-                    pass = small_depth_masked<DK, F>(depth + b * kN * kDepthBytes, cover, z, depth_write, func);
-                } else if constexpr (DK != DepthKind::none) {
+                if constexpr (DK != DepthKind::none) {
                     const std::uint32_t before = mask;
-                    mask = depth_block<DK, F, true>(depth + b * kN * kDepthBytes, cover, mask, z, depth_write, 0, kN, func,
-                                                    pass);
+                    mask = depth_block<DK, F, true, kMaskedDepth>(depth + b * kN * kDepthBytes, cover, mask, z, depth_write,
+                                                                  0, kN, func, pass);
                     if constexpr (kLaneCounts) (void)before;
                     else if constexpr (kCountCovered) covered += count_bits(before);
                     else if (before != mask) failed += count_bits(before & ~mask);
@@ -1692,6 +1678,16 @@ struct RowBox {
     std::int32_t j0 = 0, j1 = 0;     // tile rows j0..j1 (inclusive): fl(j) is the row term's j
     std::int32_t o1 = 0;             // tile columns 0..o1 (inclusive)
 };
+// The box of rows r.py .. py_end - 1 of r's triangle, every column of the tile.
+PIXLIT_RASTER_INLINE RowBox rows_box(const ShadeRows& r, std::int32_t py_end) {
+    RowBox box;
+    box.vp = r.vp;
+    box.qp = *r.qp;
+    box.j0 = r.py - r.tile_y;
+    box.j1 = py_end - 1 - r.tile_y;
+    box.o1 = pr::kTileSize - 1;
+    return box;
+}
 template <class Shader, class = void>
 struct ReadsDepthW {
     static constexpr bool value = true;
@@ -1755,14 +1751,8 @@ PIXLIT_RASTER_INLINE std::uint64_t shade_rows_body(const Shader& shader_ref, Sha
     constexpr std::uint32_t kHot = HotFacts<Shader>::value;
     if constexpr (RowFacts<Shader>::value) {
         if (nvary > 0 && rows > 0) {
-            RowBox box;
-            box.vp = r.vp;
-            box.qp = *r.qp;
-            box.j0 = py0 - tile_y;
-            box.j1 = py0 - tile_y + rows - 1;
-            box.o1 = pr::kTileSize - 1;
-            if constexpr (kHot != 0) facts = r.facts == kHot ? kHot : shader.row_facts(box);
-            else facts = shader.row_facts(box);
+            if constexpr (kHot != 0) facts = r.facts == kHot ? kHot : shader.row_facts(rows_box(r, py0 + rows));
+            else facts = shader.row_facts(rows_box(r, py0 + rows));
         }
     }
     (void)facts;
@@ -1899,28 +1889,22 @@ PIXLIT_RASTER_INLINE std::uint64_t shade_rows_body(const Shader& shader_ref, Sha
     return shaded;
 }
 
-// kHotFacts shaders: ShadeRows::facts for a triangle of more than one chunk, once per
-// triangle and tile: row_facts of the box of all its rows in the tile (py .. py1 - 1), which
-// holds every chunk's box. shade_rows_body proves a chunk on its own only where this did
-// not give all of kHotFacts. Called after the triangle's ShadeRows fields are set.
+// kHotFacts shaders: ShadeRows::facts for a triangle of more than one chunk (of chunk_rows
+// rows), once per triangle and tile: row_facts of the box of all its rows in the tile
+// (py .. py1 - 1), which holds every chunk's box. shade_rows_body proves a chunk on its own
+// only where this did not give all of kHotFacts. Called after the triangle's ShadeRows
+// fields are set.
 template <class Shader>
-PIXLIT_RASTER_INLINE void prove_triangle_facts(const Shader& shader, ShadeRows& r, std::int32_t py1) {
+PIXLIT_RASTER_INLINE void prove_triangle_facts(const Shader& shader, ShadeRows& r, std::int32_t py1,
+                                               std::int32_t chunk_rows) {
     (void)shader;
     (void)r;
     (void)py1;
-    if constexpr (RowFacts<Shader>::value && HotFacts<Shader>::value != 0) {
+    (void)chunk_rows;
+    if constexpr (HotFacts<Shader>::value != 0) {   // (HotFacts implies RowFacts)
         constexpr std::int32_t kNV = VaryingCount<Shader>::value;
         const std::int32_t nvary = kNV >= 0 ? kNV : r.nvary;
-        r.facts = 0;
-        if (nvary > 0 && (py1 - r.py) * r.nb * kN > kChunkFloats) {
-            RowBox box;
-            box.vp = r.vp;
-            box.qp = *r.qp;
-            box.j0 = r.py - r.tile_y;
-            box.j1 = py1 - 1 - r.tile_y;
-            box.o1 = pr::kTileSize - 1;
-            r.facts = shader.row_facts(box);
-        }
+        r.facts = nvary > 0 && py1 - r.py > chunk_rows ? shader.row_facts(rows_box(r, py1)) : 0u;
     }
 }
 
@@ -2200,6 +2184,9 @@ void rasterize_tile(const Shader& shader, const pr::TileJob& job, pr::RasterStat
         }
         fb.front_facing = tri->front_facing;
 
+        // Painting keeps nothing per chunk: all rows in one call. A small box is one chunk
+        // whose pass 1 ran above. (One call site of shade_rows, so that it stays inlined.)
+        const std::int32_t chunk_rows = paint || small ? ry1 - ry0 : kChunkFloats / (nb * kN);
         if (!paint) {
             sr.bx_begin = bx_begin;
             sr.nb = nb;
@@ -2213,12 +2200,9 @@ void rasterize_tile(const Shader& shader, const pr::TileJob& job, pr::RasterStat
             sr.w_min = tri->w_min;
             sr.tri = tri;
             sr.fixed = reinterpret_cast<const std::int32_t*>(planes + 1 + nvary);
-            prove_triangle_facts(shader, sr, ry1);
+            prove_triangle_facts(shader, sr, ry1, chunk_rows);
         }
         const DepthRowsFn depth_pass = depth_fns.fn[rb.live > 0 ? 1 : 0];
-        // Painting keeps nothing per chunk: all rows in one call. A small box is one chunk
-        // whose pass 1 ran above. (One call site of shade_rows, so that it stays inlined.)
-        const std::int32_t chunk_rows = paint || small ? ry1 - ry0 : kChunkFloats / (nb * kN);
         for (std::int32_t py = ry0; py < ry1; py += chunk_rows) {
             const std::int32_t rows = ry1 - py < chunk_rows ? ry1 - py : chunk_rows;
             rb.rows = rows;
