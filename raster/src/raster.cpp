@@ -885,6 +885,21 @@ inline void lane_stats(const detail::LaneResult& r, RasterStats* stats) noexcept
 }
 #endif
 
+// A run of lane groups (draw's serial set-up, or a parallel chunk's) and its statistics.
+inline void run_lanes(detail::LaneRunFn lanes, const detail::LaneSetup& ls, detail::LaneRun& run,
+                      RasterStats* stats) noexcept {
+    const std::int32_t t0 = run.t;
+    const std::size_t records0 = run.record_count;
+    lanes(ls, run);
+    PIXLIT_RASTER_STAT(stats, triangles_in, run.t - t0);
+    PIXLIT_RASTER_STAT(stats, rejected_zero_area, run.zero_area);
+    PIXLIT_RASTER_STAT(stats, triangles_culled, run.culled);
+    PIXLIT_RASTER_STAT(stats, triangles_setup, run.record_count - records0);
+    (void)t0;
+    (void)records0;
+    (void)stats;
+}
+
 }  // namespace
 
 #if PIXLIT_ENABLE_AVX2
@@ -1221,11 +1236,7 @@ void setup_chunk(void* p, int c) noexcept {
             // The chunk's counter past its grid (draw_parallel's layout): nothing reads it.
             run.spare_tile = static_cast<std::uint32_t>(ps->tiles);
             run.scratch = scratch;
-            lanes(ls, run);
-            PIXLIT_RASTER_STAT(ctx.stats, triangles_in, run.t - t);
-            PIXLIT_RASTER_STAT(ctx.stats, rejected_zero_area, run.zero_area);
-            PIXLIT_RASTER_STAT(ctx.stats, triangles_culled, run.culled);
-            PIXLIT_RASTER_STAT(ctx.stats, triangles_setup, run.record_count);
+            run_lanes(lanes, ls, run, ctx.stats);
             ch.records += static_cast<std::uint32_t>(run.record_count);
             ch.bins += run.bin_entries;
             const bool out_of_room = run.t + L <= ch.t_end &&
@@ -1469,13 +1480,7 @@ Status Rasterizer::draw(const DrawCall& call, const TileKernel& kernel) noexcept
         // before it reads it.
         run.spare_tile = static_cast<std::uint32_t>(tiles);
         run.scratch = scratch;
-        lanes(ls, run);
-        const std::size_t setup = run.record_count - b.record_count;
-        PIXLIT_RASTER_STAT(&stats_, triangles_in, run.t - t);
-        PIXLIT_RASTER_STAT(&stats_, rejected_zero_area, run.zero_area);
-        PIXLIT_RASTER_STAT(&stats_, triangles_culled, run.culled);
-        PIXLIT_RASTER_STAT(&stats_, triangles_setup, setup);
-        (void)setup;
+        run_lanes(lanes, ls, run, &stats_);
         b.record_count = static_cast<std::uint32_t>(run.record_count);
         b.bin_entries = run.bin_entries;
         return run.t;
