@@ -78,8 +78,8 @@ Scene small_triangles(int n) {
 // triangles each, the second sharing the first's diagonal, the next quad's first sharing
 // the second's right edge), 230 rows a band; each further band lies over the first, shifted
 // down by a quarter pixel a band, with z falling row by row so that every row passes
-// `less` (the same pixels and depth work as `small`, where that scene's random places
-// almost never put two consecutive triangles on the same 8-pixel block).
+// `less` (as many triangles of the same size as `small`, whose random places almost never
+// put two consecutive triangles on the same 8-pixel block).
 Scene mesh_triangles(int n) {
     Scene s;
     constexpr int kCols = 200, kBandRows = 230;
