@@ -1190,6 +1190,7 @@ PIXLIT_RASTER_INLINE void small_box(const SmallCtx<DK>& c, const pr::TriangleRec
     const simd::I32 zero = simd::set1_i32(0);
     constexpr bool kMaskedColor = Paint && kSmallMaskedStores;
     constexpr bool kMaskedDepth = kMaskedColor && kLaneCounts && (DK == DepthKind::d32 || DK == DepthKind::f32);
+    (void)kMaskedDepth;   // (no depth test without a depth buffer)
     // Where the covered lanes are counted, -1 is read each row through a pointer hidden from
     // GCC (an empty asm): with its value known GCC rewrote `> -1` as `>= 0` (a min and a
     // compare on AVX2), and with the value in a register the row steps were spilled (a memory
