@@ -545,7 +545,11 @@ int main(int argc, char** argv) {
 
     // Before the first context: llvmpipe reads it when it creates its screen.
     const std::string lp_threads = std::to_string(threads);
+#ifdef _WIN32
+    _putenv_s("LP_NUM_THREADS", lp_threads.c_str());
+#else
     setenv("LP_NUM_THREADS", lp_threads.c_str(), 1);
+#endif
     Mesa mesa;
     std::string err;
     if (!mesa.init(w, h, &err)) {
