@@ -78,10 +78,67 @@ struct LaneVertex {
     __m128i fast;   // all ones where the vertex passes raster.cpp's fast test (*)
 };
 
+// Per-run constants in every lane, read through a pointer GCC cannot see through
+// (hide_consts) so that each is an instruction's memory operand: with the values known, GCC
+// rebuilt most of them every group (a move, a vmovd and a shuffle each).
+struct LaneConsts {
+    __m256d vp_x, vp_y, vp_hw, vp_hh;   // LaneSetup's viewport map
+    __m256d depth_n, depth_half;        // and depth map
+    __m256d round_magic, sub_one;       // 1.5 2^52, kSubpixelOne
+    __m256d minus_one;                  // to_window's lower clamp
+    __m128i min_normal, w_range;    // bits(2^-126); bits(FLT_MAX) - bits(2^-126)
+    __m128i half_up, half;          // kSubpixelOne / 2 - 1, kSubpixelOne / 2
+    __m128i x0, y0, x1m1, y1m1;     // LaneSetup's rectangle, the last column and row
+    __m128i small_lim;              // kSmallExtent + 1
+    __m128i tiles_x, tile_base;     // LaneSetup's tile grid
+    __m128i spare;                  // LaneRun::spare_tile (0 outside a run)
+    __m128i flag_front, flag_small; // record bytes 56, 57 as a dword: 1, 0x100
+};
+
+inline LaneConsts make_consts(const LaneSetup& s, std::uint32_t spare) noexcept {
+    LaneConsts c;
+    c.vp_x = _mm256_set1_pd(s.vp_x);
+    c.vp_y = _mm256_set1_pd(s.vp_y);
+    c.vp_hw = _mm256_set1_pd(s.vp_hw);
+    c.vp_hh = _mm256_set1_pd(s.vp_hh);
+    c.depth_n = _mm256_set1_pd(s.depth_n);
+    c.depth_half = _mm256_set1_pd(s.depth_half);
+    c.round_magic = _mm256_set1_pd(6755399441055744.0);
+    c.sub_one = _mm256_set1_pd(static_cast<double>(kSubpixelOne));
+    c.minus_one = _mm256_set1_pd(-1.0);
+    c.min_normal = _mm_set1_epi32(0x00800000);
+    c.w_range = _mm_set1_epi32(0x7F7FFFFF - 0x00800000);
+    c.half_up = _mm_set1_epi32(kSubpixelOne / 2 - 1);
+    c.half = _mm_set1_epi32(kSubpixelOne / 2);
+    c.x0 = _mm_set1_epi32(s.x0);
+    c.y0 = _mm_set1_epi32(s.y0);
+    c.x1m1 = _mm_set1_epi32(s.x1 - 1);
+    c.y1m1 = _mm_set1_epi32(s.y1 - 1);
+    c.small_lim = _mm_set1_epi32(kSmallExtent + 1);
+    c.tiles_x = _mm_set1_epi32(s.tiles_x);
+    c.tile_base = _mm_set1_epi32(s.tile_base);
+    c.spare = _mm_set1_epi32(static_cast<int>(spare));
+    c.flag_front = _mm_set1_epi32(1);
+    c.flag_small = _mm_set1_epi32(0x100);
+    return c;
+}
+
+// &c, as a value GCC does not know (it still knows that c is read).
+inline const LaneConsts* hide_consts(const LaneConsts& c) noexcept {
+    const LaneConsts* p = &c;
+#if defined(__GNUC__)
+    __asm__("" : "+r"(p) : "m"(c));
+#endif
+    return p;
+}
+
+inline __m128i ld(const __m128i& v) noexcept { return _mm_load_si128(&v); }
+inline __m256d ld(const __m256d& v) noexcept { return _mm256_load_pd(reinterpret_cast<const double*>(&v)); }
+
 // raster.cpp's fast_inside on x, y, z, w of four vertices, the same IEEE comparisons:
 // fl(|x| / kFastNdc) <= w, fl(|y| / kFastNdc) <= w, |z| <= w, and w's bits in
 // [bits(2^-126), bits(FLT_MAX)] (as an unsigned range test: (b - lo) <= hi - lo).
-inline __m128i lane_fast(__m128 x, __m128 y, __m128 z, __m128 w) noexcept {
+inline __m128i lane_fast(const LaneConsts& c, __m128 x, __m128 y, __m128 z, __m128 w) noexcept {
     const __m128 abs_mask = _mm_castsi128_ps(_mm_set1_epi32(0x7FFFFFFF));
     const __m128 inv = _mm_set1_ps(0.25f);
     static_assert(kLaneFastNdc == 4.0f, "the lanes' fast test scales by 1 / 4");
@@ -89,8 +146,8 @@ inline __m128i lane_fast(__m128 x, __m128 y, __m128 z, __m128 w) noexcept {
                                  _mm_cmple_ps(_mm_mul_ps(_mm_and_ps(y, abs_mask), inv), w));
     const __m128 zr = _mm_cmple_ps(_mm_and_ps(z, abs_mask), w);
     // Unsigned d <= K: max(d, K) == K.
-    const __m128i d = _mm_sub_epi32(_mm_castps_si128(w), _mm_set1_epi32(0x00800000));
-    const __m128i k = _mm_set1_epi32(0x7F7FFFFF - 0x00800000);
+    const __m128i d = _mm_sub_epi32(_mm_castps_si128(w), ld(c.min_normal));
+    const __m128i k = ld(c.w_range);
     const __m128i in = _mm_cmpeq_epi32(_mm_max_epu32(d, k), k);
     return _mm_and_si128(in, _mm_castps_si128(_mm_and_ps(xy, zr)));
 }
@@ -99,29 +156,27 @@ inline __m128i lane_fast(__m128 x, __m128 y, __m128 z, __m128 w) noexcept {
 inline unsigned count4(unsigned mask) noexcept { return static_cast<unsigned>(_mm_popcnt_u32(mask)); }
 
 // fast_vertex of vertex i of the four triangles.
-inline LaneVertex lane_vertex(const LaneSetup& s, const float* const p[kSetupLanes]) noexcept {
+inline LaneVertex lane_vertex(const LaneConsts& c, const float* const p[kSetupLanes]) noexcept {
     __m128 r0 = _mm_loadu_ps(p[0]), r1 = _mm_loadu_ps(p[1]), r2 = _mm_loadu_ps(p[2]), r3 = _mm_loadu_ps(p[3]);
     _MM_TRANSPOSE4_PS(r0, r1, r2, r3);   // r0 = x, r1 = y, r2 = z, r3 = w of the four
     LaneVertex v;
-    v.fast = lane_fast(r0, r1, r2, r3);
+    v.fast = lane_fast(c, r0, r1, r2, r3);
     const __m256d one = _mm256_set1_pd(1.0);
     const __m256d rw = _mm256_div_pd(one, _mm256_cvtps_pd(r3));
     const __m256d nx = _mm256_mul_pd(_mm256_cvtps_pd(r0), rw);
     const __m256d ny = _mm256_mul_pd(_mm256_cvtps_pd(r1), rw);
     __m256d nz = _mm256_mul_pd(_mm256_cvtps_pd(r2), rw);
     // to_window's clamp, on finite nz: max(nz, -1) = (nz < -1 ? -1 : nz), then the upper.
-    nz = _mm256_max_pd(nz, _mm256_set1_pd(-1.0));
+    nz = _mm256_max_pd(nz, ld(c.minus_one));
     nz = _mm256_min_pd(nz, one);
-    const __m256d fx = _mm256_add_pd(_mm256_set1_pd(s.vp_x), _mm256_mul_pd(_mm256_add_pd(nx, one), _mm256_set1_pd(s.vp_hw)));
-    const __m256d fy = _mm256_add_pd(_mm256_set1_pd(s.vp_y), _mm256_mul_pd(_mm256_sub_pd(one, ny), _mm256_set1_pd(s.vp_hh)));
+    const __m256d fx = _mm256_add_pd(ld(c.vp_x), _mm256_mul_pd(_mm256_add_pd(nx, one), ld(c.vp_hw)));
+    const __m256d fy = _mm256_add_pd(ld(c.vp_y), _mm256_mul_pd(_mm256_sub_pd(one, ny), ld(c.vp_hh)));
     // round_even: (v + 1.5 2^52) - 1.5 2^52, then an exact conversion of the integer.
-    const __m256d magic = _mm256_set1_pd(6755399441055744.0);
-    const __m256d sub = _mm256_set1_pd(static_cast<double>(kSubpixelOne));
-    const __m256d rx = _mm256_sub_pd(_mm256_add_pd(_mm256_mul_pd(fx, sub), magic), magic);
-    const __m256d ry = _mm256_sub_pd(_mm256_add_pd(_mm256_mul_pd(fy, sub), magic), magic);
+    const __m256d rx = _mm256_sub_pd(_mm256_add_pd(_mm256_mul_pd(fx, ld(c.sub_one)), ld(c.round_magic)), ld(c.round_magic));
+    const __m256d ry = _mm256_sub_pd(_mm256_add_pd(_mm256_mul_pd(fy, ld(c.sub_one)), ld(c.round_magic)), ld(c.round_magic));
     v.X = _mm256_cvttpd_epi32(rx);
     v.Y = _mm256_cvttpd_epi32(ry);
-    v.z = _mm256_add_pd(_mm256_set1_pd(s.depth_n), _mm256_mul_pd(_mm256_set1_pd(s.depth_half), _mm256_add_pd(nz, one)));
+    v.z = _mm256_add_pd(ld(c.depth_n), _mm256_mul_pd(ld(c.depth_half), _mm256_add_pd(nz, one)));
     return v;
 }
 
@@ -177,12 +232,12 @@ static_assert(2 * kCoordBits + 2 < 62, "edge C' range of the lanes' floor");
 // (setup_run_avx2): also counts the accepted records' bins in run's tile_count and adds
 // those beyond one a record to *extra_bins.
 template <bool kBin>
-PIXLIT_LANES_INLINE LaneResult lanes_body(const LaneSetup& s, const float* const p[3][kSetupLanes], std::uint8_t* rec0,
+PIXLIT_LANES_INLINE LaneResult lanes_body(const LaneSetup& s, const LaneConsts& c, const float* const p[3][kSetupLanes], std::uint8_t* rec0,
                                           std::size_t stride, std::uint8_t* scratch, const LaneRun* run = nullptr,
                                           std::size_t* extra_bins = nullptr) noexcept {
-    const LaneVertex v0 = lane_vertex(s, p[0]);
-    LaneVertex v1 = lane_vertex(s, p[1]);
-    LaneVertex v2 = lane_vertex(s, p[2]);
+    const LaneVertex v0 = lane_vertex(c, p[0]);
+    LaneVertex v1 = lane_vertex(c, p[1]);
+    LaneVertex v2 = lane_vertex(c, p[2]);
     // Values of a vertex past the fast test are not used: nothing is written then.
     if (_mm_movemask_ps(_mm_castsi128_ps(_mm_and_si128(v0.fast, _mm_and_si128(v1.fast, v2.fast)))) != 0xF)
         return LaneResult{false, 0, 0, 0};
@@ -205,18 +260,16 @@ PIXLIT_LANES_INLINE LaneResult lanes_body(const LaneSetup& s, const float* const
     const __m128i max_X = _mm_max_epi32(v0.X, _mm_max_epi32(v1.X, v2.X));
     const __m128i min_Y = _mm_min_epi32(v0.Y, _mm_min_epi32(v1.Y, v2.Y));
     const __m128i max_Y = _mm_max_epi32(v0.Y, _mm_max_epi32(v1.Y, v2.Y));
-    const __m128i half_up = _mm_set1_epi32(kSubpixelOne / 2 - 1), half = _mm_set1_epi32(kSubpixelOne / 2);
-    const __m128i px0 = _mm_max_epi32(_mm_srai_epi32(_mm_add_epi32(min_X, half_up), kSubpixelBits), _mm_set1_epi32(s.x0));
-    const __m128i py0 = _mm_max_epi32(_mm_srai_epi32(_mm_add_epi32(min_Y, half_up), kSubpixelBits), _mm_set1_epi32(s.y0));
-    const __m128i px1 = _mm_min_epi32(_mm_srai_epi32(_mm_sub_epi32(max_X, half), kSubpixelBits), _mm_set1_epi32(s.x1 - 1));
-    const __m128i py1 = _mm_min_epi32(_mm_srai_epi32(_mm_sub_epi32(max_Y, half), kSubpixelBits), _mm_set1_epi32(s.y1 - 1));
+    const __m128i px0 = _mm_max_epi32(_mm_srai_epi32(_mm_add_epi32(min_X, ld(c.half_up)), kSubpixelBits), ld(c.x0));
+    const __m128i py0 = _mm_max_epi32(_mm_srai_epi32(_mm_add_epi32(min_Y, ld(c.half_up)), kSubpixelBits), ld(c.y0));
+    const __m128i px1 = _mm_min_epi32(_mm_srai_epi32(_mm_sub_epi32(max_X, ld(c.half)), kSubpixelBits), ld(c.x1m1));
+    const __m128i py1 = _mm_min_epi32(_mm_srai_epi32(_mm_sub_epi32(max_Y, ld(c.half)), kSubpixelBits), ld(c.y1m1));
     const unsigned empty = static_cast<unsigned>(
         _mm_movemask_ps(_mm_castsi128_ps(_mm_or_si128(_mm_cmpgt_epi32(px0, px1), _mm_cmpgt_epi32(py0, py1)))));
     const unsigned accepted = ~(zero_area | culled | empty) & 0xFu;
     if (accepted == 0) return LaneResult{true, 0, count4(zero_area), count4(culled)};
-    const __m128i small_lim = _mm_set1_epi32(kSmallExtent + 1);
-    const __m128i small = _mm_and_si128(_mm_cmpgt_epi32(small_lim, _mm_sub_epi32(max_X, min_X)),
-                                        _mm_cmpgt_epi32(small_lim, _mm_sub_epi32(max_Y, min_Y)));
+    const __m128i small = _mm_and_si128(_mm_cmpgt_epi32(ld(c.small_lim), _mm_sub_epi32(max_X, min_X)),
+                                        _mm_cmpgt_epi32(ld(c.small_lim), _mm_sub_epi32(max_Y, min_Y)));
 
     // Order so that the area is positive: swap vertices 1 and 2 where it is negative.
     const __m128i neg = low_dwords(_mm256_castpd_si256(neg_d));
@@ -245,13 +298,13 @@ PIXLIT_LANES_INLINE LaneResult lanes_body(const LaneSetup& s, const float* const
     const __m256d zdx = _mm256_mul_pd(_mm256_sub_pd(_mm256_mul_pd(d1, fdY2), _mm256_mul_pd(d2, fdY1)), inv_area);
     const __m256d zdy = _mm256_mul_pd(_mm256_sub_pd(_mm256_mul_pd(d2, fdX1), _mm256_mul_pd(d1, fdX2)), inv_area);
     const __m128i tile_mask = _mm_set1_epi32(~(kTileSize - 1));   // (v >> kTileShift) * kTileSize
-    const __m128i centre = _mm_set1_epi32(kSubpixelOne / 2);
+    const __m128i centre = ld(c.half);
     const __m256d TX = _mm256_cvtepi32_pd(_mm_sub_epi32(
         _mm_add_epi32(_mm_slli_epi32(_mm_and_si128(px0, tile_mask), kSubpixelBits), centre), v0.X));
     const __m256d TY = _mm256_cvtepi32_pd(_mm_sub_epi32(
         _mm_add_epi32(_mm_slli_epi32(_mm_and_si128(py0, tile_mask), kSubpixelBits), centre), v0.Y));
     const __m256d zt = _mm256_add_pd(_mm256_add_pd(v0.z, _mm256_mul_pd(zdx, TX)), _mm256_mul_pd(zdy, TY));
-    const __m256d sub = _mm256_set1_pd(static_cast<double>(kSubpixelOne));
+    const __m256d sub = ld(c.sub_one);
     const __m128i zt_f = _mm_castps_si128(_mm256_cvtpd_ps(zt));
     const __m128i zdx_f = _mm_castps_si128(_mm256_cvtpd_ps(_mm256_mul_pd(zdx, sub)));
     const __m128i zdy_f = _mm_castps_si128(_mm256_cvtpd_ps(_mm256_mul_pd(zdy, sub)));
@@ -266,8 +319,7 @@ PIXLIT_LANES_INLINE LaneResult lanes_body(const LaneSetup& s, const float* const
     const __m128i tx0 = _mm_srai_epi32(px0, kTileShift), ty0 = _mm_srai_epi32(py0, kTileShift);
     const __m128i one_tile = _mm_and_si128(_mm_cmpeq_epi32(tx0, _mm_srai_epi32(px1, kTileShift)),
                                            _mm_cmpeq_epi32(ty0, _mm_srai_epi32(py1, kTileShift)));
-    const __m128i tile = _mm_sub_epi32(_mm_add_epi32(_mm_mullo_epi32(ty0, _mm_set1_epi32(s.tiles_x)), tx0),
-                                       _mm_set1_epi32(s.tile_base));
+    const __m128i tile = _mm_sub_epi32(_mm_add_epi32(_mm_mullo_epi32(ty0, ld(c.tiles_x)), tx0), ld(c.tile_base));
     const __m128i bin_tile = _mm_or_si128(tile, _mm_xor_si128(one_tile, _mm_set1_epi32(-1)));
     static_assert(kBinManyTiles == 0xFFFFFFFFu, "bin_tile: all ones for several tiles");
 
@@ -278,7 +330,7 @@ PIXLIT_LANES_INLINE LaneResult lanes_body(const LaneSetup& s, const float* const
         const __m128i lane_bits = _mm_setr_epi32(1, 2, 4, 8);
         const __m128i good = _mm_and_si128(
             one_tile, _mm_cmpeq_epi32(_mm_and_si128(_mm_set1_epi32(static_cast<int>(accepted)), lane_bits), lane_bits));
-        const __m128i at = _mm_blendv_epi8(_mm_set1_epi32(static_cast<int>(run->spare_tile)), tile, good);
+        const __m128i at = _mm_blendv_epi8(ld(c.spare), tile, good);
         std::uint32_t* const tc = run->tile_count;
         // Unsigned indices (at >= 0): the extract's zero extension, no sign extension.
         ++tc[static_cast<std::uint32_t>(_mm_cvtsi128_si32(at))];
@@ -304,7 +356,7 @@ PIXLIT_LANES_INLINE LaneResult lanes_body(const LaneSetup& s, const float* const
     store_rows8(dst, _mm_unpacklo_epi16(P, Q), _mm_unpackhi_epi16(P, Q), e0.A, e1.A, e2.A, e0.B, e1.B, e2.B, 0);
     const __m128i bits = _mm_setr_epi32(1, 2, 4, 8);
     const __m128i front_b = _mm_cmpeq_epi32(_mm_and_si128(_mm_set1_epi32(static_cast<int>(front)), bits), bits);
-    const __m128i flags = _mm_or_si128(_mm_and_si128(front_b, _mm_set1_epi32(1)), _mm_and_si128(small, _mm_set1_epi32(0x100)));
+    const __m128i flags = _mm_or_si128(_mm_and_si128(front_b, ld(c.flag_front)), _mm_and_si128(small, ld(c.flag_small)));
     const __m128i F = _mm_packs_epi32(flags, e1.hi), G = _mm_packs_epi32(e0.hi, e2.hi);
     store_rows8(dst, e0.lo, e1.lo, e2.lo, zt_f, zdx_f, zdy_f, _mm_unpacklo_epi16(F, G), _mm_unpackhi_epi16(F, G), 32);
 
@@ -389,7 +441,8 @@ LaneResult setup_group_avx2(const LaneSetup& s, std::int32_t t, std::uint8_t* re
     const std::size_t first = 3u * static_cast<std::size_t>(t);
     if (s.index_u16 != 0) lane_pointers(s, static_cast<const std::uint16_t*>(s.indices) + first, p);
     else lane_pointers(s, static_cast<const std::uint32_t*>(s.indices) + first, p);
-    return lanes_body<false>(s, p, rec0, stride, scratch);
+    const LaneConsts c = make_consts(s, 0);
+    return lanes_body<false>(s, *hide_consts(c), p, rec0, stride, scratch);
 }
 
 namespace {
@@ -407,12 +460,14 @@ inline void run_groups(const LaneSetup& s, LaneRun& run) noexcept {
     // Zero-area triangles + culled ones << 32 (each at most t_end < 2^31: no carry).
     std::uint64_t counts = 0;
     const Index* const ix = static_cast<const Index*>(s.indices);
+    const LaneConsts consts = make_consts(s, run.spare_tile);
+    const LaneConsts* const c = hide_consts(consts);
     for (; t <= last; t += kSetupLanes) {
         if (rec + entries * sizeof(std::uint32_t) > limit) break;
         const float* p[3][kSetupLanes];
         lane_pointers(s, ix + 3u * static_cast<std::size_t>(t), p);
         std::size_t extra = 0;
-        const LaneResult r = lanes_body<true>(s, p, rec, stride, run.scratch, &run, &extra);
+        const LaneResult r = lanes_body<true>(s, *c, p, rec, stride, run.scratch, &run, &extra);
         if (!r.fast) break;
         entries += r.accepted + extra;
         rec += r.accepted * stride;
