@@ -64,12 +64,9 @@ inline void store8h(std::uint8_t* p, __m128i v) noexcept {
 // Sign-extended int64 lanes of four int32.
 inline __m256i wide(__m128i v) noexcept { return _mm256_cvtepi32_epi64(v); }
 
-// The low (or high) dwords of four int64 lanes.
+// The low dwords of four int64 lanes.
 inline __m128i low_dwords(__m256i v) noexcept {
     return _mm256_castsi256_si128(_mm256_permutevar8x32_epi32(v, _mm256_setr_epi32(0, 2, 4, 6, 0, 2, 4, 6)));
-}
-inline __m128i high_dwords(__m256i v) noexcept {
-    return _mm256_castsi256_si128(_mm256_permutevar8x32_epi32(v, _mm256_setr_epi32(1, 3, 5, 7, 1, 3, 5, 7)));
 }
 
 struct LaneVertex {
@@ -93,6 +90,7 @@ struct LaneConsts {
     __m128i tiles_x, tile_base;     // LaneSetup's tile grid
     __m128i spare;                  // LaneRun::spare_tile (0 outside a run)
     __m128i flag_front, flag_small; // record bytes 56, 57 as a dword: 1, 0x100
+    __m128i front_flip;             // all ones where LaneSetup::front_flip has the lane's bit
 };
 
 inline LaneConsts make_consts(const LaneSetup& s, std::uint32_t spare) noexcept {
@@ -120,6 +118,8 @@ inline LaneConsts make_consts(const LaneSetup& s, std::uint32_t spare) noexcept 
     c.spare = _mm_set1_epi32(static_cast<int>(spare));
     c.flag_front = _mm_set1_epi32(1);
     c.flag_small = _mm_set1_epi32(0x100);
+    const __m128i bits = _mm_setr_epi32(1, 2, 4, 8);
+    c.front_flip = _mm_cmpeq_epi32(_mm_and_si128(_mm_set1_epi32(static_cast<int>(s.front_flip)), bits), bits);
     return c;
 }
 
@@ -211,8 +211,10 @@ inline LaneEdge lane_edge(__m128i Xi, __m128i Yi, __m128i Xj, __m128i Yj) noexce
         wide(owned));
     const __m256i q = _mm256_sub_epi64(_mm256_srli_epi64(Cq, kSubpixelBits),
                                        _mm256_set1_epi64x(std::int64_t{1} << (62 - kSubpixelBits)));
-    e.lo = low_dwords(q);
-    e.hi = high_dwords(q);
+    // Both dword halves from one extract (two shuffles; the permutes took an index load each).
+    const __m128 q0 = _mm_castsi128_ps(_mm256_castsi256_si128(q)), q1 = _mm_castsi128_ps(_mm256_extracti128_si256(q, 1));
+    e.lo = _mm_castps_si128(_mm_shuffle_ps(q0, q1, _MM_SHUFFLE(2, 0, 2, 0)));
+    e.hi = _mm_castps_si128(_mm_shuffle_ps(q0, q1, _MM_SHUFFLE(3, 1, 3, 1)));
     return e;
 }
 
@@ -354,8 +356,8 @@ PIXLIT_LANES_INLINE LaneResult lanes_body(const LaneSetup& s, const LaneConsts& 
     // is exact).
     const __m128i P = _mm_packs_epi32(px0, px1), Q = _mm_packs_epi32(py0, py1);
     store_rows8(dst, _mm_unpacklo_epi16(P, Q), _mm_unpackhi_epi16(P, Q), e0.A, e1.A, e2.A, e0.B, e1.B, e2.B, 0);
-    const __m128i bits = _mm_setr_epi32(1, 2, 4, 8);
-    const __m128i front_b = _mm_cmpeq_epi32(_mm_and_si128(_mm_set1_epi32(static_cast<int>(front)), bits), bits);
+    // front's lanes: the ccw lanes (neg) flipped by front_flip's.
+    const __m128i front_b = _mm_xor_si128(neg, ld(c.front_flip));
     const __m128i flags = _mm_or_si128(_mm_and_si128(front_b, ld(c.flag_front)), _mm_and_si128(small, ld(c.flag_small)));
     const __m128i F = _mm_packs_epi32(flags, e1.hi), G = _mm_packs_epi32(e0.hi, e2.hi);
     store_rows8(dst, e0.lo, e1.lo, e2.lo, zt_f, zdx_f, zdy_f, _mm_unpacklo_epi16(F, G), _mm_unpackhi_epi16(F, G), 32);
