@@ -72,7 +72,6 @@ inline __m128i low_dwords(__m256i v) noexcept {
 struct LaneVertex {
     __m128i X, Y;   // snapped Fx24_8
     __m256d z;      // window depth
-    __m128i fast;   // all ones where the vertex passes raster.cpp's fast test (*)
 };
 
 // Per-run constants in every lane, read through a pointer GCC cannot see through
@@ -83,7 +82,7 @@ struct LaneConsts {
     __m256d depth_n, depth_half;        // and depth map
     __m256d round_magic, sub_one;       // 1.5 2^52, kSubpixelOne
     __m256d minus_one;                  // to_window's lower clamp
-    __m128i min_normal, w_range;    // bits(2^-126); bits(FLT_MAX) - bits(2^-126)
+    __m256i min_normal, w_range;    // bits(2^-126); bits(FLT_MAX) - bits(2^-126)
     __m128i half_up, half;          // kSubpixelOne / 2 - 1, kSubpixelOne / 2
     __m128i x0, y0, x1m1, y1m1;     // LaneSetup's rectangle, the last column and row
     __m128i small_lim;              // kSmallExtent + 1
@@ -104,8 +103,8 @@ inline LaneConsts make_consts(const LaneSetup& s, std::uint32_t spare) noexcept 
     c.round_magic = _mm256_set1_pd(6755399441055744.0);
     c.sub_one = _mm256_set1_pd(static_cast<double>(kSubpixelOne));
     c.minus_one = _mm256_set1_pd(-1.0);
-    c.min_normal = _mm_set1_epi32(0x00800000);
-    c.w_range = _mm_set1_epi32(0x7F7FFFFF - 0x00800000);
+    c.min_normal = _mm256_set1_epi32(0x00800000);
+    c.w_range = _mm256_set1_epi32(0x7F7FFFFF - 0x00800000);
     c.half_up = _mm_set1_epi32(kSubpixelOne / 2 - 1);
     c.half = _mm_set1_epi32(kSubpixelOne / 2);
     c.x0 = _mm_set1_epi32(s.x0);
@@ -134,6 +133,8 @@ inline const LaneConsts* hide_consts(const LaneConsts& c) noexcept {
 
 inline __m128i ld(const __m128i& v) noexcept { return _mm_load_si128(&v); }
 inline __m256d ld(const __m256d& v) noexcept { return _mm256_load_pd(reinterpret_cast<const double*>(&v)); }
+inline __m256i ld(const __m256i& v) noexcept { return _mm256_load_si256(&v); }
+inline __m128i ld_low(const __m256i& v) noexcept { return _mm_load_si128(reinterpret_cast<const __m128i*>(&v)); }
 
 // raster.cpp's fast_inside on x, y, z, w of four vertices, the same IEEE comparisons:
 // fl(|x| / kFastNdc) <= w, fl(|y| / kFastNdc) <= w, |z| <= w, and w's bits in
@@ -146,21 +147,52 @@ inline __m128i lane_fast(const LaneConsts& c, __m128 x, __m128 y, __m128 z, __m1
                                  _mm_cmple_ps(_mm_mul_ps(_mm_and_ps(y, abs_mask), inv), w));
     const __m128 zr = _mm_cmple_ps(_mm_and_ps(z, abs_mask), w);
     // Unsigned d <= K: max(d, K) == K.
-    const __m128i d = _mm_sub_epi32(_mm_castps_si128(w), ld(c.min_normal));
-    const __m128i k = ld(c.w_range);
+    const __m128i d = _mm_sub_epi32(_mm_castps_si128(w), ld_low(c.min_normal));
+    const __m128i k = ld_low(c.w_range);
     const __m128i in = _mm_cmpeq_epi32(_mm_max_epu32(d, k), k);
     return _mm_and_si128(in, _mm_castps_si128(_mm_and_ps(xy, zr)));
+}
+
+// lane_fast on two vertices' lanes at once (the same comparisons, lane by lane).
+inline __m256i lane_fast2(const LaneConsts& c, __m256 x, __m256 y, __m256 z, __m256 w) noexcept {
+    const __m256 abs_mask = _mm256_castsi256_ps(_mm256_set1_epi32(0x7FFFFFFF));
+    const __m256 inv = _mm256_set1_ps(0.25f);
+    const __m256 xy = _mm256_and_ps(_mm256_cmp_ps(_mm256_mul_ps(_mm256_and_ps(x, abs_mask), inv), w, _CMP_LE_OS),
+                                    _mm256_cmp_ps(_mm256_mul_ps(_mm256_and_ps(y, abs_mask), inv), w, _CMP_LE_OS));
+    const __m256 zr = _mm256_cmp_ps(_mm256_and_ps(z, abs_mask), w, _CMP_LE_OS);
+    const __m256i d = _mm256_sub_epi32(_mm256_castps_si256(w), ld(c.min_normal));
+    const __m256i k = ld(c.w_range);
+    const __m256i in = _mm256_cmpeq_epi32(_mm256_max_epu32(d, k), k);
+    return _mm256_and_si256(in, _mm256_castps_si256(_mm256_and_ps(xy, zr)));
+}
+
+// Vertex i of the four triangles in the low halves, vertex j in the high halves, transposed
+// (data movement only).
+struct LanePair {
+    __m256 x, y, z, w;
+};
+inline LanePair load_pair(const float* const pi[kSetupLanes], const float* const pj[kSetupLanes]) noexcept {
+    const __m256 r0 = _mm256_insertf128_ps(_mm256_castps128_ps256(_mm_loadu_ps(pi[0])), _mm_loadu_ps(pj[0]), 1);
+    const __m256 r1 = _mm256_insertf128_ps(_mm256_castps128_ps256(_mm_loadu_ps(pi[1])), _mm_loadu_ps(pj[1]), 1);
+    const __m256 r2 = _mm256_insertf128_ps(_mm256_castps128_ps256(_mm_loadu_ps(pi[2])), _mm_loadu_ps(pj[2]), 1);
+    const __m256 r3 = _mm256_insertf128_ps(_mm256_castps128_ps256(_mm_loadu_ps(pi[3])), _mm_loadu_ps(pj[3]), 1);
+    const __m256d t0 = _mm256_castps_pd(_mm256_unpacklo_ps(r0, r1)), t1 = _mm256_castps_pd(_mm256_unpacklo_ps(r2, r3));
+    const __m256d t2 = _mm256_castps_pd(_mm256_unpackhi_ps(r0, r1)), t3 = _mm256_castps_pd(_mm256_unpackhi_ps(r2, r3));
+    LanePair q;
+    q.x = _mm256_castpd_ps(_mm256_unpacklo_pd(t0, t1));
+    q.y = _mm256_castpd_ps(_mm256_unpackhi_pd(t0, t1));
+    q.z = _mm256_castpd_ps(_mm256_unpacklo_pd(t2, t3));
+    q.w = _mm256_castpd_ps(_mm256_unpackhi_pd(t2, t3));
+    return q;
 }
 
 // Bits set in a lane mask (this TU is compiled with -mpopcnt).
 inline unsigned count4(unsigned mask) noexcept { return static_cast<unsigned>(_mm_popcnt_u32(mask)); }
 
-// fast_vertex of vertex i of the four triangles.
-inline LaneVertex lane_vertex(const LaneConsts& c, const float* const p[kSetupLanes]) noexcept {
-    __m128 r0 = _mm_loadu_ps(p[0]), r1 = _mm_loadu_ps(p[1]), r2 = _mm_loadu_ps(p[2]), r3 = _mm_loadu_ps(p[3]);
-    _MM_TRANSPOSE4_PS(r0, r1, r2, r3);   // r0 = x, r1 = y, r2 = z, r3 = w of the four
+// fast_vertex of a vertex of the four triangles from its x (r0), y, z, w (r3), less the
+// fast test.
+inline LaneVertex lane_vertex(const LaneConsts& c, __m128 r0, __m128 r1, __m128 r2, __m128 r3) noexcept {
     LaneVertex v;
-    v.fast = lane_fast(c, r0, r1, r2, r3);
     const __m256d one = _mm256_set1_pd(1.0);
     const __m256d rw = _mm256_div_pd(one, _mm256_cvtps_pd(r3));
     const __m256d nx = _mm256_mul_pd(_mm256_cvtps_pd(r0), rw);
@@ -237,12 +269,20 @@ template <bool kBin>
 PIXLIT_LANES_INLINE LaneResult lanes_body(const LaneSetup& s, const LaneConsts& c, const float* const p[3][kSetupLanes], std::uint8_t* rec0,
                                           std::size_t stride, std::uint8_t* scratch, const LaneRun* run = nullptr,
                                           std::size_t* extra_bins = nullptr) noexcept {
-    const LaneVertex v0 = lane_vertex(c, p[0]);
-    LaneVertex v1 = lane_vertex(c, p[1]);
-    LaneVertex v2 = lane_vertex(c, p[2]);
+    // Vertices 0 and 1 loaded, transposed and fast-tested in one set of 256-bit registers.
+    const LanePair q01 = load_pair(p[0], p[1]);
+    __m128 x2 = _mm_loadu_ps(p[2][0]), y2 = _mm_loadu_ps(p[2][1]), z2 = _mm_loadu_ps(p[2][2]), w2 = _mm_loadu_ps(p[2][3]);
+    _MM_TRANSPOSE4_PS(x2, y2, z2, w2);
+    const __m256i fast01 = lane_fast2(c, q01.x, q01.y, q01.z, q01.w);
+    const __m128i fast2 = lane_fast(c, x2, y2, z2, w2);
+    const LaneVertex v0 = lane_vertex(c, _mm256_castps256_ps128(q01.x), _mm256_castps256_ps128(q01.y),
+                                      _mm256_castps256_ps128(q01.z), _mm256_castps256_ps128(q01.w));
+    LaneVertex v1 = lane_vertex(c, _mm256_extractf128_ps(q01.x, 1), _mm256_extractf128_ps(q01.y, 1),
+                                _mm256_extractf128_ps(q01.z, 1), _mm256_extractf128_ps(q01.w, 1));
+    LaneVertex v2 = lane_vertex(c, x2, y2, z2, w2);
     // Values of a vertex past the fast test are not used: nothing is written then.
-    if (_mm_movemask_ps(_mm_castsi128_ps(_mm_and_si128(v0.fast, _mm_and_si128(v1.fast, v2.fast)))) != 0xF)
-        return LaneResult{false, 0, 0, 0};
+    const __m128i fast = _mm_and_si128(_mm_and_si128(_mm256_castsi256_si128(fast01), _mm256_extracti128_si256(fast01, 1)), fast2);
+    if (_mm_movemask_ps(_mm_castsi128_ps(fast)) != 0xF) return LaneResult{false, 0, 0, 0};
 
     __m256d fdX1 = _mm256_cvtepi32_pd(_mm_sub_epi32(v1.X, v0.X));
     __m256d fdY1 = _mm256_cvtepi32_pd(_mm_sub_epi32(v1.Y, v0.Y));
