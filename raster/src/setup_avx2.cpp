@@ -83,9 +83,9 @@ struct LaneConsts {
     __m256d round_magic, sub_one;       // 1.5 2^52, kSubpixelOne
     __m256d minus_one;                  // to_window's lower clamp
     __m256i min_normal, w_range;    // bits(2^-126); bits(FLT_MAX) - bits(2^-126)
-    __m128i half_up, half;          // kSubpixelOne / 2 - 1, kSubpixelOne / 2
-    __m128i x0, y0, x1m1, y1m1;     // LaneSetup's rectangle, the last column and row
-    __m128i small_lim;              // kSmallExtent + 1
+    __m256i half_up, half;          // kSubpixelOne / 2 - 1, kSubpixelOne / 2
+    __m256i xy0, xy1m1;             // LaneSetup's x0 | y0, x1 - 1 | y1 - 1 (low | high half)
+    __m256i small_lim;              // kSmallExtent + 1
     __m128i tiles_x, tile_base;     // LaneSetup's tile grid
     __m128i spare;                  // LaneRun::spare_tile (0 outside a run)
     __m128i flag_front, flag_small; // record bytes 56, 57 as a dword: 1, 0x100
@@ -105,13 +105,11 @@ inline LaneConsts make_consts(const LaneSetup& s, std::uint32_t spare) noexcept 
     c.minus_one = _mm256_set1_pd(-1.0);
     c.min_normal = _mm256_set1_epi32(0x00800000);
     c.w_range = _mm256_set1_epi32(0x7F7FFFFF - 0x00800000);
-    c.half_up = _mm_set1_epi32(kSubpixelOne / 2 - 1);
-    c.half = _mm_set1_epi32(kSubpixelOne / 2);
-    c.x0 = _mm_set1_epi32(s.x0);
-    c.y0 = _mm_set1_epi32(s.y0);
-    c.x1m1 = _mm_set1_epi32(s.x1 - 1);
-    c.y1m1 = _mm_set1_epi32(s.y1 - 1);
-    c.small_lim = _mm_set1_epi32(kSmallExtent + 1);
+    c.half_up = _mm256_set1_epi32(kSubpixelOne / 2 - 1);
+    c.half = _mm256_set1_epi32(kSubpixelOne / 2);
+    c.xy0 = _mm256_setr_m128i(_mm_set1_epi32(s.x0), _mm_set1_epi32(s.y0));
+    c.xy1m1 = _mm256_setr_m128i(_mm_set1_epi32(s.x1 - 1), _mm_set1_epi32(s.y1 - 1));
+    c.small_lim = _mm256_set1_epi32(kSmallExtent + 1);
     c.tiles_x = _mm_set1_epi32(s.tiles_x);
     c.tile_base = _mm_set1_epi32(s.tile_base);
     c.spare = _mm_set1_epi32(static_cast<int>(spare));
@@ -298,20 +296,20 @@ PIXLIT_LANES_INLINE LaneResult lanes_body(const LaneSetup& s, const LaneConsts& 
     const unsigned culled = (front ^ s.cull_flip) & s.cull_mask & ~zero_area;
 
     // Bounds (independent of the vertex order).
-    const __m128i min_X = _mm_min_epi32(v0.X, _mm_min_epi32(v1.X, v2.X));
-    const __m128i max_X = _mm_max_epi32(v0.X, _mm_max_epi32(v1.X, v2.X));
-    const __m128i min_Y = _mm_min_epi32(v0.Y, _mm_min_epi32(v1.Y, v2.Y));
-    const __m128i max_Y = _mm_max_epi32(v0.Y, _mm_max_epi32(v1.Y, v2.Y));
-    const __m128i px0 = _mm_max_epi32(_mm_srai_epi32(_mm_add_epi32(min_X, ld(c.half_up)), kSubpixelBits), ld(c.x0));
-    const __m128i py0 = _mm_max_epi32(_mm_srai_epi32(_mm_add_epi32(min_Y, ld(c.half_up)), kSubpixelBits), ld(c.y0));
-    const __m128i px1 = _mm_min_epi32(_mm_srai_epi32(_mm_sub_epi32(max_X, ld(c.half)), kSubpixelBits), ld(c.x1m1));
-    const __m128i py1 = _mm_min_epi32(_mm_srai_epi32(_mm_sub_epi32(max_Y, ld(c.half)), kSubpixelBits), ld(c.y1m1));
-    const unsigned empty = static_cast<unsigned>(
-        _mm_movemask_ps(_mm_castsi128_ps(_mm_or_si128(_mm_cmpgt_epi32(px0, px1), _mm_cmpgt_epi32(py0, py1)))));
+    // X in the low halves, Y in the high halves: both axes an instruction.
+    const __m256i xy_0 = _mm256_setr_m128i(v0.X, v0.Y), xy_1 = _mm256_setr_m128i(v1.X, v1.Y);
+    const __m256i xy_2 = _mm256_setr_m128i(v2.X, v2.Y);
+    const __m256i min_XY = _mm256_min_epi32(xy_0, _mm256_min_epi32(xy_1, xy_2));
+    const __m256i max_XY = _mm256_max_epi32(xy_0, _mm256_max_epi32(xy_1, xy_2));
+    const __m256i p0 = _mm256_max_epi32(_mm256_srai_epi32(_mm256_add_epi32(min_XY, ld(c.half_up)), kSubpixelBits), ld(c.xy0));
+    const __m256i p1 = _mm256_min_epi32(_mm256_srai_epi32(_mm256_sub_epi32(max_XY, ld(c.half)), kSubpixelBits), ld(c.xy1m1));
+    const __m256i gt = _mm256_cmpgt_epi32(p0, p1);
+    const unsigned empty = static_cast<unsigned>(_mm_movemask_ps(
+        _mm_castsi128_ps(_mm_or_si128(_mm256_castsi256_si128(gt), _mm256_extracti128_si256(gt, 1)))));
     const unsigned accepted = ~(zero_area | culled | empty) & 0xFu;
     if (accepted == 0) return LaneResult{true, 0, count4(zero_area), count4(culled)};
-    const __m128i small = _mm_and_si128(_mm_cmpgt_epi32(ld(c.small_lim), _mm_sub_epi32(max_X, min_X)),
-                                        _mm_cmpgt_epi32(ld(c.small_lim), _mm_sub_epi32(max_Y, min_Y)));
+    const __m256i small_xy = _mm256_cmpgt_epi32(ld(c.small_lim), _mm256_sub_epi32(max_XY, min_XY));
+    const __m128i small = _mm_and_si128(_mm256_castsi256_si128(small_xy), _mm256_extracti128_si256(small_xy, 1));
 
     // Order so that the area is positive: swap vertices 1 and 2 where it is negative.
     const __m128i neg = low_dwords(_mm256_castpd_si256(neg_d));
@@ -339,12 +337,11 @@ PIXLIT_LANES_INLINE LaneResult lanes_body(const LaneSetup& s, const LaneConsts& 
     const __m256d d1 = _mm256_sub_pd(v1.z, v0.z), d2 = _mm256_sub_pd(v2.z, v0.z);
     const __m256d zdx = _mm256_mul_pd(_mm256_sub_pd(_mm256_mul_pd(d1, fdY2), _mm256_mul_pd(d2, fdY1)), inv_area);
     const __m256d zdy = _mm256_mul_pd(_mm256_sub_pd(_mm256_mul_pd(d2, fdX1), _mm256_mul_pd(d1, fdX2)), inv_area);
-    const __m128i tile_mask = _mm_set1_epi32(~(kTileSize - 1));   // (v >> kTileShift) * kTileSize
-    const __m128i centre = ld(c.half);
-    const __m256d TX = _mm256_cvtepi32_pd(_mm_sub_epi32(
-        _mm_add_epi32(_mm_slli_epi32(_mm_and_si128(px0, tile_mask), kSubpixelBits), centre), v0.X));
-    const __m256d TY = _mm256_cvtepi32_pd(_mm_sub_epi32(
-        _mm_add_epi32(_mm_slli_epi32(_mm_and_si128(py0, tile_mask), kSubpixelBits), centre), v0.Y));
+    const __m256i tile_mask = _mm256_set1_epi32(~(kTileSize - 1));   // (v >> kTileShift) * kTileSize
+    const __m256i TXY = _mm256_sub_epi32(
+        _mm256_add_epi32(_mm256_slli_epi32(_mm256_and_si256(p0, tile_mask), kSubpixelBits), ld(c.half)), xy_0);
+    const __m256d TX = _mm256_cvtepi32_pd(_mm256_castsi256_si128(TXY));
+    const __m256d TY = _mm256_cvtepi32_pd(_mm256_extracti128_si256(TXY, 1));
     const __m256d zt = _mm256_add_pd(_mm256_add_pd(v0.z, _mm256_mul_pd(zdx, TX)), _mm256_mul_pd(zdy, TY));
     const __m256d sub = ld(c.sub_one);
     const __m128i zt_f = _mm_castps_si128(_mm256_cvtpd_ps(zt));
@@ -358,9 +355,10 @@ PIXLIT_LANES_INLINE LaneResult lanes_body(const LaneSetup& s, const LaneConsts& 
 
     // bin_tile as setup_triangle forms it: the tile of a record whose bounds lie in one,
     // else kBinManyTiles (the compares' all-ones lanes select the index).
-    const __m128i tx0 = _mm_srai_epi32(px0, kTileShift), ty0 = _mm_srai_epi32(py0, kTileShift);
-    const __m128i one_tile = _mm_and_si128(_mm_cmpeq_epi32(tx0, _mm_srai_epi32(px1, kTileShift)),
-                                           _mm_cmpeq_epi32(ty0, _mm_srai_epi32(py1, kTileShift)));
+    const __m256i t0 = _mm256_srai_epi32(p0, kTileShift);
+    const __m128i tx0 = _mm256_castsi256_si128(t0), ty0 = _mm256_extracti128_si256(t0, 1);
+    const __m256i same = _mm256_cmpeq_epi32(t0, _mm256_srai_epi32(p1, kTileShift));
+    const __m128i one_tile = _mm_and_si128(_mm256_castsi256_si128(same), _mm256_extracti128_si256(same, 1));
     const __m128i tile = _mm_sub_epi32(_mm_add_epi32(_mm_mullo_epi32(ty0, ld(c.tiles_x)), tx0), ld(c.tile_base));
     const __m128i bin_tile = _mm_or_si128(tile, _mm_xor_si128(one_tile, _mm_set1_epi32(-1)));
     static_assert(kBinManyTiles == 0xFFFFFFFFu, "bin_tile: all ones for several tiles");
@@ -394,7 +392,8 @@ PIXLIT_LANES_INLINE LaneResult lanes_body(const LaneSetup& s, const LaneConsts& 
     // Bytes 0..63 as 16 dwords a lane: the bounds as int16 pairs, ea, eb, ec_lo, zt, zdx,
     // zdy, front and small as bytes 0 / 1 and ec_hi[0..2] (every value fits int16: packs
     // is exact).
-    const __m128i P = _mm_packs_epi32(px0, px1), Q = _mm_packs_epi32(py0, py1);
+    const __m256i PQ = _mm256_packs_epi32(p0, p1);   // (min_x, max_x) | (min_y, max_y) as int16
+    const __m128i P = _mm256_castsi256_si128(PQ), Q = _mm256_extracti128_si256(PQ, 1);
     store_rows8(dst, _mm_unpacklo_epi16(P, Q), _mm_unpackhi_epi16(P, Q), e0.A, e1.A, e2.A, e0.B, e1.B, e2.B, 0);
     // front's lanes: the ccw lanes (neg) flipped by front_flip's.
     const __m128i front_b = _mm_xor_si128(neg, ld(c.front_flip));
