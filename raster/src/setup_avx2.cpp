@@ -430,15 +430,20 @@ PIXLIT_LANES_INLINE LaneResult lanes_body(const LaneSetup& s, const LaneConsts& 
     _mm_storeh_pd(reinterpret_cast<double*>(dst[3] + 120), dy_hi);
 
     if constexpr (kBin) {
-        // Records over several tiles (read back: their bounds were stored above).
+        // Records over several tiles: their first tile's index (tile, as for the one-tile
+        // lanes) and tile columns and rows less one from the bounds' registers (the values
+        // count_record_bins reads back from the record's int16 bounds).
         const unsigned many = accepted & ~static_cast<unsigned>(_mm_movemask_ps(_mm_castsi128_ps(one_tile)));
-        if (many != 0)
+        if (many != 0) {
+            alignas(32) std::uint32_t d[2][kSetupLanes];
+            alignas(16) std::uint32_t first[kSetupLanes];
+            _mm_store_si128(reinterpret_cast<__m128i*>(first), tile);
+            _mm256_store_si256(reinterpret_cast<__m256i*>(d), _mm256_sub_epi32(_mm256_srai_epi32(p1, kTileShift), t0));
 #pragma GCC unroll 4
             for (int l = 0; l < kSetupLanes; ++l)
                 if (((many >> l) & 1u) != 0)
-                    *extra_bins += count_record_bins(reinterpret_cast<const TriangleRecord*>(dst[l]), run->tile_count,
-                                                     run->tiles_x, run->tile_col0, run->tile_row0) -
-                                   1;
+                    *extra_bins += count_bins_at(run->tile_count + first[l], run->tiles_x, d[0][l], d[1][l]) - 1;
+        }
     }
     return LaneResult{true, count4(accepted), count4(zero_area), count4(culled)};
 }

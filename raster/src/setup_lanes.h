@@ -77,20 +77,17 @@ struct LaneRun {
 };
 using LaneRunFn = void (*)(const LaneSetup& s, LaneRun& run);
 
-// Adds 1 to the count of each tile of the grid (tiles_x a row, tile (col0, row0) at
-// tile_count[0]) that record tri's bounds touch, and returns how many. At most 2 x 2 tiles
-// (every small record: vertex extents <= kSmallExtent, 64 pixels, give at most 65 pixel
-// columns and rows) without a loop: the tiles it does not touch get + 0 at its first tile.
+// count_record_bins (below) adds 1 to the count of each tile of the grid (tiles_x a row,
+// tile (col0, row0) at tile_count[0]) that record tri's bounds touch, and returns how many.
+// At most 2 x 2 tiles (every small record: vertex extents <= kSmallExtent, 64 pixels, give
+// at most 65 pixel columns and rows) without a loop: the tiles it does not touch get + 0 at
+// its first tile.
 // Internal linkage: raster.cpp and the -mavx2 setup_avx2.cpp both include this header, and
 // the linker must not merge an AVX2 copy into baseline code.
-static inline std::size_t count_record_bins(const TriangleRecord* tri, std::uint32_t* tile_count,
-                                            std::int32_t tiles_x, std::int32_t col0, std::int32_t row0) noexcept {
-    const std::int32_t tx0 = (tri->min_x >> kTileShift) - col0;
-    const std::int32_t tx1 = (tri->max_x >> kTileShift) - col0;
-    const std::int32_t ty0 = (tri->min_y >> kTileShift) - row0;
-    const std::int32_t ty1 = (tri->max_y >> kTileShift) - row0;
-    const std::uint32_t dx = static_cast<std::uint32_t>(tx1 - tx0), dy = static_cast<std::uint32_t>(ty1 - ty0);
-    std::uint32_t* const c = tile_count + (ty0 * tiles_x + tx0);
+// count_bins_at: the same from the record's first tile's counter c and its tile columns and
+// rows less one (dx, dy), as the lanes have them in registers.
+static inline std::size_t count_bins_at(std::uint32_t* c, std::int32_t tiles_x, std::uint32_t dx,
+                                        std::uint32_t dy) noexcept {
     if ((dx | dy) <= 1) {
         const std::uint32_t row = dy * static_cast<std::uint32_t>(tiles_x);
         ++c[0];
@@ -103,6 +100,16 @@ static inline std::size_t count_record_bins(const TriangleRecord* tri, std::uint
     for (std::uint32_t j = 0; j <= dy; ++j, row += tiles_x)
         for (std::uint32_t i = 0; i <= dx; ++i) ++row[i];
     return static_cast<std::size_t>(dx + 1) * static_cast<std::size_t>(dy + 1);
+}
+
+static inline std::size_t count_record_bins(const TriangleRecord* tri, std::uint32_t* tile_count,
+                                            std::int32_t tiles_x, std::int32_t col0, std::int32_t row0) noexcept {
+    const std::int32_t tx0 = (tri->min_x >> kTileShift) - col0;
+    const std::int32_t tx1 = (tri->max_x >> kTileShift) - col0;
+    const std::int32_t ty0 = (tri->min_y >> kTileShift) - row0;
+    const std::int32_t ty1 = (tri->max_y >> kTileShift) - row0;
+    return count_bins_at(tile_count + (ty0 * tiles_x + tx0), tiles_x, static_cast<std::uint32_t>(tx1 - tx0),
+                         static_cast<std::uint32_t>(ty1 - ty0));
 }
 
 #if PIXLIT_ENABLE_AVX2
