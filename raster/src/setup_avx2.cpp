@@ -464,19 +464,20 @@ inline void lane_pointers(const LaneSetup& s, const Index* ix, const float* p[3]
         lo = _mm256_loadu_si256(reinterpret_cast<const __m256i*>(ix));
         hi = _mm_loadu_si128(reinterpret_cast<const __m128i*>(ix + 8));
     }
-    // Vertex i of lanes 0..3: indices i, 3 + i, 6 + i (from lo) and 9 + i (8 + i from hi for i = 2 in lane 2).
-    const __m128i i0 = _mm_blend_epi32(_mm256_castsi256_si128(_mm256_permutevar8x32_epi32(lo, _mm256_setr_epi32(0, 3, 6, 0, 0, 0, 0, 0))),
-                                       _mm_shuffle_epi32(hi, _MM_SHUFFLE(1, 0, 0, 0)), 0x8);
-    const __m128i i1 = _mm_blend_epi32(_mm256_castsi256_si128(_mm256_permutevar8x32_epi32(lo, _mm256_setr_epi32(1, 4, 7, 0, 0, 0, 0, 0))),
-                                       _mm_shuffle_epi32(hi, _MM_SHUFFLE(2, 0, 0, 0)), 0x8);
-    const __m128i i2 = _mm_blend_epi32(_mm256_castsi256_si128(_mm256_permutevar8x32_epi32(lo, _mm256_setr_epi32(2, 5, 0, 0, 0, 0, 0, 0))),
-                                       _mm_shuffle_epi32(hi, _MM_SHUFFLE(3, 0, 0, 0)), 0xC);
+    // Pointers in index order (flat[k] for index k: three products of four), then p[i][l] =
+    // flat[3 l + i] (GCC takes the copies from the registers), where three permutes, shuffles
+    // and blends ordered the indices first.
     const __m256i st = _mm256_set1_epi64x(static_cast<long long>(s.position_stride));
     const __m256i base = _mm256_set1_epi64x(static_cast<long long>(reinterpret_cast<std::uintptr_t>(s.positions)));
     static_assert(sizeof(const float*) == 8, "pointers in 64-bit lanes");
-    _mm256_storeu_si256(reinterpret_cast<__m256i*>(&p[0][0]), _mm256_add_epi64(base, _mm256_mul_epu32(_mm256_cvtepu32_epi64(i0), st)));
-    _mm256_storeu_si256(reinterpret_cast<__m256i*>(&p[1][0]), _mm256_add_epi64(base, _mm256_mul_epu32(_mm256_cvtepu32_epi64(i1), st)));
-    _mm256_storeu_si256(reinterpret_cast<__m256i*>(&p[2][0]), _mm256_add_epi64(base, _mm256_mul_epu32(_mm256_cvtepu32_epi64(i2), st)));
+    alignas(32) const float* flat[3 * kSetupLanes];
+    _mm256_store_si256(reinterpret_cast<__m256i*>(&flat[0]),
+                       _mm256_add_epi64(base, _mm256_mul_epu32(_mm256_cvtepu32_epi64(_mm256_castsi256_si128(lo)), st)));
+    _mm256_store_si256(reinterpret_cast<__m256i*>(&flat[4]),
+                       _mm256_add_epi64(base, _mm256_mul_epu32(_mm256_cvtepu32_epi64(_mm256_extracti128_si256(lo, 1)), st)));
+    _mm256_store_si256(reinterpret_cast<__m256i*>(&flat[8]), _mm256_add_epi64(base, _mm256_mul_epu32(_mm256_cvtepu32_epi64(hi), st)));
+    for (int l = 0; l < kSetupLanes; ++l)
+        for (int i = 0; i < 3; ++i) p[i][l] = flat[3 * l + i];
 }
 
 }  // namespace
