@@ -455,27 +455,19 @@ namespace {
 // addresses as raster.cpp's one-triangle path forms.
 template <class Index>
 inline void lane_pointers(const LaneSetup& s, const Index* ix, const float* p[3][kSetupLanes]) noexcept {
-    __m256i lo;   // indices 0..7
-    __m128i hi;   // indices 8..11
-    if constexpr (sizeof(Index) == 2) {
-        lo = _mm256_cvtepu16_epi32(_mm_loadu_si128(reinterpret_cast<const __m128i*>(ix)));
-        hi = _mm_cvtepu16_epi32(_mm_loadl_epi64(reinterpret_cast<const __m128i*>(ix + 8)));
-    } else {
-        lo = _mm256_loadu_si256(reinterpret_cast<const __m256i*>(ix));
-        hi = _mm_loadu_si128(reinterpret_cast<const __m128i*>(ix + 8));
-    }
-    // Pointers in index order (flat[k] for index k: three products of four), then p[i][l] =
-    // flat[3 l + i] (GCC takes the copies from the registers), where three permutes, shuffles
-    // and blends ordered the indices first.
+    // Pointers in index order (flat[k] for index k: three products of four indices, each
+    // widened from memory), then p[i][l] = flat[3 l + i] (GCC takes the copies from the
+    // registers), where three permutes, shuffles and blends put the indices in vertex order.
     const __m256i st = _mm256_set1_epi64x(static_cast<long long>(s.position_stride));
     const __m256i base = _mm256_set1_epi64x(static_cast<long long>(reinterpret_cast<std::uintptr_t>(s.positions)));
     static_assert(sizeof(const float*) == 8, "pointers in 64-bit lanes");
     alignas(32) const float* flat[3 * kSetupLanes];
-    _mm256_store_si256(reinterpret_cast<__m256i*>(&flat[0]),
-                       _mm256_add_epi64(base, _mm256_mul_epu32(_mm256_cvtepu32_epi64(_mm256_castsi256_si128(lo)), st)));
-    _mm256_store_si256(reinterpret_cast<__m256i*>(&flat[4]),
-                       _mm256_add_epi64(base, _mm256_mul_epu32(_mm256_cvtepu32_epi64(_mm256_extracti128_si256(lo, 1)), st)));
-    _mm256_store_si256(reinterpret_cast<__m256i*>(&flat[8]), _mm256_add_epi64(base, _mm256_mul_epu32(_mm256_cvtepu32_epi64(hi), st)));
+    for (int q = 0; q < 3; ++q) {
+        __m256i k;   // indices 4 q .. 4 q + 3 as 64-bit lanes
+        if constexpr (sizeof(Index) == 2) k = _mm256_cvtepu16_epi64(_mm_loadl_epi64(reinterpret_cast<const __m128i*>(ix + 4 * q)));
+        else k = _mm256_cvtepu32_epi64(_mm_loadu_si128(reinterpret_cast<const __m128i*>(ix + 4 * q)));
+        _mm256_store_si256(reinterpret_cast<__m256i*>(&flat[4 * q]), _mm256_add_epi64(base, _mm256_mul_epu32(k, st)));
+    }
     for (int l = 0; l < kSetupLanes; ++l)
         for (int i = 0; i < 3; ++i) p[i][l] = flat[3 * l + i];
 }
