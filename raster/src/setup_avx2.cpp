@@ -307,7 +307,9 @@ PIXLIT_LANES_INLINE LaneResult lanes_body(const LaneSetup& s, const LaneConsts& 
     const unsigned empty = static_cast<unsigned>(_mm_movemask_ps(
         _mm_castsi128_ps(_mm_or_si128(_mm256_castsi256_si128(gt), _mm256_extracti128_si256(gt, 1)))));
     const unsigned accepted = ~(zero_area | culled | empty) & 0xFu;
-    if (accepted == 0) return LaneResult{true, 0, count4(zero_area), count4(culled)};
+    // No return where no lane is accepted (rare): such a group stores to scratch and counts at
+    // the spare counter only. With that return GCC kept more values on the stack (22
+    // instructions a group).
     const __m256i small_xy = _mm256_cmpgt_epi32(ld(c.small_lim), _mm256_sub_epi32(max_XY, min_XY));
     const __m128i small = _mm_and_si128(_mm256_castsi256_si128(small_xy), _mm256_extracti128_si256(small_xy, 1));
 
