@@ -259,28 +259,46 @@ static_assert(2 * kCoordBits + 2 < 62, "edge C' range of the lanes' floor");
 #define PIXLIT_LANES_INLINE inline
 #endif
 
-// The whole set-up of a group from its vertex pointers: p[i][l] is clip-space vertex i (x, y,
-// z, w floats) of triangle l (inline in setup_group_avx2 and setup_run_avx2). kBin
-// (setup_run_avx2): also counts the accepted records' bins in run's tile_count and adds
-// those beyond one a record to *extra_bins.
+// A group's clip-space vertices from its vertex pointers (p[i][l] is vertex i, x, y, z, w
+// floats, of triangle l): vertices 0 and 1 loaded and transposed in one set of 256-bit
+// registers (low halves vertex 0), vertex 2 in 128-bit registers.
+struct LaneInput {
+    LanePair q01;
+    __m128 x2, y2, z2, w2;
+};
+inline LaneInput lane_input(const float* const p[3][kSetupLanes]) noexcept {
+    LaneInput in;
+    in.q01 = load_pair(p[0], p[1]);
+    in.x2 = _mm_loadu_ps(p[2][0]);
+    in.y2 = _mm_loadu_ps(p[2][1]);
+    in.z2 = _mm_loadu_ps(p[2][2]);
+    in.w2 = _mm_loadu_ps(p[2][3]);
+    _MM_TRANSPOSE4_PS(in.x2, in.y2, in.z2, in.w2);
+    return in;
+}
+
+// Whether every vertex of the group passes raster.cpp's fast test (*). The callers test it
+// before lanes_body, so that the run's loop has no flag to test after the body.
+inline bool lanes_fast(const LaneConsts& c, const LaneInput& in) noexcept {
+    const __m256i fast01 = lane_fast2(c, in.q01.x, in.q01.y, in.q01.z, in.q01.w);
+    const __m128i fast2 = lane_fast(c, in.x2, in.y2, in.z2, in.w2);
+    const __m128i fast = _mm_and_si128(_mm_and_si128(_mm256_castsi256_si128(fast01), _mm256_extracti128_si256(fast01, 1)), fast2);
+    return _mm_movemask_ps(_mm_castsi128_ps(fast)) == 0xF;
+}
+
+// The whole set-up of a group that passed lanes_fast (inline in setup_group_avx2 and
+// setup_run_avx2). kBin (setup_run_avx2): also counts the accepted records' bins in run's
+// tile_count and adds those beyond one a record to *extra_bins.
 template <bool kBin>
-PIXLIT_LANES_INLINE LaneResult lanes_body(const LaneSetup& s, const LaneConsts& c, const float* const p[3][kSetupLanes], std::uint8_t* rec0,
+PIXLIT_LANES_INLINE LaneResult lanes_body(const LaneSetup& s, const LaneConsts& c, const LaneInput& in, std::uint8_t* rec0,
                                           std::size_t stride, std::uint8_t* scratch, const LaneRun* run = nullptr,
                                           std::size_t* extra_bins = nullptr) noexcept {
-    // Vertices 0 and 1 loaded, transposed and fast-tested in one set of 256-bit registers.
-    const LanePair q01 = load_pair(p[0], p[1]);
-    __m128 x2 = _mm_loadu_ps(p[2][0]), y2 = _mm_loadu_ps(p[2][1]), z2 = _mm_loadu_ps(p[2][2]), w2 = _mm_loadu_ps(p[2][3]);
-    _MM_TRANSPOSE4_PS(x2, y2, z2, w2);
-    const __m256i fast01 = lane_fast2(c, q01.x, q01.y, q01.z, q01.w);
-    const __m128i fast2 = lane_fast(c, x2, y2, z2, w2);
+    const LanePair& q01 = in.q01;
     const LaneVertex v0 = lane_vertex(c, _mm256_castps256_ps128(q01.x), _mm256_castps256_ps128(q01.y),
                                       _mm256_castps256_ps128(q01.z), _mm256_castps256_ps128(q01.w));
     LaneVertex v1 = lane_vertex(c, _mm256_extractf128_ps(q01.x, 1), _mm256_extractf128_ps(q01.y, 1),
                                 _mm256_extractf128_ps(q01.z, 1), _mm256_extractf128_ps(q01.w, 1));
-    LaneVertex v2 = lane_vertex(c, x2, y2, z2, w2);
-    // Values of a vertex past the fast test are not used: nothing is written then.
-    const __m128i fast = _mm_and_si128(_mm_and_si128(_mm256_castsi256_si128(fast01), _mm256_extracti128_si256(fast01, 1)), fast2);
-    if (_mm_movemask_ps(_mm_castsi128_ps(fast)) != 0xF) return LaneResult{false, 0, 0, 0};
+    LaneVertex v2 = lane_vertex(c, in.x2, in.y2, in.z2, in.w2);
 
     __m256d fdX1 = _mm256_cvtepi32_pd(_mm_sub_epi32(v1.X, v0.X));
     __m256d fdY1 = _mm256_cvtepi32_pd(_mm_sub_epi32(v1.Y, v0.Y));
@@ -483,7 +501,10 @@ LaneResult setup_group_avx2(const LaneSetup& s, std::int32_t t, std::uint8_t* re
     if (s.index_u16 != 0) lane_pointers(s, static_cast<const std::uint16_t*>(s.indices) + first, p);
     else lane_pointers(s, static_cast<const std::uint32_t*>(s.indices) + first, p);
     const LaneConsts c = make_consts(s, 0);
-    return lanes_body<false>(s, *hide_consts(c), p, rec0, stride, scratch);
+    const LaneConsts* const kc = hide_consts(c);
+    const LaneInput in = lane_input(p);
+    if (!lanes_fast(*kc, in)) return LaneResult{false, 0, 0, 0};
+    return lanes_body<false>(s, *kc, in, rec0, stride, scratch);
 }
 
 namespace {
@@ -508,8 +529,9 @@ inline void run_groups(const LaneSetup& s, LaneRun& run) noexcept {
         const float* p[3][kSetupLanes];
         lane_pointers(s, ix + 3u * static_cast<std::size_t>(t), p);
         std::size_t extra = 0;
-        const LaneResult r = lanes_body<true>(s, *c, p, rec, stride, run.scratch, &run, &extra);
-        if (!r.fast) break;
+        const LaneInput in = lane_input(p);
+        if (!lanes_fast(*c, in)) break;
+        const LaneResult r = lanes_body<true>(s, *c, in, rec, stride, run.scratch, &run, &extra);
         entries += r.accepted + extra;
         rec += r.accepted * stride;
         counts += r.zero_area + (std::uint64_t{r.culled} << 32);
