@@ -348,6 +348,35 @@ PIXLIT_LANES_INLINE LaneResult lanes_body(const LaneSetup& s, const LaneConsts& 
     fdY1 = _mm256_cvtepi32_pd(_mm_sub_epi32(v1.Y, v0.Y));
     fdX2 = _mm256_cvtepi32_pd(_mm_sub_epi32(v2.X, v0.X));
     fdY2 = _mm256_cvtepi32_pd(_mm_sub_epi32(v2.Y, v0.Y));
+    // The edges, the records' first 32 bytes and ref before the z plane: the vertices' X and
+    // Y and the edges' A and B die there (after the z plane, GCC spilled them across it).
+    const LaneEdge e0 = lane_edge(v0.X, v0.Y, v1.X, v1.Y);
+    const LaneEdge e1 = lane_edge(v1.X, v1.Y, v2.X, v2.Y);
+    const LaneEdge e2 = lane_edge(v2.X, v2.Y, v0.X, v0.Y);
+    // Lane l's record: rec0 + rank * stride, or scratch.
+    std::uint8_t* dst[kSetupLanes];
+    {
+        std::uint8_t* q = rec0;
+        for (int l = 0; l < kSetupLanes; ++l) {
+            const bool a = ((accepted >> l) & 1u) != 0;
+            dst[l] = a ? q : scratch;
+            q += a ? stride : 0u;
+        }
+    }
+
+    // Bytes 0..63 as 16 dwords a lane: the bounds as int16 pairs, ea, eb, ec_lo, zt, zdx,
+    // zdy, front and small as bytes 0 / 1 and ec_hi[0..2] (every value fits int16: packs
+    // is exact).
+    const __m256i PQ = _mm256_packs_epi32(p0, p1);   // (min_x, max_x) | (min_y, max_y) as int16
+    const __m128i P = _mm256_castsi256_si128(PQ), Q = _mm256_extracti128_si256(PQ, 1);
+    store_rows8(dst, _mm_unpacklo_epi16(P, Q), _mm_unpackhi_epi16(P, Q), e0.A, e1.A, e2.A, e0.B, e1.B, e2.B, 0);
+    {
+        const __m128i lo = _mm_unpacklo_epi32(v0.X, v0.Y), hi = _mm_unpackhi_epi32(v0.X, v0.Y);
+        store8(dst[0] + 64, lo);
+        store8h(dst[1] + 64, lo);
+        store8(dst[2] + 64, hi);
+        store8h(dst[3] + 64, hi);
+    }
     // |area2| as a double: exact (see the top of the file).
     const __m256d area_abs = _mm256_andnot_pd(_mm256_set1_pd(-0.0), area);
 
@@ -367,11 +396,6 @@ PIXLIT_LANES_INLINE LaneResult lanes_body(const LaneSetup& s, const LaneConsts& 
     const __m128i zt_f = _mm_castps_si128(_mm256_cvtpd_ps(zt));
     const __m128i zdx_f = _mm_castps_si128(_mm256_cvtpd_ps(_mm256_mul_pd(zdx, sub)));
     const __m128i zdy_f = _mm_castps_si128(_mm256_cvtpd_ps(_mm256_mul_pd(zdy, sub)));
-
-    // The edges after the z plane: the ordered vertices' differences die before them.
-    const LaneEdge e0 = lane_edge(v0.X, v0.Y, v1.X, v1.Y);
-    const LaneEdge e1 = lane_edge(v1.X, v1.Y, v2.X, v2.Y);
-    const LaneEdge e2 = lane_edge(v2.X, v2.Y, v0.X, v0.Y);
 
     // bin_tile as setup_triangle forms it: the tile of a record whose bounds lie in one,
     // else kBinManyTiles (the compares' all-ones lanes select the index).
@@ -398,36 +422,12 @@ PIXLIT_LANES_INLINE LaneResult lanes_body(const LaneSetup& s, const LaneConsts& 
         ++tc[static_cast<std::uint32_t>(_mm_extract_epi32(at, 2))];
         ++tc[static_cast<std::uint32_t>(_mm_extract_epi32(at, 3))];
     }
-    // Lane l's record: rec0 + rank * stride, or scratch.
-    std::uint8_t* dst[kSetupLanes];
-    {
-        std::uint8_t* q = rec0;
-        for (int l = 0; l < kSetupLanes; ++l) {
-            const bool a = ((accepted >> l) & 1u) != 0;
-            dst[l] = a ? q : scratch;
-            q += a ? stride : 0u;
-        }
-    }
-
-    // Bytes 0..63 as 16 dwords a lane: the bounds as int16 pairs, ea, eb, ec_lo, zt, zdx,
-    // zdy, front and small as bytes 0 / 1 and ec_hi[0..2] (every value fits int16: packs
-    // is exact).
-    const __m256i PQ = _mm256_packs_epi32(p0, p1);   // (min_x, max_x) | (min_y, max_y) as int16
-    const __m128i P = _mm256_castsi256_si128(PQ), Q = _mm256_extracti128_si256(PQ, 1);
-    store_rows8(dst, _mm_unpacklo_epi16(P, Q), _mm_unpackhi_epi16(P, Q), e0.A, e1.A, e2.A, e0.B, e1.B, e2.B, 0);
     // front's lanes: the ccw lanes (neg) flipped by front_flip's.
     const __m128i front_b = _mm_xor_si128(neg, ld(c.front_flip));
     const __m128i flags = _mm_or_si128(_mm_and_si128(front_b, ld(c.flag_front)), _mm_and_si128(small, ld(c.flag_small)));
     const __m128i F = _mm_packs_epi32(flags, e1.hi), G = _mm_packs_epi32(e0.hi, e2.hi);
     store_rows8(dst, e0.lo, e1.lo, e2.lo, zt_f, zdx_f, zdy_f, _mm_unpacklo_epi16(F, G), _mm_unpackhi_epi16(F, G), 32);
 
-    __m128i lo, hi;
-    lo = _mm_unpacklo_epi32(v0.X, v0.Y);
-    hi = _mm_unpackhi_epi32(v0.X, v0.Y);
-    store8(dst[0] + 64, lo);
-    store8h(dst[1] + 64, lo);
-    store8(dst[2] + 64, hi);
-    store8h(dst[3] + 64, hi);
 
     const float w_min = 1.0f;   // nothing reads 1/w without varyings (setup_triangle)
     for (int l = 0; l < kSetupLanes; ++l) std::memcpy(dst[l] + 100, &w_min, sizeof w_min);
