@@ -386,6 +386,18 @@ PIXLIT_LANES_INLINE LaneResult lanes_body(const LaneSetup& s, const LaneConsts& 
     const __m256d d1 = _mm256_sub_pd(v1.z, v0.z), d2 = _mm256_sub_pd(v2.z, v0.z);
     const __m256d zdx = _mm256_mul_pd(_mm256_sub_pd(_mm256_mul_pd(d1, fdY2), _mm256_mul_pd(d2, fdY1)), inv_area);
     const __m256d zdy = _mm256_mul_pd(_mm256_sub_pd(_mm256_mul_pd(d2, fdX1), _mm256_mul_pd(d1, fdX2)), inv_area);
+    // The record's z plane (bytes 104..127) at once: fewer doubles live across the rest.
+    const __m256d pd_lo = _mm256_unpacklo_pd(v0.z, zdx);   // (p0, dx) of lanes 0, 2
+    const __m256d pd_hi = _mm256_unpackhi_pd(v0.z, zdx);   // lanes 1, 3
+    _mm_storeu_pd(reinterpret_cast<double*>(dst[0] + 104), _mm256_castpd256_pd128(pd_lo));
+    _mm_storeu_pd(reinterpret_cast<double*>(dst[1] + 104), _mm256_castpd256_pd128(pd_hi));
+    _mm_storeu_pd(reinterpret_cast<double*>(dst[2] + 104), _mm256_extractf128_pd(pd_lo, 1));
+    _mm_storeu_pd(reinterpret_cast<double*>(dst[3] + 104), _mm256_extractf128_pd(pd_hi, 1));
+    const __m128d dy_lo = _mm256_castpd256_pd128(zdy), dy_hi = _mm256_extractf128_pd(zdy, 1);
+    _mm_storel_pd(reinterpret_cast<double*>(dst[0] + 120), dy_lo);
+    _mm_storeh_pd(reinterpret_cast<double*>(dst[1] + 120), dy_lo);
+    _mm_storel_pd(reinterpret_cast<double*>(dst[2] + 120), dy_hi);
+    _mm_storeh_pd(reinterpret_cast<double*>(dst[3] + 120), dy_hi);
     const __m256i tile_mask = _mm256_set1_epi32(~(kTileSize - 1));   // (v >> kTileShift) * kTileSize
     const __m256i TXY = _mm256_sub_epi32(
         _mm256_add_epi32(_mm256_slli_epi32(_mm256_and_si256(p0, tile_mask), kSubpixelBits), ld(c.half)), xy_0);
@@ -437,17 +449,6 @@ PIXLIT_LANES_INLINE LaneResult lanes_body(const LaneSetup& s, const LaneConsts& 
         for (int l = 0; l < kSetupLanes; ++l) std::memcpy(dst[l] + 96, &k[l], sizeof k[l]);
     }
 
-    const __m256d pd_lo = _mm256_unpacklo_pd(v0.z, zdx);   // (p0, dx) of lanes 0, 2
-    const __m256d pd_hi = _mm256_unpackhi_pd(v0.z, zdx);   // lanes 1, 3
-    _mm_storeu_pd(reinterpret_cast<double*>(dst[0] + 104), _mm256_castpd256_pd128(pd_lo));
-    _mm_storeu_pd(reinterpret_cast<double*>(dst[1] + 104), _mm256_castpd256_pd128(pd_hi));
-    _mm_storeu_pd(reinterpret_cast<double*>(dst[2] + 104), _mm256_extractf128_pd(pd_lo, 1));
-    _mm_storeu_pd(reinterpret_cast<double*>(dst[3] + 104), _mm256_extractf128_pd(pd_hi, 1));
-    const __m128d dy_lo = _mm256_castpd256_pd128(zdy), dy_hi = _mm256_extractf128_pd(zdy, 1);
-    _mm_storel_pd(reinterpret_cast<double*>(dst[0] + 120), dy_lo);
-    _mm_storeh_pd(reinterpret_cast<double*>(dst[1] + 120), dy_lo);
-    _mm_storel_pd(reinterpret_cast<double*>(dst[2] + 120), dy_hi);
-    _mm_storeh_pd(reinterpret_cast<double*>(dst[3] + 120), dy_hi);
 
     if constexpr (kBin) {
         // Records over several tiles: their first tile's index (tile, as for the one-tile
