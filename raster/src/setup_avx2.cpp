@@ -440,7 +440,6 @@ PIXLIT_LANES_INLINE LaneResult lanes_body(const LaneSetup& s, const LaneConsts& 
     const __m128i F = _mm_packs_epi32(flags, e1.hi), G = _mm_packs_epi32(e0.hi, e2.hi);
     store_rows8(dst, e0.lo, e1.lo, e2.lo, zt_f, zdx_f, zdy_f, _mm_unpacklo_epi16(F, G), _mm_unpackhi_epi16(F, G), 32);
 
-
     const float w_min = 1.0f;   // nothing reads 1/w without varyings (setup_triangle)
     for (int l = 0; l < kSetupLanes; ++l) std::memcpy(dst[l] + 100, &w_min, sizeof w_min);
     {
@@ -448,7 +447,6 @@ PIXLIT_LANES_INLINE LaneResult lanes_body(const LaneSetup& s, const LaneConsts& 
                                             _mm_extract_epi32(bin_tile, 2), _mm_extract_epi32(bin_tile, 3)};
         for (int l = 0; l < kSetupLanes; ++l) std::memcpy(dst[l] + 96, &k[l], sizeof k[l]);
     }
-
 
     if constexpr (kBin) {
         // Records over several tiles: their first tile's index (tile, as for the one-tile
