@@ -1204,7 +1204,6 @@ void setup_chunk(void* p, int c) noexcept {
     const detail::LaneRunFn lanes = lane_run_fn(ctx);
     detail::LaneSetup ls{};
     if (lanes != nullptr) ls = lane_setup(ctx);
-    alignas(8) std::uint8_t scratch[sizeof(TriangleRecord)];
     constexpr std::int32_t L = detail::kSetupLanes;
     constexpr std::size_t ul = static_cast<std::size_t>(L);
     // Groups in lanes from t (draw's serial run of groups, binning as it does) while they
@@ -1235,7 +1234,6 @@ void setup_chunk(void* p, int c) noexcept {
             run.tile_row0 = ps->tile_row0;
             // The chunk's counter past its grid (draw_parallel's layout): nothing reads it.
             run.spare_tile = static_cast<std::uint32_t>(ps->tiles);
-            run.scratch = scratch;
             run_lanes(lanes, ls, run, ctx.stats);
             ch.records += static_cast<std::uint32_t>(run.record_count);
             ch.bins += run.bin_entries;
@@ -1454,7 +1452,6 @@ Status Rasterizer::draw(const DrawCall& call, const TileKernel& kernel) noexcept
     const detail::LaneRunFn lanes = lane_run_fn(ctx);
     detail::LaneSetup ls{};
     if (lanes != nullptr) ls = lane_setup(ctx);
-    alignas(8) std::uint8_t scratch[sizeof(TriangleRecord)];
     constexpr std::uint32_t L = detail::kSetupLanes;
     // Room for the worst group: every triangle of it would have found room by emit's test,
     // so no flush falls inside a group.
@@ -1479,7 +1476,6 @@ Status Rasterizer::draw(const DrawCall& call, const TileKernel& kernel) noexcept
         // tile_count[tiles] is tile_offset[0] (the arena's layout above): flush sets it
         // before it reads it.
         run.spare_tile = static_cast<std::uint32_t>(tiles);
-        run.scratch = scratch;
         run_lanes(lanes, ls, run, &stats_);
         b.record_count = static_cast<std::uint32_t>(run.record_count);
         b.bin_entries = run.bin_entries;

@@ -90,9 +90,12 @@ struct LaneConsts {
     __m128i spare;                  // LaneRun::spare_tile (0 outside a run)
     __m128i flag_front, flag_small; // record bytes 56, 57 as a dword: 1, 0x100
     __m128i front_flip;             // all ones where LaneSetup::front_flip has the lane's bit
+    // Lane l's record offset for accepted mask m: rank * stride where accepted, else the slot
+    // after the accepted ones (popcount(m) * stride < 4 strides: inside the group's room).
+    std::uint64_t rank_off[16][kSetupLanes];
 };
 
-inline LaneConsts make_consts(const LaneSetup& s, std::uint32_t spare) noexcept {
+inline LaneConsts make_consts(const LaneSetup& s, std::uint32_t spare, std::size_t stride) noexcept {
     LaneConsts c;
     c.vp_x = _mm256_set1_pd(s.vp_x);
     c.vp_y = _mm256_set1_pd(s.vp_y);
@@ -117,6 +120,14 @@ inline LaneConsts make_consts(const LaneSetup& s, std::uint32_t spare) noexcept 
     c.flag_small = _mm_set1_epi32(0x100);
     const __m128i bits = _mm_setr_epi32(1, 2, 4, 8);
     c.front_flip = _mm_cmpeq_epi32(_mm_and_si128(_mm_set1_epi32(static_cast<int>(s.front_flip)), bits), bits);
+    for (unsigned m = 0; m < 16; ++m) {
+        const unsigned n = static_cast<unsigned>(_mm_popcnt_u32(m));
+        for (unsigned l = 0, rank = 0; l < kSetupLanes; ++l) {
+            const bool a = ((m >> l) & 1u) != 0;
+            c.rank_off[m][l] = (a ? rank : n) * stride;
+            rank += a ? 1u : 0u;
+        }
+    }
     return c;
 }
 
@@ -288,7 +299,8 @@ inline bool lanes_fast(const LaneConsts& c, const LaneInput& in) noexcept {
 
 // The whole set-up of a group that passed lanes_fast (inline in setup_group_avx2 and
 // setup_run_avx2). kBin (setup_run_avx2): also counts the accepted records' bins in run's
-// tile_count and adds those beyond one a record to *extra_bins.
+// tile_count and adds those beyond one a record to *extra_bins, and the lanes not accepted
+// store to rec0 + accepted * stride (scratch is unused).
 template <bool kBin>
 PIXLIT_LANES_INLINE LaneResult lanes_body(const LaneSetup& s, const LaneConsts& c, const LaneInput& in, std::uint8_t* rec0,
                                           std::size_t stride, std::uint8_t* scratch, const LaneRun* run = nullptr,
@@ -325,7 +337,8 @@ PIXLIT_LANES_INLINE LaneResult lanes_body(const LaneSetup& s, const LaneConsts& 
     const unsigned empty = static_cast<unsigned>(_mm_movemask_ps(
         _mm_castsi128_ps(_mm_or_si128(_mm256_castsi256_si128(gt), _mm256_extracti128_si256(gt, 1)))));
     const unsigned accepted = ~(zero_area | culled | empty) & 0xFu;
-    // No return where no lane is accepted (rare): such a group stores to scratch and counts at
+    // No return where no lane is accepted (rare): such a group stores to scratch (or, in a
+    // run, to the next slot) and counts at
     // the spare counter only. With that return GCC kept more values on the stack (22
     // instructions a group).
     const __m256i small_xy = _mm256_cmpgt_epi32(ld(c.small_lim), _mm256_sub_epi32(max_XY, min_XY));
@@ -353,9 +366,14 @@ PIXLIT_LANES_INLINE LaneResult lanes_body(const LaneSetup& s, const LaneConsts& 
     const LaneEdge e0 = lane_edge(v0.X, v0.Y, v1.X, v1.Y);
     const LaneEdge e1 = lane_edge(v1.X, v1.Y, v2.X, v2.Y);
     const LaneEdge e2 = lane_edge(v2.X, v2.Y, v0.X, v0.Y);
-    // Lane l's record: rec0 + rank * stride, or scratch.
+    // Lane l's record: rec0 + rank * stride, or (not accepted) scratch or the slot after.
+    // In a run, the other lanes store to the slot after the accepted records (LaneRun): four
+    // loads and adds from the table, where the ranks took three branches and their moves. A
+    // single group (setup_group_avx2) writes no byte outside its accepted records.
     std::uint8_t* dst[kSetupLanes];
-    {
+    if constexpr (kBin) {
+        for (int l = 0; l < kSetupLanes; ++l) dst[l] = rec0 + c.rank_off[accepted][l];
+    } else {
         std::uint8_t* q = rec0;
         for (int l = 0; l < kSetupLanes; ++l) {
             const bool a = ((accepted >> l) & 1u) != 0;
@@ -499,7 +517,7 @@ LaneResult setup_group_avx2(const LaneSetup& s, std::int32_t t, std::uint8_t* re
     const std::size_t first = 3u * static_cast<std::size_t>(t);
     if (s.index_u16 != 0) lane_pointers(s, static_cast<const std::uint16_t*>(s.indices) + first, p);
     else lane_pointers(s, static_cast<const std::uint32_t*>(s.indices) + first, p);
-    const LaneConsts c = make_consts(s, 0);
+    const LaneConsts c = make_consts(s, 0, stride);
     const LaneConsts* const kc = hide_consts(c);
     const LaneInput in = lane_input(p);
     if (!lanes_fast(*kc, in)) return LaneResult{false, 0, 0, 0};
@@ -521,7 +539,7 @@ inline void run_groups(const LaneSetup& s, LaneRun& run) noexcept {
     // Zero-area triangles + culled ones << 32 (each at most t_end < 2^31: no carry).
     std::uint64_t counts = 0;
     const Index* const ix = static_cast<const Index*>(s.indices);
-    const LaneConsts consts = make_consts(s, run.spare_tile);
+    const LaneConsts consts = make_consts(s, run.spare_tile, stride);
     const LaneConsts* const c = hide_consts(consts);
     for (; t <= last; t += kSetupLanes) {
         if (rec + entries * sizeof(std::uint32_t) > limit) break;
@@ -530,7 +548,7 @@ inline void run_groups(const LaneSetup& s, LaneRun& run) noexcept {
         std::size_t extra = 0;
         const LaneInput in = lane_input(p);
         if (!lanes_fast(*c, in)) break;
-        const LaneResult r = lanes_body<true>(s, *c, in, rec, stride, run.scratch, &run, &extra);
+        const LaneResult r = lanes_body<true>(s, *c, in, rec, stride, nullptr, &run, &extra);
         entries += r.accepted + extra;
         rec += r.accepted * stride;
         counts += r.zero_area + (std::uint64_t{r.culled} << 32);

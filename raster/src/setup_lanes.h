@@ -57,7 +57,9 @@ using LaneGroupFn = LaneResult (*)(const LaneSetup& s, std::int32_t t, std::uint
 // A run of groups of draw's serial set-up (setup_run_avx2): the batch's counts in and out.
 // Groups [t, t + kSetupLanes) run while t + kSetupLanes <= t_end, the group passes the fast
 // test and record_count * stride + bin_entries * 4 <= room (the caller's room less one
-// group's worst case: 4 records and 4 bins a tile, so no flush falls inside a group). Each
+// group's worst case: 4 records and 4 bins a tile, so no flush falls inside a group). A
+// group's lanes that are not accepted store to the slot after its accepted records (within
+// those 4 records; nothing reads a slot at or past record_count). Each
 // record is binned as draw bins it: one count of tile_count[bin_tile], or its tiles' counts
 // from its bounds (kBinManyTiles).
 struct LaneRun {
@@ -72,7 +74,6 @@ struct LaneRun {
     // A counter past the grid that nothing reads before the flush sets it (tile_count +
     // spare_tile is the batch's tile_offset[0]): lanes that count no bin add 1 there.
     std::uint32_t spare_tile;
-    std::uint8_t* scratch;                 // one record: the stores of lanes not accepted
     std::uint64_t zero_area, culled;       // out: the run's statistics (triangles_in = 4 groups)
 };
 using LaneRunFn = void (*)(const LaneSetup& s, LaneRun& run);
