@@ -1024,7 +1024,11 @@ void Rasterizer::flush(Batch& b, const DrawCall& call, const TileKernel& kernel)
             if constexpr (decltype(keyed)::value) {
                 const std::uint32_t tile = tri->bin_tile;
                 if (tile != kBinManyTiles) {
-                    bins[offset[tile]++] = r;
+                    // The store, then the count's add in memory (four instructions; as
+                    // bins[offset[tile]++], GCC formed the sum in a register and stored it:
+                    // five).
+                    bins[offset[tile]] = r;
+                    ++offset[tile];
                     continue;
                 }
             }
