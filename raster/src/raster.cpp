@@ -1038,11 +1038,16 @@ void Rasterizer::flush(Batch& b, const DrawCall& call, const TileKernel& kernel)
             const std::int32_t ty1 = (tri->max_y >> kTileShift) - row0;
             std::uint32_t* const o = offset + (ty0 * tiles_x + tx0);
             if (((tx1 - tx0) | (ty1 - ty0)) <= 1) {   // at most 2 x 2 tiles (every small record): no loop
-                bins[o[0]++] = r;
-                if (tx1 != tx0) bins[o[1]++] = r;
+                // Each bin as the keyed one-tile bin above (the store, then the add in memory).
+                const auto put = [&](std::uint32_t* at) {
+                    bins[*at] = r;
+                    ++*at;
+                };
+                put(o);
+                if (tx1 != tx0) put(o + 1);
                 if (ty1 != ty0) {
-                    bins[o[tiles_x]++] = r;
-                    if (tx1 != tx0) bins[o[tiles_x + 1]++] = r;
+                    put(o + tiles_x);
+                    if (tx1 != tx0) put(o + tiles_x + 1);
                 }
                 continue;
             }
