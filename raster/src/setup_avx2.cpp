@@ -15,7 +15,6 @@
 #include <immintrin.h>
 
 #include <cstddef>
-#include <cstring>
 
 #include "setup_lanes.h"
 
@@ -35,7 +34,7 @@ static_assert(offsetof(TriangleRecord, front_facing) == 56 && offsetof(TriangleR
                   offsetof(TriangleRecord, ec_hi) == 58 && sizeof(bool) == 1,
               "front, small, ec_hi: 8 bytes at 56");
 static_assert(offsetof(TriangleRecord, ref_x) == 64 && offsetof(TriangleRecord, ref_y) == 68, "ref at 64");
-static_assert(offsetof(TriangleRecord, w_min) == 100, "w_min at 100");
+static_assert(offsetof(TriangleRecord, w_min) == 100 && sizeof(float) == 4, "w_min at 100");
 static_assert(offsetof(TriangleRecord, bin_tile) == 96, "bin_tile at 96");
 static_assert(offsetof(TriangleRecord, z) == 104 && offsetof(PlaneSetup, dx) == 8 && offsetof(PlaneSetup, dy) == 16,
               "z plane: 3 doubles at 104");
@@ -89,6 +88,7 @@ struct LaneConsts {
     __m128i tiles_x, tile_base;     // LaneSetup's tile grid
     __m128i spare;                  // LaneRun::spare_tile (0 outside a run)
     __m128i flag_front, flag_small; // record bytes 56, 57 as a dword: 1, 0x100
+    __m128i w_min;                  // 1.0f: nothing reads 1/w without varyings (setup_triangle)
     __m128i front_flip;             // all ones where LaneSetup::front_flip has the lane's bit
     // Lane l's record offset for accepted mask m: rank * stride where accepted, else the slot
     // after the accepted ones (popcount(m) * stride < 4 strides: inside the group's room).
@@ -118,6 +118,7 @@ inline LaneConsts make_consts(const LaneSetup& s, std::uint32_t spare, std::size
     c.spare = _mm_set1_epi32(static_cast<int>(spare));
     c.flag_front = _mm_set1_epi32(1);
     c.flag_small = _mm_set1_epi32(0x100);
+    c.w_min = _mm_castps_si128(_mm_set1_ps(1.0f));
     const __m128i bits = _mm_setr_epi32(1, 2, 4, 8);
     c.front_flip = _mm_cmpeq_epi32(_mm_and_si128(_mm_set1_epi32(static_cast<int>(s.front_flip)), bits), bits);
     for (unsigned m = 0; m < 16; ++m) {
@@ -458,12 +459,14 @@ PIXLIT_LANES_INLINE LaneResult lanes_body(const LaneSetup& s, const LaneConsts& 
     const __m128i F = _mm_packs_epi32(flags, e1.hi), G = _mm_packs_epi32(e0.hi, e2.hi);
     store_rows8(dst, e0.lo, e1.lo, e2.lo, zt_f, zdx_f, zdy_f, _mm_unpacklo_epi16(F, G), _mm_unpackhi_epi16(F, G), 32);
 
-    const float w_min = 1.0f;   // nothing reads 1/w without varyings (setup_triangle)
-    for (int l = 0; l < kSetupLanes; ++l) std::memcpy(dst[l] + 100, &w_min, sizeof w_min);
     {
-        const std::int32_t k[kSetupLanes] = {_mm_cvtsi128_si32(bin_tile), _mm_extract_epi32(bin_tile, 1),
-                                            _mm_extract_epi32(bin_tile, 2), _mm_extract_epi32(bin_tile, 3)};
-        for (int l = 0; l < kSetupLanes; ++l) std::memcpy(dst[l] + 96, &k[l], sizeof k[l]);
+        // bin_tile and w_min (bytes 96..103) as one 8-byte store a lane: two unpacks and four
+        // stores, where the dword stores were eight.
+        const __m128i lo = _mm_unpacklo_epi32(bin_tile, ld(c.w_min)), hi = _mm_unpackhi_epi32(bin_tile, ld(c.w_min));
+        store8(dst[0] + 96, lo);
+        store8h(dst[1] + 96, lo);
+        store8(dst[2] + 96, hi);
+        store8h(dst[3] + 96, hi);
     }
 
     if constexpr (kBin) {
