@@ -405,18 +405,6 @@ PIXLIT_LANES_INLINE LaneResult lanes_body(const LaneSetup& s, const LaneConsts& 
     const __m256d d1 = _mm256_sub_pd(v1.z, v0.z), d2 = _mm256_sub_pd(v2.z, v0.z);
     const __m256d zdx = _mm256_mul_pd(_mm256_sub_pd(_mm256_mul_pd(d1, fdY2), _mm256_mul_pd(d2, fdY1)), inv_area);
     const __m256d zdy = _mm256_mul_pd(_mm256_sub_pd(_mm256_mul_pd(d2, fdX1), _mm256_mul_pd(d1, fdX2)), inv_area);
-    // The record's z plane (bytes 104..127) at once: fewer doubles live across the rest.
-    const __m256d pd_lo = _mm256_unpacklo_pd(v0.z, zdx);   // (p0, dx) of lanes 0, 2
-    const __m256d pd_hi = _mm256_unpackhi_pd(v0.z, zdx);   // lanes 1, 3
-    _mm_storeu_pd(reinterpret_cast<double*>(dst[0] + 104), _mm256_castpd256_pd128(pd_lo));
-    _mm_storeu_pd(reinterpret_cast<double*>(dst[1] + 104), _mm256_castpd256_pd128(pd_hi));
-    _mm_storeu_pd(reinterpret_cast<double*>(dst[2] + 104), _mm256_extractf128_pd(pd_lo, 1));
-    _mm_storeu_pd(reinterpret_cast<double*>(dst[3] + 104), _mm256_extractf128_pd(pd_hi, 1));
-    const __m128d dy_lo = _mm256_castpd256_pd128(zdy), dy_hi = _mm256_extractf128_pd(zdy, 1);
-    _mm_storel_pd(reinterpret_cast<double*>(dst[0] + 120), dy_lo);
-    _mm_storeh_pd(reinterpret_cast<double*>(dst[1] + 120), dy_lo);
-    _mm_storel_pd(reinterpret_cast<double*>(dst[2] + 120), dy_hi);
-    _mm_storeh_pd(reinterpret_cast<double*>(dst[3] + 120), dy_hi);
     const __m256i tile_mask = _mm256_set1_epi32(~(kTileSize - 1));   // (v >> kTileShift) * kTileSize
     const __m256i TXY = _mm256_sub_epi32(
         _mm256_add_epi32(_mm256_slli_epi32(_mm256_and_si256(p0, tile_mask), kSubpixelBits), ld(c.half)), xy_0);
@@ -460,13 +448,16 @@ PIXLIT_LANES_INLINE LaneResult lanes_body(const LaneSetup& s, const LaneConsts& 
     store_rows8(dst, e0.lo, e1.lo, e2.lo, zt_f, zdx_f, zdy_f, _mm_unpacklo_epi16(F, G), _mm_unpackhi_epi16(F, G), 32);
 
     {
-        // bin_tile and w_min (bytes 96..103) as one 8-byte store a lane: two unpacks and four
-        // stores, where the dword stores were eight.
-        const __m128i lo = _mm_unpacklo_epi32(bin_tile, ld(c.w_min)), hi = _mm_unpackhi_epi32(bin_tile, ld(c.w_min));
-        store8(dst[0] + 96, lo);
-        store8h(dst[1] + 96, lo);
-        store8(dst[2] + 96, hi);
-        store8h(dst[3] + 96, hi);
+        // Bytes 96..127 as four 64-bit rows (bin_tile | w_min, the z plane's p0, dx, dy) in one
+        // 32-byte store a lane.
+        const __m256d bw = _mm256_castsi256_pd(_mm256_setr_m128i(_mm_unpacklo_epi32(bin_tile, ld(c.w_min)),
+                                                                 _mm_unpackhi_epi32(bin_tile, ld(c.w_min))));
+        const __m256d t0l = _mm256_unpacklo_pd(bw, v0.z), t0h = _mm256_unpackhi_pd(bw, v0.z);
+        const __m256d t1l = _mm256_unpacklo_pd(zdx, zdy), t1h = _mm256_unpackhi_pd(zdx, zdy);
+        _mm256_storeu_pd(reinterpret_cast<double*>(dst[0] + 96), _mm256_permute2f128_pd(t0l, t1l, 0x20));
+        _mm256_storeu_pd(reinterpret_cast<double*>(dst[1] + 96), _mm256_permute2f128_pd(t0h, t1h, 0x20));
+        _mm256_storeu_pd(reinterpret_cast<double*>(dst[2] + 96), _mm256_permute2f128_pd(t0l, t1l, 0x31));
+        _mm256_storeu_pd(reinterpret_cast<double*>(dst[3] + 96), _mm256_permute2f128_pd(t0h, t1h, 0x31));
     }
 
     if constexpr (kBin) {
