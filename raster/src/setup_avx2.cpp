@@ -522,8 +522,7 @@ namespace {
 
 template <class Index>
 inline void run_groups(const LaneSetup& s, LaneRun& run) noexcept {
-    std::int32_t t = run.t;
-    const std::int32_t last = run.t_end - kSetupLanes;
+    const std::int32_t t0 = run.t;
     constexpr std::size_t stride = sizeof(TriangleRecord);
     std::size_t entries = run.bin_entries;
     std::uint8_t* rec = run.records + run.record_count * stride;
@@ -532,13 +531,19 @@ inline void run_groups(const LaneSetup& s, LaneRun& run) noexcept {
     const std::uint8_t* const limit = run.records + run.room;
     // Zero-area triangles + culled ones << 32 (each at most t_end < 2^31: no carry).
     std::uint64_t counts = 0;
-    const Index* const ix = static_cast<const Index*>(s.indices);
+    // The groups [t0, t0 + 4 n) by their first index's pointer (t from it at the end): with t
+    // as the loop's counter, GCC kept it on the stack (an add, a load and a compare a group).
+    const std::size_t groups =
+        run.t_end - t0 >= kSetupLanes ? static_cast<std::size_t>(run.t_end - t0) / kSetupLanes : 0u;
+    const Index* const ix0 = static_cast<const Index*>(s.indices) + 3u * static_cast<std::size_t>(t0);
+    const Index* const ix_end = ix0 + 3u * kSetupLanes * groups;
+    const Index* ix = ix0;
     const LaneConsts consts = make_consts(s, run.spare_tile, stride);
     const LaneConsts* const c = hide_consts(consts);
-    for (; t <= last; t += kSetupLanes) {
+    for (; ix != ix_end; ix += 3 * kSetupLanes) {
         if (rec + entries * sizeof(std::uint32_t) > limit) break;
         const float* p[3][kSetupLanes];
-        lane_pointers(s, ix + 3u * static_cast<std::size_t>(t), p);
+        lane_pointers(s, ix, p);
         std::size_t extra = 0;
         const LaneInput in = lane_input(p);
         if (!lanes_fast(*c, in)) break;
@@ -547,7 +552,7 @@ inline void run_groups(const LaneSetup& s, LaneRun& run) noexcept {
         rec += r.accepted * stride;
         counts += r.zero_area + (std::uint64_t{r.culled} << 32);
     }
-    run.t = t;
+    run.t = t0 + static_cast<std::int32_t>(static_cast<std::size_t>(ix - ix0) / 3u);
     run.record_count = static_cast<std::size_t>(rec - run.records) / stride;
     run.bin_entries = entries;
     run.zero_area = counts & 0xFFFFFFFFu;
