@@ -165,45 +165,40 @@ inline F pow_lanes(F x, float e) {
 // <= 7.6e-6 for n = 128, 1.4e-6 for n = 24; results below 2^-126 may flush to 0 (absolute
 // error <= 2^-126). Measured by perpixel_kernels_test against double.
 // The squarings below the lowest set bit (at most 7 for n <= 128) run first, entered by one
-// jump into a chain of them; then the bits above it. The same multiplies in the same order as
-// one loop over every bit, so the same bits (n = 24: 3 squarings, then one squaring and one
-// product).
-// n's control as prepare() stores it per draw (pow_plan): bits 0-2 the count of squarings
-// below n's lowest set bit, bit 3 set (0: no integer exponent), bits 4 and up the bits above
-// that bit (n >> (tz + 1)). Formed per block, the count (tzcnt), its range test, the second
-// range test of the jump and the shift were 8 of the pow's 24 scalar instructions (AVX2,
-// n = 24).
-inline std::uint32_t pow_plan(std::int32_t n) {
-    if (n < 1 || n > 128) return 0u;
+// jump into a chain of them (their loop tested a bit and shifted per squaring: about 11
+// scalar instructions a call for n = 24 on AVX2); then the bits above it. The same multiplies
+// in the same order as one loop over every bit, so the same bits (n = 24: 3 squarings, then
+// one squaring and one product).
+PIXLIT_SIMD_INLINE F pow_int_lanes(F x, std::int32_t n) {
+    if (n <= 0) return splat(1.0f);
     const auto un = static_cast<std::uint32_t>(n);
-    std::uint32_t tz = 0;
+#if defined(__GNUC__)
+    const int tz = __builtin_ctz(un);
+#else
+    int tz = 0;
     while (((un >> tz) & 1u) == 0) ++tz;
-    return ((un >> (tz + 1)) << 4) | 8u | tz;
-}
-// x^n by a nonzero pow_plan(n).
-PIXLIT_SIMD_INLINE F pow_plan_lanes(F x, std::uint32_t plan) {
+#endif
     F b = x;
-    switch (plan & 7u) {
-        case 7: b = b * b; [[fallthrough]];
-        case 6: b = b * b; [[fallthrough]];
-        case 5: b = b * b; [[fallthrough]];
-        case 4: b = b * b; [[fallthrough]];
-        case 3: b = b * b; [[fallthrough]];
-        case 2: b = b * b; [[fallthrough]];
-        case 1: b = b * b; [[fallthrough]];
-        default: break;
+    if (tz > 7) {
+        for (int k = 0; k < tz; ++k) b = b * b;
+    } else {
+        switch (tz) {
+            case 7: b = b * b; [[fallthrough]];
+            case 6: b = b * b; [[fallthrough]];
+            case 5: b = b * b; [[fallthrough]];
+            case 4: b = b * b; [[fallthrough]];
+            case 3: b = b * b; [[fallthrough]];
+            case 2: b = b * b; [[fallthrough]];
+            case 1: b = b * b; [[fallthrough]];
+            default: break;
+        }
     }
     F r = b;
-    for (std::uint32_t m = plan >> 4; m != 0; m >>= 1) {
+    for (std::uint32_t m = un >> (tz + 1); m != 0; m >>= 1) {
         b = b * b;
         if ((m & 1u) != 0) r = r * b;
     }
     return r;
-}
-// x^n for n in [1, 128]; 1 for other n.
-PIXLIT_SIMD_INLINE F pow_int_lanes(F x, std::int32_t n) {
-    const std::uint32_t plan = pow_plan(n);
-    return plan != 0 ? pow_plan_lanes(x, plan) : splat(1.0f);
 }
 
 // e's integer value when pow_int_lanes can take it (1..128), else 0 (exp2/log2 path; e == 0
@@ -214,11 +209,8 @@ inline std::int32_t integer_exponent(float e) {
     return static_cast<float>(n) == e ? n : 0;
 }
 
-// pow for the exponents of a draw: the integer path when prepare() found one (plan: pow_plan
-// of integer_exponent(e)).
-PIXLIT_SIMD_INLINE F pow_uniform(F x, float e, std::uint32_t plan) {
-    return plan != 0 ? pow_plan_lanes(x, plan) : pow_lanes(x, e);
-}
+// pow for the exponents of a draw: the integer path when prepare() found one.
+PIXLIT_SIMD_INLINE F pow_uniform(F x, float e, std::int32_t n) { return n > 0 ? pow_int_lanes(x, n) : pow_lanes(x, e); }
 
 // ---- textures ------------------------------------------------------------------------------
 
@@ -802,7 +794,7 @@ struct PerPixelShader {
     }
     // Per-draw constants of the uniforms (draw_variant runs it on its copy).
     static void prepare(pl::KernelUniforms& uu) {
-        uu.shininess_pow = pow_plan(integer_exponent(uu.shininess));
+        uu.shininess_int = integer_exponent(uu.shininess);
         uu.normal_map_dims = tex_dims(uu.normal_map);
         uu.base_texture_dims = tex_dims(uu.base_texture);
         {
@@ -812,7 +804,7 @@ struct PerPixelShader {
         }
         for (int i = 0; i < K.light_count; ++i) {
             pl::KernelLight& lt = uu.light[i];
-            lt.spot_exponent_pow = pow_plan(integer_exponent(lt.spot_exponent));
+            lt.spot_exponent_int = integer_exponent(lt.spot_exponent);
             if (constant_half(i)) {
                 const V3 l{splat(lt.position_eye[0]), splat(lt.position_eye[1]), splat(lt.position_eye[2])};
                 const V3 h = half_vector(uu, l, {splat(0.0f), splat(0.0f), splat(1.0f)});
@@ -1034,7 +1026,7 @@ struct PerPixelShader {
                                            splat(lt.spot_direction_eye[2])};
                                 const V3 le = scale(d, inv_len);
                                 const F c = -dot(le, s);
-                                const F sp = pow_uniform(simd::max(c, splat(0.0f)), lt.spot_exponent, lt.spot_exponent_pow);
+                                const F sp = pow_uniform(simd::max(c, splat(0.0f)), lt.spot_exponent, lt.spot_exponent_int);
                                 att = att * simd::select(c >= splat(lt.cos_cutoff), sp, splat(0.0f));
                             }
                         }
@@ -1101,7 +1093,7 @@ struct PerPixelShader {
                 if (constant_half(i)) h = {splat(uu.half_eye[i][0]), splat(uu.half_eye[i][1]), splat(uu.half_eye[i][2])};
                 else h = half_vector(uu, l, view);
                 const F ndh = simd::max(kDeferN ? dot(n, h) * n_inv : dot(n, h), splat(0.0f));
-                F sp = pow_uniform(ndh, uu.shininess, uu.shininess_pow);
+                F sp = pow_uniform(ndh, uu.shininess, uu.shininess_int);
                 sp = simd::select(ndl > splat(0.0f), (ss_one ? sp : sp * ss) * att, splat(0.0f));
                 // The first light's term is sec's value: 0 + x differs from x only for
                 // x = -0, which finish_float's clamp (max(x, 0)) turns into +0 either way,

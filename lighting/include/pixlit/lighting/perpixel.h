@@ -57,8 +57,7 @@ struct KernelLight {
     float spot_direction_eye[3] = {0, 0, -1};
     float cos_cutoff = -1.0f;                // -1: no spot (cutoff 180)
     float spot_exponent = 0.0f;
-    std::uint32_t spot_exponent_pow = 0;     // set by the kernel: pow_plan of spot_exponent if an
-                                             // integer 1..128, else 0
+    std::int32_t spot_exponent_int = 0;      // set by the kernel: spot_exponent if an integer 1..128
     float k0 = 1.0f, k1 = 0.0f, k2 = 0.0f;
     float ambient[3] = {0, 0, 0};            // a_cm * a_cl (material times light)
     float diffuse[3] = {0, 0, 0};            // d_cm * d_cl
@@ -94,8 +93,7 @@ struct KernelUniforms {
     float alpha = 1.0f;            // d_cm.a
     float alpha_clamped = 1.0f;    // set by the kernel: clamp01(alpha) by the lane operations
     float shininess = 0.0f;
-    std::uint32_t shininess_pow = 0;  // set by the kernel: pow_plan of shininess if an integer 1..128,
-                                      // else 0
+    std::int32_t shininess_int = 0;   // set by the kernel: shininess if an integer 1..128, else 0
     // Set by the kernel for lights whose half vector is a per-draw constant (directional
     // light, infinite viewer, texel matrix): H in eye space.
     float half_eye[kMaxPerPixelLights][3] = {{0, 0, 1}, {0, 0, 1}, {0, 0, 1}};
