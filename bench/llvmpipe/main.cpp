@@ -50,6 +50,7 @@
 #include "pixlit/lighting/sampling.h"
 #include "pixlit/platform/clock.h"
 #include "pixlit/platform/cpu.h"
+#include "../support/quad_bench.h"
 #if PIXLIT_HAVE_THREADS
 #include "pixlit/platform/threads.h"
 #endif
@@ -484,7 +485,7 @@ std::size_t covered_count(const std::vector<std::uint8_t>& img) {
     return n;
 }
 
-const char* filter_label(pl::TexFilter f) { return f == pl::TexFilter::nearest ? "nearest" : "trilinear"; }
+using pixlit::bench::filter_label;
 
 std::string json_escape(const std::string& s) {
     std::string o;
@@ -526,10 +527,7 @@ int main(int argc, char** argv) {
         }
     }
     std::vector<pl::TexFilter> filters;
-    if (filter_arg == "both") filters = {pl::TexFilter::trilinear, pl::TexFilter::nearest};
-    else if (filter_arg == "trilinear") filters = {pl::TexFilter::trilinear};
-    else if (filter_arg == "nearest") filters = {pl::TexFilter::nearest};
-    else {
+    if (!pixlit::bench::parse_filters(filter_arg, false, &filters)) {
         std::fprintf(stderr, "pixlit-bench-llvmpipe: unknown --filter %s\n", filter_arg.c_str());
         return 2;
     }
@@ -596,18 +594,16 @@ int main(int argc, char** argv) {
         if (!only_scene.empty() && only_scene != sc.name) continue;
         demo::OwnedScene s;
         demo::build_quad_scene(s, sc.kind, w, h);
-        // The normal map's box-filtered chain, as pixlit-bench-perpixel builds it.
+        // The normal map's box-filtered chain (bench/support/quad_bench.h, as pixlit-bench-perpixel).
         const pixlit::TextureView nm = s.objects[0].normal_map;
-        std::vector<std::uint32_t> chain_mem((pixlit::mip_chain_bytes(nm.width, nm.height, nm.format) + 3u) / 4u + 1u);
-        pixlit::MipChain chain;
-        if (pixlit::build_mip_chain(nm, chain_mem.data(), chain_mem.size() * 4u, pixlit::MipContent::normal_map, &chain) !=
-            pixlit::Status::ok) {
+        pixlit::bench::NormalMapChain mips;
+        if (mips.build(nm) != pixlit::Status::ok) {
             std::fprintf(stderr, "pixlit-bench-llvmpipe: mip chain failed\n");
             return 1;
         }
         for (pl::TexFilter filter : filters) {
             const bool tri = filter == pl::TexFilter::trilinear;
-            s.objects[0].normal_map_mips = tri ? &chain : nullptr;
+            s.objects[0].normal_map_mips = tri ? &mips.chain : nullptr;
             pl::RenderOptions ref_opt;
             ref_opt.path = pl::Path::reference;
             ref_opt.filter = filter;
@@ -623,7 +619,7 @@ int main(int argc, char** argv) {
                 const std::vector<std::uint8_t> ref = t.px;
                 st = pixlit_frame(t, s.scene, opt, nullptr);   // warm-up (workspace, caches)
                 if (st == pixlit::Status::ok) {
-                    if (!mesa.setup(s, tri ? &chain : nullptr, &err)) {
+                    if (!mesa.setup(s, tri ? &mips.chain : nullptr, &err)) {
                         std::fprintf(stderr, "pixlit-bench-llvmpipe: %s\n", err.c_str());
                         return 1;
                     }

@@ -29,6 +29,7 @@
 #include "pixlit/lighting/variant.h"
 #include "pixlit/platform/clock.h"
 #include "pixlit/platform/cpu.h"
+#include "../support/quad_bench.h"
 #if PIXLIT_HAVE_THREADS
 #include "pixlit/platform/threads.h"
 #endif
@@ -140,14 +141,7 @@ std::vector<Config> compiled_configs() {
     return out;
 }
 
-const char* filter_label(pl::TexFilter f) {
-    switch (f) {
-        case pl::TexFilter::nearest: return "nearest";
-        case pl::TexFilter::bilinear: return "bilinear";
-        case pl::TexFilter::trilinear: return "trilinear";
-    }
-    return "?";
-}
+using pixlit::bench::filter_label;
 
 }  // namespace
 
@@ -177,11 +171,7 @@ int main(int argc, char** argv) {
         }
     }
     std::vector<pl::TexFilter> filters;
-    if (filter_arg == "both") filters = {pl::TexFilter::trilinear, pl::TexFilter::nearest};
-    else if (filter_arg == "trilinear") filters = {pl::TexFilter::trilinear};
-    else if (filter_arg == "nearest") filters = {pl::TexFilter::nearest};
-    else if (filter_arg == "bilinear") filters = {pl::TexFilter::bilinear};
-    else {
+    if (!pixlit::bench::parse_filters(filter_arg, true, &filters)) {
         std::fprintf(stderr, "pixlit-bench-perpixel: unknown --filter %s\n", filter_arg.c_str());
         return 2;
     }
@@ -226,17 +216,15 @@ int main(int argc, char** argv) {
         demo::build_quad_scene(s, scenes[si].kind, w, h);
         // The normal map's box-filtered chain (normal-map content: renormalised per level).
         const pixlit::TextureView nm = s.objects[0].normal_map;
-        std::vector<std::uint32_t> chain_mem((pixlit::mip_chain_bytes(nm.width, nm.height, nm.format) + 3u) / 4u + 1u);
-        pixlit::MipChain chain;
-        if (pixlit::build_mip_chain(nm, chain_mem.data(), chain_mem.size() * 4u, pixlit::MipContent::normal_map, &chain) !=
-            pixlit::Status::ok) {
+        pixlit::bench::NormalMapChain mips;
+        if (mips.build(nm) != pixlit::Status::ok) {
             std::fprintf(stderr, "pixlit-bench-perpixel: mip chain failed\n");
             return 1;
         }
         for (std::size_t fi = 0; fi < filters.size(); ++fi) {
             const pl::TexFilter filter = filters[fi];
             // Nearest (and bilinear) run without mipmaps, trilinear with the chain.
-            s.objects[0].normal_map_mips = filter == pl::TexFilter::trilinear ? &chain : nullptr;
+            s.objects[0].normal_map_mips = filter == pl::TexFilter::trilinear ? &mips.chain : nullptr;
             pl::RenderOptions ref_opt;
             ref_opt.path = pl::Path::reference;
             ref_opt.filter = filter;
