@@ -134,21 +134,24 @@ struct Gl2 {
 
 // pixlit's vertex stage for the texel-matrix path (lighting/src/perpixel/render.cpp): T, B
 // and N through the normal matrix, scaled together so that N is unit, and p_eye.
-const char* kVertexShader = R"(#version 120
-attribute vec3 a_pos;
-attribute vec3 a_nrm;
-attribute vec4 a_tan;
-attribute vec2 a_uv;
-uniform mat4 u_mv;
-uniform mat4 u_mvp;
-uniform mat3 u_nm;
-varying vec2 v_uv;
+// What the vertex shader hands the fragment shader (p_eye only where a light or the viewer is
+// local).
+const char* kVaryings = R"(varying vec2 v_uv;
 varying vec3 v_t;
 varying vec3 v_b;
 varying vec3 v_n;
 #ifdef NEED_POSITION
 varying vec3 v_p;
 #endif
+)";
+
+const char* kVertexShader = R"(attribute vec3 a_pos;
+attribute vec3 a_nrm;
+attribute vec4 a_tan;
+attribute vec2 a_uv;
+uniform mat4 u_mv;
+uniform mat4 u_mvp;
+uniform mat3 u_nm;
 void main() {
     gl_Position = u_mvp * vec4(a_pos, 1.0);
     vec3 ne = u_nm * a_nrm;
@@ -190,14 +193,9 @@ uniform vec3 u_dif[NL];
 uniform vec3 u_spc[NL];
 uniform float u_shin;
 uniform float u_alpha;
-varying vec2 v_uv;
-varying vec3 v_t;
-varying vec3 v_b;
-varying vec3 v_n;
-#ifdef NEED_POSITION
-varying vec3 v_p;
-#endif
-void main() {
+)";
+    f += kVaryings;
+    f += R"(void main() {
     vec3 m = texture2D(u_nmap, v_uv).rgb * 2.0 - 1.0;
     vec3 n = normalize(v_t * m.x + v_b * m.y + v_n * m.z);
     vec3 ng = normalize(v_n);
@@ -263,8 +261,8 @@ public:
         const pl::Scene& s = os.scene;
         const std::string fs = fragment_shader(s);
         const bool need_p = fs.find("NEED_POSITION") != std::string::npos;
-        const std::string vs = std::string(kVertexShader).insert(std::strlen("#version 120\n"),
-                                                                need_p ? "#define NEED_POSITION 1\n" : "");
+        const std::string vs = std::string("#version 120\n") + (need_p ? "#define NEED_POSITION 1\n" : "") +
+                               kVaryings + kVertexShader;
         if (prog_ != 0) gl_.DeleteProgram(prog_);
         prog_ = 0;
         const GLuint v = compile(GL_VERTEX_SHADER, vs, err), f = compile(GL_FRAGMENT_SHADER, fs, err);
