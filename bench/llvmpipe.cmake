@@ -1,13 +1,8 @@
 # pixlit-bench-llvmpipe: Mesa's llvmpipe (through OSMesa) and pixlit on the per-pixel quads,
 # side by side. Host only, and only where Mesa's offscreen library is installed (Debian:
 # libosmesa6-dev), as tests/conformance.
-if(CMAKE_CROSSCOMPILING OR PIXLIT_BARE_METAL OR NOT PIXLIT_HOST_IO)
-  return()
-endif()
-find_path(PIXLIT_OSMESA_INCLUDE_DIR GL/osmesa.h)
-find_library(PIXLIT_OSMESA_LIBRARY OSMesa)
-if(NOT PIXLIT_OSMESA_INCLUDE_DIR OR NOT PIXLIT_OSMESA_LIBRARY)
-  message(STATUS "pixlit: OSMesa not found, pixlit-bench-llvmpipe not built (apt-get install libosmesa6-dev)")
+pixlit_find_osmesa("pixlit-bench-llvmpipe")
+if(NOT PIXLIT_OSMESA_FOUND)
   return()
 endif()
 add_executable(pixlit-bench-llvmpipe

@@ -64,3 +64,22 @@ endfunction()
 function(pixlit_use_build_flags target)
   target_link_libraries(${target} PRIVATE pixlit_build_flags)
 endfunction()
+
+# pixlit_find_osmesa(<what>): PIXLIT_OSMESA_FOUND in the caller's scope (and the cache entries
+# PIXLIT_OSMESA_INCLUDE_DIR, PIXLIT_OSMESA_LIBRARY) where a host build finds Mesa's offscreen
+# library, for the targets that compare with Mesa (tests/conformance, bench/llvmpipe); not
+# when cross compiling or bare metal, where there is no Mesa to run. Otherwise a status line
+# says that <what> is not built.
+function(pixlit_find_osmesa what)
+  set(PIXLIT_OSMESA_FOUND OFF PARENT_SCOPE)
+  if(CMAKE_CROSSCOMPILING OR PIXLIT_BARE_METAL OR NOT PIXLIT_HOST_IO)
+    return()
+  endif()
+  find_path(PIXLIT_OSMESA_INCLUDE_DIR GL/osmesa.h)
+  find_library(PIXLIT_OSMESA_LIBRARY OSMesa)
+  if(NOT PIXLIT_OSMESA_INCLUDE_DIR OR NOT PIXLIT_OSMESA_LIBRARY)
+    message(STATUS "pixlit: OSMesa not found, ${what} not built (apt-get install libosmesa6-dev)")
+    return()
+  endif()
+  set(PIXLIT_OSMESA_FOUND ON PARENT_SCOPE)
+endfunction()

@@ -1,12 +1,7 @@
 # Conformance against Mesa's own fixed-function lighting (OSMesa, offscreen, legacy GL 1.x).
 # Host only; built when Mesa's offscreen library is installed (Debian: libosmesa6-dev).
-if(CMAKE_CROSSCOMPILING OR PIXLIT_BARE_METAL OR NOT PIXLIT_HOST_IO)
-  return()
-endif()
-find_path(PIXLIT_OSMESA_INCLUDE_DIR GL/osmesa.h)
-find_library(PIXLIT_OSMESA_LIBRARY OSMesa)
-if(NOT PIXLIT_OSMESA_INCLUDE_DIR OR NOT PIXLIT_OSMESA_LIBRARY)
-  message(STATUS "pixlit: OSMesa not found, conformance tests skipped (apt-get install libosmesa6-dev)")
+pixlit_find_osmesa("the conformance tests")
+if(NOT PIXLIT_OSMESA_FOUND)
   return()
 endif()
 message(STATUS "pixlit: conformance tests against ${PIXLIT_OSMESA_LIBRARY}")
