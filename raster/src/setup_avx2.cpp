@@ -90,6 +90,8 @@ struct LaneConsts {
     __m128i flag_front, flag_small; // record bytes 56, 57 as a dword: 1, 0x100
     __m128i w_min;                  // 1.0f: nothing reads 1/w without varyings (setup_triangle)
     __m128i front_flip;             // all ones where LaneSetup::front_flip has the lane's bit
+    // 64-bit lanes, all ones where front_flip ^ cull_flip, cull_mask have the lane's bit.
+    __m256i cull_flip, cull_mask;
     // Lane l's record offset for accepted mask m: rank * stride where accepted, else the slot
     // after the accepted ones (popcount(m) * stride < 4 strides: inside the group's room).
     std::uint64_t rank_off[16][kSetupLanes];
@@ -121,6 +123,10 @@ inline LaneConsts make_consts(const LaneSetup& s, std::uint32_t spare, std::size
     c.w_min = _mm_castps_si128(_mm_set1_ps(1.0f));
     const __m128i bits = _mm_setr_epi32(1, 2, 4, 8);
     c.front_flip = _mm_cmpeq_epi32(_mm_and_si128(_mm_set1_epi32(static_cast<int>(s.front_flip)), bits), bits);
+    const __m256i bits64 = _mm256_setr_epi64x(1, 2, 4, 8);
+    c.cull_flip = _mm256_cmpeq_epi64(
+        _mm256_and_si256(_mm256_set1_epi64x(static_cast<long long>(s.front_flip ^ s.cull_flip)), bits64), bits64);
+    c.cull_mask = _mm256_cmpeq_epi64(_mm256_and_si256(_mm256_set1_epi64x(static_cast<long long>(s.cull_mask)), bits64), bits64);
     for (unsigned m = 0; m < 16; ++m) {
         const unsigned n = static_cast<unsigned>(_mm_popcnt_u32(m));
         for (unsigned l = 0, rank = 0; l < kSetupLanes; ++l) {
@@ -303,9 +309,10 @@ inline bool lanes_fast(const LaneConsts& c, const LaneInput& in) noexcept {
 // tile_count and adds those beyond one a record to *extra_bins, and the lanes not accepted
 // store to rec0 + accepted * stride (scratch is unused).
 template <bool kBin>
-PIXLIT_LANES_INLINE LaneResult lanes_body(const LaneSetup& s, const LaneConsts& c, const LaneInput& in, std::uint8_t* rec0,
+PIXLIT_LANES_INLINE LaneResult lanes_body(const LaneConsts& c, const LaneInput& in, std::uint8_t* rec0,
                                           std::size_t stride, std::uint8_t* scratch, const LaneRun* run = nullptr,
-                                          std::size_t* extra_bins = nullptr) noexcept {
+                                          std::size_t* extra_bins = nullptr, __m256i* zero_acc = nullptr,
+                                          __m256i* culled_acc = nullptr) noexcept {
     const LanePair& q01 = in.q01;
     const LaneVertex v0 = lane_vertex(c, _mm256_castps256_ps128(q01.x), _mm256_castps256_ps128(q01.y),
                                       _mm256_castps256_ps128(q01.z), _mm256_castps256_ps128(q01.w));
@@ -319,12 +326,19 @@ PIXLIT_LANES_INLINE LaneResult lanes_body(const LaneSetup& s, const LaneConsts& 
     __m256d fdY2 = _mm256_cvtepi32_pd(_mm_sub_epi32(v2.Y, v0.Y));
     const __m256d area = _mm256_sub_pd(_mm256_mul_pd(fdX1, fdY2), _mm256_mul_pd(fdX2, fdY1));
     const __m256d zero_d = _mm256_setzero_pd();
-    const unsigned zero_area = static_cast<unsigned>(_mm256_movemask_pd(_mm256_cmp_pd(area, zero_d, _CMP_EQ_OQ)));
+    const __m256d zero_lanes = _mm256_cmp_pd(area, zero_d, _CMP_EQ_OQ);
+    const unsigned zero_area = static_cast<unsigned>(_mm256_movemask_pd(zero_lanes));
+    // A run counts its zero-area lanes in a vector (less 1 a lane: one instruction a group,
+    // where the popcount, its xor and the add were three).
+    if constexpr (kBin) *zero_acc = _mm256_sub_epi64(*zero_acc, _mm256_castpd_si256(zero_lanes));
     const __m256d neg_d = _mm256_cmp_pd(area, zero_d, _CMP_LT_OQ);
-    const unsigned ccw = static_cast<unsigned>(_mm256_movemask_pd(neg_d));
-    // The face rules without branches (LaneSetup's masks).
-    const unsigned front = ccw ^ s.front_flip;
-    const unsigned culled = (front ^ s.cull_flip) & s.cull_mask & ~zero_area;
+    // The face rules without branches, in the lanes (LaneSetup's masks: culled = (ccw ^
+    // front_flip ^ cull_flip) & cull_mask & ~zero_area); a run counts them in a vector too.
+    const __m256i culled_lanes = _mm256_andnot_si256(
+        _mm256_castpd_si256(zero_lanes),
+        _mm256_and_si256(_mm256_xor_si256(_mm256_castpd_si256(neg_d), ld(c.cull_flip)), ld(c.cull_mask)));
+    const unsigned culled = static_cast<unsigned>(_mm256_movemask_pd(_mm256_castsi256_pd(culled_lanes)));
+    if constexpr (kBin) *culled_acc = _mm256_sub_epi64(*culled_acc, culled_lanes);
 
     // Bounds (independent of the vertex order).
     // X in the low halves, Y in the high halves: both axes an instruction.
@@ -515,10 +529,16 @@ LaneResult setup_group_avx2(const LaneSetup& s, std::int32_t t, std::uint8_t* re
     const LaneConsts* const kc = hide_consts(c);
     const LaneInput in = lane_input(p);
     if (!lanes_fast(*kc, in)) return LaneResult{false, 0, 0, 0};
-    return lanes_body<false>(s, *kc, in, rec0, stride, scratch);
+    return lanes_body<false>(*kc, in, rec0, stride, scratch);
 }
 
 namespace {
+
+// The sum of four uint64 lanes.
+inline std::uint64_t lane_sum(__m256i v) noexcept {
+    const __m128i h = _mm_add_epi64(_mm256_castsi256_si128(v), _mm256_extracti128_si256(v, 1));
+    return static_cast<std::uint64_t>(_mm_cvtsi128_si64(_mm_add_epi64(h, _mm_unpackhi_epi64(h, h))));
+}
 
 template <class Index>
 inline void run_groups(const LaneSetup& s, LaneRun& run) noexcept {
@@ -529,8 +549,8 @@ inline void run_groups(const LaneSetup& s, LaneRun& run) noexcept {
     // The room test as rec + 4 entries <= records + room (both within the batch's space:
     // the caller's room leaves a group's worst case), the record count from rec at the end.
     const std::uint8_t* const limit = run.records + run.room;
-    // Zero-area triangles + culled ones << 32 (each at most t_end < 2^31: no carry).
-    std::uint64_t counts = 0;
+    // Zero-area and culled lanes, a count a lane.
+    __m256i zero_acc = _mm256_setzero_si256(), culled_acc = _mm256_setzero_si256();
     // The groups [t0, t0 + 4 n) by their first index's pointer (t from it at the end): with t
     // as the loop's counter, GCC kept it on the stack (an add, a load and a compare a group).
     const std::size_t groups =
@@ -547,16 +567,15 @@ inline void run_groups(const LaneSetup& s, LaneRun& run) noexcept {
         std::size_t extra = 0;
         const LaneInput in = lane_input(p);
         if (!lanes_fast(*c, in)) break;
-        const LaneResult r = lanes_body<true>(s, *c, in, rec, stride, nullptr, &run, &extra);
+        const LaneResult r = lanes_body<true>(*c, in, rec, stride, nullptr, &run, &extra, &zero_acc, &culled_acc);
         entries += r.accepted + extra;
         rec += r.accepted * stride;
-        counts += r.zero_area + (std::uint64_t{r.culled} << 32);
     }
     run.t = t0 + static_cast<std::int32_t>(static_cast<std::size_t>(ix - ix0) / 3u);
     run.record_count = static_cast<std::size_t>(rec - run.records) / stride;
     run.bin_entries = entries;
-    run.zero_area = counts & 0xFFFFFFFFu;
-    run.culled = counts >> 32;
+    run.zero_area = lane_sum(zero_acc);
+    run.culled = lane_sum(culled_acc);
 }
 
 }  // namespace
