@@ -63,11 +63,6 @@ inline void store8h(std::uint8_t* p, __m128i v) noexcept {
 // Sign-extended int64 lanes of four int32.
 inline __m256i wide(__m128i v) noexcept { return _mm256_cvtepi32_epi64(v); }
 
-// The low dwords of four int64 lanes.
-inline __m128i low_dwords(__m256i v) noexcept {
-    return _mm256_castsi256_si128(_mm256_permutevar8x32_epi32(v, _mm256_setr_epi32(0, 2, 4, 6, 0, 2, 4, 6)));
-}
-
 struct LaneVertex {
     __m128i X, Y;   // snapped Fx24_8
     __m256d z;      // window depth
@@ -229,7 +224,8 @@ inline LaneVertex lane_vertex(const LaneConsts& c, __m128 r0, __m128 r1, __m128 
 }
 
 inline __m128i blend32(__m128i a, __m128i b, __m128i mask) noexcept {   // mask ? b : a
-    return _mm_blendv_epi8(a, b, mask);
+    // blendvps, not pblendvb: GCC forms the byte mask again with a compare (one more a group).
+    return _mm_castps_si128(_mm_blendv_ps(_mm_castsi128_ps(a), _mm_castsi128_ps(b), _mm_castsi128_ps(mask)));
 }
 
 struct LaneEdge {
@@ -360,7 +356,9 @@ PIXLIT_LANES_INLINE LaneResult lanes_body(const LaneConsts& c, const LaneInput& 
     const __m128i small = _mm_and_si128(_mm256_castsi256_si128(small_xy), _mm256_extracti128_si256(small_xy, 1));
 
     // Order so that the area is positive: swap vertices 1 and 2 where it is negative.
-    const __m128i neg = low_dwords(_mm256_castpd_si256(neg_d));
+    // neg_d's lanes as dwords by a conversion: an all-ones double is a quiet NaN, whose float
+    // (the payload's top bits kept) is all ones; 0.0 gives 0 (a permute took an index load).
+    const __m128i neg = _mm_castps_si128(_mm256_cvtpd_ps(neg_d));
     {
         const __m128i X1 = v1.X, Y1 = v1.Y;
         const __m256d z1 = v1.z;
