@@ -316,10 +316,10 @@ PIXLIT_LANES_INLINE LaneResult lanes_body(const LaneConsts& c, const LaneInput& 
                                 _mm256_extractf128_ps(q01.z, 1), _mm256_extractf128_ps(q01.w, 1));
     LaneVertex v2 = lane_vertex(c, in.x2, in.y2, in.z2, in.w2);
 
-    __m256d fdX1 = _mm256_cvtepi32_pd(_mm_sub_epi32(v1.X, v0.X));
-    __m256d fdY1 = _mm256_cvtepi32_pd(_mm_sub_epi32(v1.Y, v0.Y));
-    __m256d fdX2 = _mm256_cvtepi32_pd(_mm_sub_epi32(v2.X, v0.X));
-    __m256d fdY2 = _mm256_cvtepi32_pd(_mm_sub_epi32(v2.Y, v0.Y));
+    const __m256d fdX1 = _mm256_cvtepi32_pd(_mm_sub_epi32(v1.X, v0.X));
+    const __m256d fdY1 = _mm256_cvtepi32_pd(_mm_sub_epi32(v1.Y, v0.Y));
+    const __m256d fdX2 = _mm256_cvtepi32_pd(_mm_sub_epi32(v2.X, v0.X));
+    const __m256d fdY2 = _mm256_cvtepi32_pd(_mm_sub_epi32(v2.Y, v0.Y));
     const __m256d area = _mm256_sub_pd(_mm256_mul_pd(fdX1, fdY2), _mm256_mul_pd(fdX2, fdY1));
     const __m256d zero_d = _mm256_setzero_pd();
     const __m256d zero_lanes = _mm256_cmp_pd(area, zero_d, _CMP_EQ_OQ);
@@ -355,25 +355,18 @@ PIXLIT_LANES_INLINE LaneResult lanes_body(const LaneConsts& c, const LaneInput& 
     const __m256i small_xy = _mm256_cmpgt_epi32(ld(c.small_lim), _mm256_sub_epi32(max_XY, min_XY));
     const __m128i small = _mm_and_si128(_mm256_castsi256_si128(small_xy), _mm256_extracti128_si256(small_xy, 1));
 
-    // Order so that the area is positive: swap vertices 1 and 2 where it is negative.
+    // Order so that the area is positive: swap vertices 1 and 2 where it is negative (X and
+    // Y here; the z plane below forms the ordered vertices' values from the loaded ones).
     // neg_d's lanes as dwords by a conversion: an all-ones double is a quiet NaN, whose float
     // (the payload's top bits kept) is all ones; 0.0 gives 0 (a permute took an index load).
     const __m128i neg = _mm_castps_si128(_mm256_cvtpd_ps(neg_d));
     {
         const __m128i X1 = v1.X, Y1 = v1.Y;
-        const __m256d z1 = v1.z;
         v1.X = blend32(v1.X, v2.X, neg);
         v1.Y = blend32(v1.Y, v2.Y, neg);
-        v1.z = _mm256_blendv_pd(v1.z, v2.z, neg_d);
         v2.X = blend32(v2.X, X1, neg);
         v2.Y = blend32(v2.Y, Y1, neg);
-        v2.z = _mm256_blendv_pd(v2.z, z1, neg_d);
     }
-    // The differences of the ordered vertices, formed again (the same exact conversions).
-    fdX1 = _mm256_cvtepi32_pd(_mm_sub_epi32(v1.X, v0.X));
-    fdY1 = _mm256_cvtepi32_pd(_mm_sub_epi32(v1.Y, v0.Y));
-    fdX2 = _mm256_cvtepi32_pd(_mm_sub_epi32(v2.X, v0.X));
-    fdY2 = _mm256_cvtepi32_pd(_mm_sub_epi32(v2.Y, v0.Y));
     // The edges, the records' first 32 bytes and ref before the z plane: the vertices' X and
     // Y and the edges' A and B die there (after the z plane, GCC spilled them across it).
     const LaneEdge e0 = lane_edge(v0.X, v0.Y, v1.X, v1.Y);
@@ -414,9 +407,19 @@ PIXLIT_LANES_INLINE LaneResult lanes_body(const LaneConsts& c, const LaneInput& 
     // z plane through the snapped vertices, then traverse.inl's tile_plane for the tile that
     // holds (min_x, min_y), as setup_triangle does.
     const __m256d inv_area = _mm256_div_pd(_mm256_set1_pd(1.0), area_abs);
+    // setup_triangle's zdx numerator d1 fdY2 - d2 fdY1 and zdy's d2 fdX1 - d1 fdX2 on the
+    // ordered vertices. From the loaded ones (d1, d2, fdX1 .. fdY2 before the swap): where
+    // vertices 1 and 2 were swapped, each numerator's two products trade places, so it is
+    // fl(q - p) for the loaded fl(p - q), the same products and subtraction (bit-identical,
+    // a zero's sign too). Two subtractions and a blend a numerator, where the ordered
+    // differences took four subtractions and conversions and the z's swap two blends.
     const __m256d d1 = _mm256_sub_pd(v1.z, v0.z), d2 = _mm256_sub_pd(v2.z, v0.z);
-    const __m256d zdx = _mm256_mul_pd(_mm256_sub_pd(_mm256_mul_pd(d1, fdY2), _mm256_mul_pd(d2, fdY1)), inv_area);
-    const __m256d zdy = _mm256_mul_pd(_mm256_sub_pd(_mm256_mul_pd(d2, fdX1), _mm256_mul_pd(d1, fdX2)), inv_area);
+    const __m256d px = _mm256_mul_pd(d1, fdY2), qx = _mm256_mul_pd(d2, fdY1);
+    const __m256d py = _mm256_mul_pd(d2, fdX1), qy = _mm256_mul_pd(d1, fdX2);
+    const __m256d nx = _mm256_blendv_pd(_mm256_sub_pd(px, qx), _mm256_sub_pd(qx, px), neg_d);
+    const __m256d ny = _mm256_blendv_pd(_mm256_sub_pd(py, qy), _mm256_sub_pd(qy, py), neg_d);
+    const __m256d zdx = _mm256_mul_pd(nx, inv_area);
+    const __m256d zdy = _mm256_mul_pd(ny, inv_area);
     const __m256i tile_mask = _mm256_set1_epi32(~(kTileSize - 1));   // (v >> kTileShift) * kTileSize
     const __m256i TXY = _mm256_sub_epi32(
         _mm256_add_epi32(_mm256_slli_epi32(_mm256_and_si256(p0, tile_mask), kSubpixelBits), ld(c.half)), xy_0);

@@ -38,7 +38,7 @@ void make_triangle(Rng& rng, int cls, const Rect& vp, const ColorView& cv, float
     double fx[3], fy[3];
     double cx, cy;
     frame_point(rng, cv, &cx, &cy);
-    const double r = cls == 0 ? rng.uniform(0.5, 6.0) : cls == 1 ? rng.uniform(10.0, 300.0) : rng.uniform(0.0, 0.01);
+    const double r = cls == 0 || cls == 7 ? rng.uniform(0.5, 6.0) : cls == 1 ? rng.uniform(10.0, 300.0) : rng.uniform(0.0, 0.01);
     for (int i = 0; i < 3; ++i) {
         fx[i] = cx + rng.uniform(-r, r);
         fy[i] = cy + rng.uniform(-r, r);
@@ -55,8 +55,12 @@ void make_triangle(Rng& rng, int cls, const Rect& vp, const ColorView& cv, float
             fy[1] = fy[0];
         }
     }
+    // Class 7: one NDC depth for the three vertices and w a power of two (z w and its
+    // division by w exact: one window depth), so the z plane's numerators are zeros of
+    // either sign, on both windings.
+    const float z_flat = cls == 7 ? static_cast<float>(rng.uniform(-1.0, 1.0)) : 0.0f;
     for (int i = 0; i < 3; ++i) {
-        const float w = static_cast<float>(std::ldexp(1.0 + rng.uniform01(), static_cast<int>(rng.next_u32() % 21u) - 10));
+        const float w = static_cast<float>(std::ldexp(cls == 7 ? 1.0 : 1.0 + rng.uniform01(), static_cast<int>(rng.next_u32() % 21u) - 10));
         float x = ndc_x(fx[i], vp), y = ndc_y(fy[i], vp);
         if (cls == 5) {   // at the fast bound |x|, |y| <= 4 w and the depth clamp |z| = w
             x = (rng.next_u32() & 1u) != 0 ? 4.0f : -4.0f;
@@ -68,6 +72,7 @@ void make_triangle(Rng& rng, int cls, const Rect& vp, const ColorView& cv, float
         if (y < -4.0f) y = -4.0f;
         float z = static_cast<float>(rng.uniform(-1.0, 1.0));
         if (cls == 5 && (rng.next_u32() & 1u) != 0) z = (rng.next_u32() & 1u) != 0 ? 1.0f : -1.0f;
+        if (cls == 7) z = z_flat;
         out[i][0] = x * w;
         out[i][1] = y * w;
         out[i][2] = z * w;
@@ -136,7 +141,7 @@ TEST_CASE("raster: set-up in lanes writes the one-triangle fast path's records")
     Rng rng(0x1a9e5u);
     Image img(96, 64);
     const std::int64_t groups = scaled_count(40000, 400);
-    constexpr int kClasses = 7;
+    constexpr int kClasses = 8;
     const std::size_t stride = pr::record_bytes(0, 0);
     std::int64_t ran = 0, mismatches = 0, accepted = 0, culled = 0, zero = 0, dropped = 0;
     std::vector<std::uint8_t> a(stride * kLanes), b(stride * kLanes);
@@ -179,7 +184,7 @@ TEST_CASE("raster: set-up in lanes writes the one-triangle fast path's records")
         zero += static_cast<std::int64_t>(sb.rejected_zero_area);
     }
     CHECK(mismatches == 0);
-    // Groups past the fast test: class 6's (about 1 in 7 groups) and no others.
+    // Groups past the fast test: class 6's (about 1 in 8 groups) and no others.
     CHECK(dropped > groups / 50);
     CHECK(dropped < groups / 4);
     if (lanes_here) {
