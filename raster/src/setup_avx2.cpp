@@ -307,8 +307,7 @@ inline bool lanes_fast(const LaneConsts& c, const LaneInput& in) noexcept {
 template <bool kBin>
 PIXLIT_LANES_INLINE LaneResult lanes_body(const LaneConsts& c, const LaneInput& in, std::uint8_t* rec0,
                                           std::size_t stride, std::uint8_t* scratch, const LaneRun* run = nullptr,
-                                          std::size_t* extra_bins = nullptr, __m256i* zero_acc = nullptr,
-                                          __m256i* culled_acc = nullptr) noexcept {
+                                          std::size_t* extra_bins = nullptr, __m256i* counts = nullptr) noexcept {
     const LanePair& q01 = in.q01;
     const LaneVertex v0 = lane_vertex(c, _mm256_castps256_ps128(q01.x), _mm256_castps256_ps128(q01.y),
                                       _mm256_castps256_ps128(q01.z), _mm256_castps256_ps128(q01.w));
@@ -324,17 +323,18 @@ PIXLIT_LANES_INLINE LaneResult lanes_body(const LaneConsts& c, const LaneInput& 
     const __m256d zero_d = _mm256_setzero_pd();
     const __m256d zero_lanes = _mm256_cmp_pd(area, zero_d, _CMP_EQ_OQ);
     const unsigned zero_area = static_cast<unsigned>(_mm256_movemask_pd(zero_lanes));
-    // A run counts its zero-area lanes in a vector (less 1 a lane: one instruction a group,
-    // where the popcount, its xor and the add were three).
-    if constexpr (kBin) *zero_acc = _mm256_sub_epi64(*zero_acc, _mm256_castpd_si256(zero_lanes));
     const __m256d neg_d = _mm256_cmp_pd(area, zero_d, _CMP_LT_OQ);
     // The face rules without branches, in the lanes (LaneSetup's masks: culled = (ccw ^
-    // front_flip ^ cull_flip) & cull_mask & ~zero_area); a run counts them in a vector too.
+    // front_flip ^ cull_flip) & cull_mask & ~zero_area).
     const __m256i culled_lanes = _mm256_andnot_si256(
         _mm256_castpd_si256(zero_lanes),
         _mm256_and_si256(_mm256_xor_si256(_mm256_castpd_si256(neg_d), ld(c.cull_flip)), ld(c.cull_mask)));
     const unsigned culled = static_cast<unsigned>(_mm256_movemask_pd(_mm256_castsi256_pd(culled_lanes)));
-    if constexpr (kBin) *culled_acc = _mm256_sub_epi64(*culled_acc, culled_lanes);
+    // A run counts the zero-area and culled lanes in a vector: less 1 in a lane's low dword
+    // where zero area, in its high dword where culled (a blend and a subtraction a group;
+    // the two popcounts, their xors, a shift and the adds were 7).
+    if constexpr (kBin)
+        *counts = _mm256_sub_epi32(*counts, _mm256_blend_epi32(_mm256_castpd_si256(zero_lanes), culled_lanes, 0xAA));
 
     // Bounds (independent of the vertex order).
     // X in the low halves, Y in the high halves: both axes an instruction.
@@ -550,8 +550,9 @@ inline void run_groups(const LaneSetup& s, LaneRun& run) noexcept {
     // The room test as rec + 4 entries <= records + room (both within the batch's space:
     // the caller's room leaves a group's worst case), the record count from rec at the end.
     const std::uint8_t* const limit = run.records + run.room;
-    // Zero-area and culled lanes, a count a lane.
-    __m256i zero_acc = _mm256_setzero_si256(), culled_acc = _mm256_setzero_si256();
+    // Zero-area lanes (low dwords) and culled ones (high dwords), a count a lane: at most a
+    // run's groups, < 2^29 (t_end < 2^31).
+    __m256i counts = _mm256_setzero_si256();
     // The groups [t0, t0 + 4 n) by their first index's pointer (t from it at the end): with t
     // as the loop's counter, GCC kept it on the stack (an add, a load and a compare a group).
     const std::size_t groups =
@@ -568,15 +569,16 @@ inline void run_groups(const LaneSetup& s, LaneRun& run) noexcept {
         std::size_t extra = 0;
         const LaneInput in = lane_input(p);
         if (!lanes_fast(*c, in)) break;
-        const LaneResult r = lanes_body<true>(*c, in, rec, stride, nullptr, &run, &extra, &zero_acc, &culled_acc);
+        const LaneResult r = lanes_body<true>(*c, in, rec, stride, nullptr, &run, &extra, &counts);
         entries += r.accepted + extra;
         rec += r.accepted * stride;
     }
     run.t = t0 + static_cast<std::int32_t>(static_cast<std::size_t>(ix - ix0) / 3u);
     run.record_count = static_cast<std::size_t>(rec - run.records) / stride;
     run.bin_entries = entries;
-    run.zero_area = lane_sum(zero_acc);
-    run.culled = lane_sum(culled_acc);
+    const __m256i lo = _mm256_and_si256(counts, _mm256_set1_epi64x(0xFFFFFFFF));
+    run.zero_area = lane_sum(lo);
+    run.culled = lane_sum(_mm256_srli_epi64(counts, 32));
 }
 
 }  // namespace
