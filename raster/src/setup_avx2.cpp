@@ -324,6 +324,24 @@ PIXLIT_LANES_INLINE LaneResult lanes_body(const LaneConsts& c, const LaneInput& 
     const __m256d zero_lanes = _mm256_cmp_pd(area, zero_d, _CMP_EQ_OQ);
     const unsigned zero_area = static_cast<unsigned>(_mm256_movemask_pd(zero_lanes));
     const __m256d neg_d = _mm256_cmp_pd(area, zero_d, _CMP_LT_OQ);
+    // The z plane through the snapped vertices right after the area, so that the differences
+    // and the depths die here (formed after the edges, GCC kept them across: 1.25 a triangle
+    // more). setup_triangle's zdx numerator d1 fdY2 - d2 fdY1 and zdy's d2 fdX1 - d1 fdX2 on the
+    // ordered vertices. From the loaded ones (d1, d2, fdX1 .. fdY2 before the swap): where
+    // vertices 1 and 2 were swapped, each numerator's two products trade places, so it is
+    // fl(q - p) for the loaded fl(p - q), the same products and subtraction (bit-identical,
+    // a zero's sign too). Two subtractions and a blend a numerator, where the ordered
+    // differences took four subtractions and conversions and the z's swap two blends.
+    const __m256d d1 = _mm256_sub_pd(v1.z, v0.z), d2 = _mm256_sub_pd(v2.z, v0.z);
+    const __m256d px = _mm256_mul_pd(d1, fdY2), qx = _mm256_mul_pd(d2, fdY1);
+    const __m256d py = _mm256_mul_pd(d2, fdX1), qy = _mm256_mul_pd(d1, fdX2);
+    const __m256d nx = _mm256_blendv_pd(_mm256_sub_pd(px, qx), _mm256_sub_pd(qx, px), neg_d);
+    const __m256d ny = _mm256_blendv_pd(_mm256_sub_pd(py, qy), _mm256_sub_pd(qy, py), neg_d);
+    // |area2| as a double: exact (see the top of the file).
+    const __m256d area_abs = _mm256_andnot_pd(_mm256_set1_pd(-0.0), area);
+    const __m256d inv_area = _mm256_div_pd(_mm256_set1_pd(1.0), area_abs);
+    const __m256d zdx = _mm256_mul_pd(nx, inv_area);
+    const __m256d zdy = _mm256_mul_pd(ny, inv_area);
     // The face rules without branches, in the lanes (LaneSetup's masks: culled = (ccw ^
     // front_flip ^ cull_flip) & cull_mask & ~zero_area).
     const __m256i culled_lanes = _mm256_andnot_si256(
@@ -401,25 +419,7 @@ PIXLIT_LANES_INLINE LaneResult lanes_body(const LaneConsts& c, const LaneInput& 
         store8(dst[2] + 64, hi);
         store8h(dst[3] + 64, hi);
     }
-    // |area2| as a double: exact (see the top of the file).
-    const __m256d area_abs = _mm256_andnot_pd(_mm256_set1_pd(-0.0), area);
-
-    // z plane through the snapped vertices, then traverse.inl's tile_plane for the tile that
-    // holds (min_x, min_y), as setup_triangle does.
-    const __m256d inv_area = _mm256_div_pd(_mm256_set1_pd(1.0), area_abs);
-    // setup_triangle's zdx numerator d1 fdY2 - d2 fdY1 and zdy's d2 fdX1 - d1 fdX2 on the
-    // ordered vertices. From the loaded ones (d1, d2, fdX1 .. fdY2 before the swap): where
-    // vertices 1 and 2 were swapped, each numerator's two products trade places, so it is
-    // fl(q - p) for the loaded fl(p - q), the same products and subtraction (bit-identical,
-    // a zero's sign too). Two subtractions and a blend a numerator, where the ordered
-    // differences took four subtractions and conversions and the z's swap two blends.
-    const __m256d d1 = _mm256_sub_pd(v1.z, v0.z), d2 = _mm256_sub_pd(v2.z, v0.z);
-    const __m256d px = _mm256_mul_pd(d1, fdY2), qx = _mm256_mul_pd(d2, fdY1);
-    const __m256d py = _mm256_mul_pd(d2, fdX1), qy = _mm256_mul_pd(d1, fdX2);
-    const __m256d nx = _mm256_blendv_pd(_mm256_sub_pd(px, qx), _mm256_sub_pd(qx, px), neg_d);
-    const __m256d ny = _mm256_blendv_pd(_mm256_sub_pd(py, qy), _mm256_sub_pd(qy, py), neg_d);
-    const __m256d zdx = _mm256_mul_pd(nx, inv_area);
-    const __m256d zdy = _mm256_mul_pd(ny, inv_area);
+    // traverse.inl's tile_plane for the tile that holds (min_x, min_y), as setup_triangle does.
     const __m256i tile_mask = _mm256_set1_epi32(~(kTileSize - 1));   // (v >> kTileShift) * kTileSize
     const __m256i TXY = _mm256_sub_epi32(
         _mm256_add_epi32(_mm256_slli_epi32(_mm256_and_si256(p0, tile_mask), kSubpixelBits), ld(c.half)), xy_0);
