@@ -385,8 +385,8 @@ PIXLIT_LANES_INLINE LaneResult lanes_body(const LaneConsts& c, const LaneInput& 
         v2.X = blend32(v2.X, X1, neg);
         v2.Y = blend32(v2.Y, Y1, neg);
     }
-    // The edges, the records' first 32 bytes and ref before the z plane: the vertices' X and
-    // Y and the edges' A and B die there (after the z plane, GCC spilled them across it).
+    // The edges, then the records' bytes 0..71 (the z plane is formed above): the vertices'
+    // X and Y and the edges die there (GCC spilled what lived across the z plane or bin_tile).
     const LaneEdge e0 = lane_edge(v0.X, v0.Y, v1.X, v1.Y);
     const LaneEdge e1 = lane_edge(v1.X, v1.Y, v2.X, v2.Y);
     const LaneEdge e2 = lane_edge(v2.X, v2.Y, v0.X, v0.Y);
@@ -419,7 +419,9 @@ PIXLIT_LANES_INLINE LaneResult lanes_body(const LaneConsts& c, const LaneInput& 
         store8(dst[2] + 64, hi);
         store8h(dst[3] + 64, hi);
     }
-    // traverse.inl's tile_plane for the tile that holds (min_x, min_y), as setup_triangle does.
+    // Bytes 32..63 right after the first 32, so that the edges' C halves, neg and small die
+    // here (stored after bin_tile and the bin counts: 2.0 a triangle more). traverse.inl's
+    // tile_plane for the tile that holds (min_x, min_y), as setup_triangle does.
     const __m256i tile_mask = _mm256_set1_epi32(~(kTileSize - 1));   // (v >> kTileShift) * kTileSize
     const __m256i TXY = _mm256_sub_epi32(
         _mm256_add_epi32(_mm256_slli_epi32(_mm256_and_si256(p0, tile_mask), kSubpixelBits), ld(c.half)), xy_0);
@@ -431,6 +433,11 @@ PIXLIT_LANES_INLINE LaneResult lanes_body(const LaneConsts& c, const LaneInput& 
     const __m128i zdx_f = _mm_castps_si128(_mm256_cvtpd_ps(_mm256_mul_pd(zdx, sub)));
     const __m128i zdy_f = _mm_castps_si128(_mm256_cvtpd_ps(_mm256_mul_pd(zdy, sub)));
 
+    // front's lanes: the ccw lanes (neg) flipped by front_flip's.
+    const __m128i front_b = _mm_xor_si128(neg, ld(c.front_flip));
+    const __m128i flags = _mm_or_si128(_mm_and_si128(front_b, ld(c.flag_front)), _mm_and_si128(small, ld(c.flag_small)));
+    const __m128i F = _mm_packs_epi32(flags, e1.hi), G = _mm_packs_epi32(e0.hi, e2.hi);
+    store_rows8(dst, e0.lo, e1.lo, e2.lo, zt_f, zdx_f, zdy_f, _mm_unpacklo_epi16(F, G), _mm_unpackhi_epi16(F, G), 32);
     // bin_tile as setup_triangle forms it: the tile of a record whose bounds lie in one,
     // else kBinManyTiles (the compares' all-ones lanes select the index).
     const __m256i t0 = _mm256_srai_epi32(p0, kTileShift);
@@ -456,11 +463,6 @@ PIXLIT_LANES_INLINE LaneResult lanes_body(const LaneConsts& c, const LaneInput& 
         ++tc[static_cast<std::uint32_t>(_mm_extract_epi32(at, 2))];
         ++tc[static_cast<std::uint32_t>(_mm_extract_epi32(at, 3))];
     }
-    // front's lanes: the ccw lanes (neg) flipped by front_flip's.
-    const __m128i front_b = _mm_xor_si128(neg, ld(c.front_flip));
-    const __m128i flags = _mm_or_si128(_mm_and_si128(front_b, ld(c.flag_front)), _mm_and_si128(small, ld(c.flag_small)));
-    const __m128i F = _mm_packs_epi32(flags, e1.hi), G = _mm_packs_epi32(e0.hi, e2.hi);
-    store_rows8(dst, e0.lo, e1.lo, e2.lo, zt_f, zdx_f, zdy_f, _mm_unpacklo_epi16(F, G), _mm_unpackhi_epi16(F, G), 32);
 
     {
         // Bytes 96..127 as four 64-bit rows (bin_tile | w_min, the z plane's p0, dx, dy) in one
