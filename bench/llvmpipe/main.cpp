@@ -653,20 +653,16 @@ int main(int argc, char** argv) {
                         const double p_cpu = pixels / median(pc) / 1e6, p_wall = pixels / median(pw) / 1e6;
                         char where[96];
                         std::snprintf(where, sizeof where, "%s %s", sc.name, filter_label(filter));
-                        if (lp_cov < kMinCoveredShare || el.rmse > kMaxSaneRmse) {
+                        const auto check_sane = [&](const char* who, double cov, double rmse) {
+                            if (cov >= kMinCoveredShare && rmse <= kMaxSaneRmse) return;
                             sane = false;
                             char m[200];
-                            std::snprintf(m, sizeof m, "%s: Mesa's image covers %.1f %% of the pixels, RMSE %.2f\n",
-                                          where, 100.0 * lp_cov, el.rmse);
+                            std::snprintf(m, sizeof m, "%s: %s image covers %.1f %% of the pixels, RMSE %.2f\n", where,
+                                          who, 100.0 * cov, rmse);
                             problems += m;
-                        }
-                        if (px_cov < kMinCoveredShare || ep.rmse > kMaxSaneRmse) {
-                            sane = false;
-                            char m[200];
-                            std::snprintf(m, sizeof m, "%s: pixlit's image covers %.1f %% of the pixels, RMSE %.2f\n",
-                                          where, 100.0 * px_cov, ep.rmse);
-                            problems += m;
-                        }
+                        };
+                        check_sane("Mesa's", lp_cov, el.rmse);
+                        check_sane("pixlit's", px_cov, ep.rmse);
                         if (!json)
                             std::printf("%-9s %-9s | %9.1f %9.1f | %9.1f %9.1f | %6.2f %6.2f | %4d %7.3f %9.3f | %4d %7.3f "
                                         "%9.3f\n",
