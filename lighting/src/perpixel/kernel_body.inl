@@ -890,11 +890,11 @@ struct PerPixelShader {
 
     template <class B>
     void finish_float(const B& in, F pri[3], F sec[3], Out& out) const {
-        for (int c = 0; c < 3; ++c) {
-            pri[c] = clamp01(pri[c]);
-            sec[c] = clamp01(sec[c]);
-        }
         if constexpr (has(pl::kFeatBaseTexture)) {
+            for (int c = 0; c < 3; ++c) {
+                pri[c] = clamp01(pri[c]);
+                sec[c] = clamp01(sec[c]);
+            }
             F tex[4];
             fetch<4>(*u, u->base_texture, u->base_texture_dims, u->base_texture_mips, in, tex, kMagnifiesBaseTexture);
             const F k = splat(1.0f / 255.0f);
@@ -908,11 +908,16 @@ struct PerPixelShader {
             simd::store(out.b, clamp01(pri[2]));
             simd::store(out.a, clamp01(alpha));
         } else {
-            // clamp01 gives +0..1, never NaN or -0 (max(a, b) is a > b ? a : b on every ISA),
-            // so the sum of two is +0..2 and its max(x, 0) returns it unchanged: only the
-            // minimum remains. alpha's clamp is prepare()'s (alpha_clamped): the same lane
-            // operations on the same uniform.
-            for (int c = 0; c < 3; ++c) pri[c] = simd::min(pri[c] + sec[c], splat(1.0f));
+            // The stored value is min(clamp01(p) + clamp01(s), 1), formed as
+            // min(max(p, 0) + max(s, 0), 1): the same float. max(x, 0) is +0..+inf, never NaN
+            // or -0 (max(a, b) is a > b ? a : b on every ISA), so the sum is never NaN and a
+            // max of the sum is not needed. Where both maxima are <= 1 their minima with 1
+            // return them unchanged; where one is > 1 the original sum is >= 1 and the new one
+            // > 1 (round to nearest is monotone, the other term >= +0), and both give 1.
+            // alpha's clamp is prepare()'s (alpha_clamped): the same lane operations on the
+            // same uniform.
+            for (int c = 0; c < 3; ++c)
+                pri[c] = simd::min(simd::max(pri[c], splat(0.0f)) + simd::max(sec[c], splat(0.0f)), splat(1.0f));
             simd::store(out.r, pri[0]);
             simd::store(out.g, pri[1]);
             simd::store(out.b, pri[2]);
