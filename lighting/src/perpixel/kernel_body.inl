@@ -48,6 +48,10 @@ inline F dot(const V3& a, const V3& b) { return (a.x * b.x + a.y * b.y) + a.z * 
 inline V3 add(const V3& a, const V3& b) { return {a.x + b.x, a.y + b.y, a.z + b.z}; }
 inline V3 scale(const V3& a, F s) { return {a.x * s, a.y * s, a.z * s}; }
 inline F clamp01(F x) { return simd::min(simd::max(x, splat(0.0f)), splat(1.0f)); }
+// select(m, x, 0) as the bits of x and the mask: the same floats, since masks are canonical
+// (every lane all-ones or all-zeros). GCC turns the blend with zero into a sign test of the
+// mask (vpcmpgtd) and an and: one lane operation less per vector.
+inline F zero_unless(M m, F x) { return simd::as_f32(simd::as_i32(x) & simd::as_i32(m)); }
 inline V3 load_v3(const Block& in, std::int32_t slot) {
     const std::size_t s = static_cast<std::size_t>(slot);
     return {simd::load_f32(in.v[s]), simd::load_f32(in.v[s + 1]), simd::load_f32(in.v[s + 2])};
@@ -1099,7 +1103,7 @@ struct PerPixelShader {
                 else h = half_vector(uu, l, view);
                 const F ndh = simd::max(kDeferN ? dot(n, h) * n_inv : dot(n, h), splat(0.0f));
                 F sp = pow_uniform(ndh, uu.shininess, uu.shininess_int);
-                sp = simd::select(ndl > splat(0.0f), (ss_one ? sp : sp * ss) * att, splat(0.0f));
+                sp = zero_unless(ndl > splat(0.0f), (ss_one ? sp : sp * ss) * att);
                 // The first light's term is sec's value: 0 + x differs from x only for
                 // x = -0, which finish_float's clamp (max(x, 0)) turns into +0 either way,
                 // so the bytes and the clamped floats are the same.
