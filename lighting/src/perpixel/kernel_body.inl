@@ -604,6 +604,49 @@ inline constexpr bool kSimdTu = true;
 inline constexpr bool kSimdTu = false;
 #endif
 
+// Per-draw floats that the float shader reads on every block (the base colour, each light's
+// direction, colour products and constant half vector), stored by prepare() as kN copies: a
+// block reads each with a plain vector load per half, which GCC folds into the arithmetic as
+// a memory operand, where splat() costs a broadcast instruction of its own (the colour stores
+// may alias the uniforms, so nothing stays in a register across blocks). The two halves of a
+// pair read separate copies: one load with two uses would stay an instruction. The same
+// floats as splat(), so the same bits. SIMD TUs only: the scalar kernel (bare metal) splats
+// and keeps no copies.
+struct LaneUniform {
+    alignas(32) float v[kSimdTu ? kN : 1];
+};
+// Rows: base[0..2], then per light i at kLaneLight + kLaneLightRows i: position_eye[0..2],
+// ambient, diffuse, specular, half_eye[i] (3 each).
+inline constexpr int kLaneLight = 3, kLaneLightRows = 15;
+inline constexpr int kLaneRows = kLaneLight + kLaneLightRows * pl::kMaxPerPixelLights;
+struct PreparedUniforms : pl::KernelUniforms {
+    LaneUniform lane[kSimdTu ? kLaneRows : 1];
+};
+// Row r of the copies (SIMD TUs), else scalar as splat().
+PIXLIT_SIMD_INLINE F lane_uniform(const PreparedUniforms& pu, int row, float scalar) {
+    if constexpr (kSimdTu) return simd::load_f32(pu.lane[row].v);
+    else return splat(scalar);
+}
+inline void prepare_lanes(PreparedUniforms& pu) {
+    if constexpr (kSimdTu) {
+        const auto fill = [&](int row, float x) {
+            for (float& e : pu.lane[row].v) e = x;
+        };
+        for (int c = 0; c < 3; ++c) fill(c, pu.base[c]);
+        for (int i = 0; i < pl::kMaxPerPixelLights; ++i) {
+            const pl::KernelLight& lt = pu.light[i];
+            const int r = kLaneLight + kLaneLightRows * i;
+            for (int c = 0; c < 3; ++c) {
+                fill(r + c, lt.position_eye[c]);
+                fill(r + 3 + c, lt.ambient[c]);
+                fill(r + 6 + c, lt.diffuse[c]);
+                fill(r + 9 + c, lt.specular[c]);
+                fill(r + 12 + c, pu.half_eye[i][c]);
+            }
+        }
+    }
+}
+
 // row_facts' bit for a texture whose covered lanes all read level 0 on the box.
 inline constexpr std::uint32_t kMagnifiesNormalMap = 1u, kMagnifiesBaseTexture = 2u;
 // row_facts' bit for directional light i (texel matrix) whose self-shadow test saturates on
@@ -784,7 +827,7 @@ struct PerPixelShader {
     // p_eye is a varying only where a light is positional or the viewer is local.
     static constexpr bool kNeedsPosition = K.positional_mask != 0 || (K.features & pl::kFeatLocalViewer) != 0;
 
-    const pl::KernelUniforms* u;
+    const PreparedUniforms* u;
 
     // The eye-space half vector of light i is a per-draw constant for a directional light and
     // an infinite viewer (texel matrix): formed once here, by the same lane operations the
@@ -797,7 +840,7 @@ struct PerPixelShader {
                                         : renorm<K.rung>(uu, add(l, view));
     }
     // Per-draw constants of the uniforms (draw_variant runs it on its copy).
-    static void prepare(pl::KernelUniforms& uu) {
+    static void prepare(PreparedUniforms& uu) {
         uu.shininess_int = integer_exponent(uu.shininess);
         uu.normal_map_dims = tex_dims(uu.normal_map);
         uu.base_texture_dims = tex_dims(uu.base_texture);
@@ -819,6 +862,7 @@ struct PerPixelShader {
                 for (int c = 0; c < 3; ++c) uu.half_eye[i][c] = tmp[c][0];
             }
         }
+        prepare_lanes(uu);
     }
 
     // kSelfShadowSaturated bits of the lights whose self-shadow test passes on the whole box,
@@ -1009,10 +1053,12 @@ struct PerPixelShader {
             view = renorm<K.rung>(uu, load_v3(in, kLay.view));
         }
 
-        F pri[3] = {splat(uu.base[0]), splat(uu.base[1]), splat(uu.base[2])};
+        const PreparedUniforms& pu = *u;
+        F pri[3] = {lane_uniform(pu, 0, uu.base[0]), lane_uniform(pu, 1, uu.base[1]), lane_uniform(pu, 2, uu.base[2])};
         F sec[3] = {splat(0.0f), splat(0.0f), splat(0.0f)};
         for (int i = 0; i < K.light_count; ++i) {
             const pl::KernelLight& lt = uu.light[i];
+            const int lr = kLaneLight + kLaneLightRows * i;
             V3 l;
             F att = splat(1.0f);
             if constexpr (kTm) {
@@ -1043,7 +1089,8 @@ struct PerPixelShader {
                         att = load_v(in, kLay.atten[i]);
                     }
                 } else {
-                    l = {splat(lt.position_eye[0]), splat(lt.position_eye[1]), splat(lt.position_eye[2])};
+                    l = {lane_uniform(pu, lr, lt.position_eye[0]), lane_uniform(pu, lr + 1, lt.position_eye[1]),
+                         lane_uniform(pu, lr + 2, lt.position_eye[2])};
                 }
             } else {
                 l = renorm<K.rung>(uu, load_v3(in, kLay.light[i]));
@@ -1094,12 +1141,15 @@ struct PerPixelShader {
             }
             if (!ss_one) lit = lit * ss;
             for (int c = 0; c < 3; ++c)
-                pri[c] = pri[c] + att * (splat(lt.ambient[c]) + lit * splat(lt.diffuse[c]));
+                pri[c] = pri[c] + att * (lane_uniform(pu, lr + 3 + c, lt.ambient[c]) +
+                                         lit * lane_uniform(pu, lr + 6 + c, lt.diffuse[c]));
             if constexpr (has(pl::kFeatSpecular)) {
                 // H is formed per pixel from the (renormalised) L and V; with rung none it is
                 // normalised exactly, since it is not an interpolated vector here.
                 V3 h;
-                if (constant_half(i)) h = {splat(uu.half_eye[i][0]), splat(uu.half_eye[i][1]), splat(uu.half_eye[i][2])};
+                if (constant_half(i))
+                    h = {lane_uniform(pu, lr + 12, uu.half_eye[i][0]), lane_uniform(pu, lr + 13, uu.half_eye[i][1]),
+                         lane_uniform(pu, lr + 14, uu.half_eye[i][2])};
                 else h = half_vector(uu, l, view);
                 const F ndh = simd::max(kDeferN ? dot(n, h) * n_inv : dot(n, h), splat(0.0f));
                 F sp = pow_uniform(ndh, uu.shininess, uu.shininess_int);
@@ -1107,7 +1157,10 @@ struct PerPixelShader {
                 // The first light's term is sec's value: 0 + x differs from x only for
                 // x = -0, which finish_float's clamp (max(x, 0)) turns into +0 either way,
                 // so the bytes and the clamped floats are the same.
-                for (int c = 0; c < 3; ++c) sec[c] = i == 0 ? sp * splat(lt.specular[c]) : sec[c] + sp * splat(lt.specular[c]);
+                for (int c = 0; c < 3; ++c) {
+                    const F spec = lane_uniform(pu, lr + 9 + c, lt.specular[c]);
+                    sec[c] = i == 0 ? sp * spec : sec[c] + sp * spec;
+                }
             }
         }
         finish_float(in, pri, sec, out);

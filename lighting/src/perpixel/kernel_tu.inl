@@ -22,7 +22,8 @@ template <::pixlit::lighting::VariantCode C>
     for (int i = 0; i < pl::kMaxPerPixelLights; ++i)
         same = same && lay.light[i] == kLay.light[i] && lay.atten[i] == kLay.atten[i];
     if (!same) return ::pixlit::Status::invalid_value;
-    pl::KernelUniforms local = u;
+    pp_kernel::PreparedUniforms local;
+    static_cast<pl::KernelUniforms&>(local) = u;
     Plain::prepare(local);
     constexpr bool kTextured = (Plain::K.features & (pl::kFeatNormalMap | pl::kFeatBaseTexture)) != 0;
     const bool mipped = (Plain::has(pl::kFeatNormalMap) && local.normal_map_mips.count > 1) ||
