@@ -443,6 +443,10 @@ struct RowBlocks {
     const std::uint8_t* depth_pf = nullptr;   // depth bytes of (rx0, py), or null
     std::ptrdiff_t color_stride = 0, color_bytes = 0, depth_bytes = 0;
     std::int32_t pf_end = 0;
+    // Lines fetched by earlier chunks of this tile (their rows [pf_y0, pf_y1) of the frame
+    // columns [pf_x0, pf_x1), depth touched or prefetched, colour prefetched): a chunk whose
+    // prefetches all fall inside it issues none. Empty at the tile's start (rx1 > 0).
+    std::int32_t pf_x0 = 0, pf_x1 = 0, pf_y0 = 0, pf_y1 = 0;
     // Paint passes only (uniform-colour shaders into 32-bit colour): the colour bytes of
     // (bx_begin, py) (advanced per call), the packed colour as stored, lanes painted so far.
     std::uint8_t* color = nullptr;
@@ -671,7 +675,27 @@ inline std::uint64_t depth_rows_n(RowBlocks& r, RowMasks& out) {
     const std::uint8_t* color_pf = r.color_pf;
     const std::uint8_t* depth_pf = r.depth_pf;
     const std::ptrdiff_t color_stride = r.color_stride, color_bytes = r.color_bytes, depth_bytes = r.depth_bytes;
-    const std::int32_t py0 = r.py, rows = r.rows, pf_end = r.pf_end, tile_y = r.tile_y;
+    const std::int32_t py0 = r.py, rows = r.rows, tile_y = r.tile_y;
+    // The rows this chunk would prefetch, [py0 + kPrefetchRows, pf_hi): none when an earlier
+    // chunk of the tile fetched them (a quad's second triangle has the first one's box, so
+    // its lines are cached already). Only the prefetches change, never a byte drawn.
+#if defined(__GNUC__)
+    std::int32_t pf_end = r.pf_end;
+    if (pf_end > py0) {
+        const std::int32_t ahead = py0 + rows + kPrefetchRows;
+        const std::int32_t pf_hi = ahead < pf_end ? ahead : pf_end;
+        if (rx0 >= r.pf_x0 && rx1 <= r.pf_x1 && py0 >= r.pf_y0 && pf_hi <= r.pf_y1) {
+            pf_end = py0;
+        } else if (rx0 == r.pf_x0 && rx1 == r.pf_x1 && py0 >= r.pf_y0 && py0 <= r.pf_y1) {
+            r.pf_y1 = pf_hi;   // the next chunk of the same columns
+        } else {
+            r.pf_x0 = rx0;
+            r.pf_x1 = rx1;
+            r.pf_y0 = py0;
+            r.pf_y1 = pf_hi;
+        }
+    }
+#endif
     std::uint32_t* const out_cover = out.cover;
     std::uint32_t* const out_pass = out.pass;
     float* const out_z = out.z;
