@@ -616,7 +616,7 @@ struct BoolTag {
 // the common case: a mesh triangle's diagonal crossing the tile), 3 tests all three. The
 // masks are the same (the dead edges' constant is positive), with 2 ORs, 4 adds and the row
 // state of two edges less per block and row in the first.
-template <DepthKind DK, int F, int Live, bool Paint>
+template <DepthKind DK, int F, int Live, bool Paint, bool StoreZ = true>
 inline std::uint64_t depth_rows_n(RowBlocks& r, RowMasks& out) {
     constexpr bool Edges = Live > 0;
     constexpr std::ptrdiff_t kDepthBytes = DK == DepthKind::d16 ? 2 : 4;
@@ -763,6 +763,7 @@ inline std::uint64_t depth_rows_n(RowBlocks& r, RowMasks& out) {
         std::uint32_t* const cov = out_cover + row * nb;
         std::uint32_t* const pas = out_pass + row * nb;
         float* const zo = out_z + row * nb * kN;
+        (void)zo;
 
         const auto general = [&](std::int32_t b) PIXLIT_RASTER_LAMBDA_INLINE {
             const std::int32_t bx = bx_begin + b * kN;
@@ -786,7 +787,7 @@ inline std::uint64_t depth_rows_n(RowBlocks& r, RowMasks& out) {
             }
             simd::F32 z = zrow + simd::load_f32(zx + b * kN);
             z = simd::max(simd::min(z, zmax), zmin);
-            if constexpr (!Paint) simd::store(zo + b * kN, z);
+            if constexpr (!Paint && StoreZ) simd::store(zo + b * kN, z);
             const bool full = b >= full_b0 && b < full_b1;
             simd::M32 pass = cover;
             if constexpr (DK != DepthKind::none) {
@@ -842,7 +843,7 @@ inline std::uint64_t depth_rows_n(RowBlocks& r, RowMasks& out) {
                 if constexpr (!Paint) cov[bi] = mask;
                 simd::F32 z = zrow + simd::load_f32(zx + bi * kN);
                 z = simd::max(simd::min(z, zmax), zmin);
-                if constexpr (!Paint) simd::store(zo + bi * kN, z);
+                if constexpr (!Paint && StoreZ) simd::store(zo + bi * kN, z);
                 simd::M32 pass = cover;
                 if constexpr (DK != DepthKind::none) {
                     const std::uint32_t before = mask;
@@ -897,15 +898,15 @@ inline std::uint64_t depth_rows_n(RowBlocks& r, RowMasks& out) {
 
 // Pass 1 for the rows of one chunk (depth_rows_n): Edges false for no live edge, true for
 // one to three (one copy for all where PIXLIT_RASTER_SPECIALIZE is 0: code size).
-template <DepthKind DK, int F, bool Edges, bool Paint = false>
+template <DepthKind DK, int F, bool Edges, bool Paint = false, bool StoreZ = true>
 inline std::uint64_t depth_rows(RowBlocks& r, RowMasks& out) {
     if constexpr (!Edges) {
-        return depth_rows_n<DK, F, 0, Paint>(r, out);
+        return depth_rows_n<DK, F, 0, Paint, StoreZ>(r, out);
     } else {
 #if PIXLIT_RASTER_SPECIALIZE
-        if (r.live == 1) return depth_rows_n<DK, F, 1, Paint>(r, out);
+        if (r.live == 1) return depth_rows_n<DK, F, 1, Paint, StoreZ>(r, out);
 #endif
-        return depth_rows_n<DK, F, 3, Paint>(r, out);
+        return depth_rows_n<DK, F, 3, Paint, StoreZ>(r, out);
     }
 }
 
@@ -1479,45 +1480,51 @@ struct DepthRowsFns {
 #define PIXLIT_RASTER_SMALL_BOXES 1
 #endif
 
-template <DepthKind DK, int F, bool Paint>
+// StoreZ false: the shader reads no fragment z (kReadsDepthW false), so depth_rows stores
+// none to RowMasks::z (two stores a 16-lane block), which pass 2 then never reads. The small
+// boxes' pass stores it either way.
+template <DepthKind DK, int F, bool Paint, bool StoreZ = true>
 inline DepthRowsFns depth_rows_fns() {
 #if PIXLIT_RASTER_SPECIALIZE && PIXLIT_RASTER_SMALL_BOXES
     SmallRunFn run = nullptr;
     if constexpr (Paint) run = &small_paint_run<DK, F>;
-    return DepthRowsFns{{&depth_rows<DK, F, false, Paint>, &depth_rows<DK, F, true, Paint>}, &small_rows<DK, F, Paint>, run};
+    return DepthRowsFns{{&depth_rows<DK, F, false, Paint, StoreZ>, &depth_rows<DK, F, true, Paint, StoreZ>},
+                        &small_rows<DK, F, Paint>, run};
 #elif PIXLIT_RASTER_SPECIALIZE
-    return DepthRowsFns{{&depth_rows<DK, F, false, Paint>, &depth_rows<DK, F, true, Paint>}, nullptr, nullptr};
+    return DepthRowsFns{{&depth_rows<DK, F, false, Paint, StoreZ>, &depth_rows<DK, F, true, Paint, StoreZ>}, nullptr,
+                        nullptr};
 #else
     // One copy: the edge-testing pass also serves triangles with no live edge and small ones.
-    return DepthRowsFns{{&depth_rows<DK, F, true, Paint>, &depth_rows<DK, F, true, Paint>}, nullptr, nullptr};
+    return DepthRowsFns{{&depth_rows<DK, F, true, Paint, StoreZ>, &depth_rows<DK, F, true, Paint, StoreZ>}, nullptr,
+                        nullptr};
 #endif
 }
 
-template <DepthKind DK, bool Paint>
+template <DepthKind DK, bool Paint, bool StoreZ = true>
 inline DepthRowsFns depth_rows_for(pr::DepthFunc f) {
 #if !PIXLIT_RASTER_SPECIALIZE
     (void)f;
 #else
     switch (f) {
-        case pr::DepthFunc::less: return depth_rows_fns<DK, static_cast<int>(pr::DepthFunc::less), Paint>();
-        case pr::DepthFunc::lequal: return depth_rows_fns<DK, static_cast<int>(pr::DepthFunc::lequal), Paint>();
+        case pr::DepthFunc::less: return depth_rows_fns<DK, static_cast<int>(pr::DepthFunc::less), Paint, StoreZ>();
+        case pr::DepthFunc::lequal: return depth_rows_fns<DK, static_cast<int>(pr::DepthFunc::lequal), Paint, StoreZ>();
         default: break;
     }
 #endif
-    return depth_rows_fns<DK, kDynamicFunc, Paint>();
+    return depth_rows_fns<DK, kDynamicFunc, Paint, StoreZ>();
 }
 
 // The pass-1 functions of a job (chosen once per tile: no format or function switch in
 // any loop).
-template <bool Paint = false>
+template <bool Paint = false, bool StoreZ = true>
 inline DepthRowsFns depth_rows_for(const pr::TileJob& job) {
-    if (!job.has_depth) return depth_rows_fns<DepthKind::none, kDynamicFunc, Paint>();
+    if (!job.has_depth) return depth_rows_fns<DepthKind::none, kDynamicFunc, Paint, StoreZ>();
     switch (job.depth.format) {
-        case ::pixlit::DepthFormat::d16: return depth_rows_for<DepthKind::d16, Paint>(job.depth_func);
-        case ::pixlit::DepthFormat::d32: return depth_rows_for<DepthKind::d32, Paint>(job.depth_func);
-        case ::pixlit::DepthFormat::f32: return depth_rows_for<DepthKind::f32, Paint>(job.depth_func);
+        case ::pixlit::DepthFormat::d16: return depth_rows_for<DepthKind::d16, Paint, StoreZ>(job.depth_func);
+        case ::pixlit::DepthFormat::d32: return depth_rows_for<DepthKind::d32, Paint, StoreZ>(job.depth_func);
+        case ::pixlit::DepthFormat::f32: return depth_rows_for<DepthKind::f32, Paint, StoreZ>(job.depth_func);
     }
-    return depth_rows_fns<DepthKind::none, kDynamicFunc, Paint>();
+    return depth_rows_fns<DepthKind::none, kDynamicFunc, Paint, StoreZ>();
 }
 
 // Shaders whose every covered lane gets one colour may say so (an optional, additive part of
@@ -2038,8 +2045,9 @@ void rasterize_tile(const Shader& shader, const pr::TileJob& job, pr::RasterStat
         if (!paint && job.fixed_count != FixedCount<Shader>::value) return;
     }
     DepthRowsFns depth_fns;
-    if constexpr (kCanPaint) depth_fns = paint ? depth_rows_for<true>(job) : depth_rows_for<false>(job);
-    else depth_fns = depth_rows_for<false>(job);
+    constexpr bool kStoreZ = ReadsDepthW<Shader>::value;
+    if constexpr (kCanPaint) depth_fns = paint ? depth_rows_for<true>(job) : depth_rows_for<false, kStoreZ>(job);
+    else depth_fns = depth_rows_for<false, kStoreZ>(job);
     const SmallRowsFn small_pass = depth_fns.small;
     const SmallRunFn small_run = depth_fns.small_run;
     (void)small_run;
