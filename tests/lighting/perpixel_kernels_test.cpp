@@ -9,6 +9,8 @@
 #include <string>
 #include <vector>
 
+#include <glm/gtc/matrix_transform.hpp>
+
 #include "perpixel_render_util.h"
 #include "pixlit/config.h"
 #include "pixlit/lighting/sampling.h"
@@ -191,6 +193,36 @@ TEST_CASE("trilinear near lod 0: the SIMD kernels' per-chunk magnification proof
     const std::int32_t sizes[][2] = {{640, 360}, {800, 450}, {960, 540}};
     for (const auto& wh : sizes) {
         MippedQuad q(demo::QuadScene::dir, wh[0], wh[1]);
+        for (pl::Path path : {pl::Path::texel_matrix, pl::Path::surface_local}) {
+            pl::RenderOptions o = trilinear(path);
+            Image base;
+            if (!pixlit_test::pp::render_checked(q.s.scene, o, &base, wh[0], wh[1])) continue;
+            for (pixlit::Isa isa : {pixlit::Isa::sse2, pixlit::Isa::avx2, pixlit::Isa::neon}) {
+                if (!pixlit::isa_supported(isa)) continue;
+                o.isa = isa;
+                const Image other = pixlit_test::pp::render_image(q.s.scene, o, wh[0], wh[1]);
+                REQUIRE(other.status == pixlit::Status::ok);
+                CAPTURE(wh[0]);
+                CAPTURE(static_cast<int>(path));
+                CAPTURE(static_cast<int>(isa));
+                CHECK(compare(other, base).max_diff == 0);
+            }
+        }
+    }
+}
+
+// quad-dir faces the eye, so its lod is the same on every pixel and every SIMD block sits
+// on one level (fetch_float_blend's uniform path). Tilted away from the eye the lod grows
+// from the near edge to the far one, so some blocks straddle two levels (the general path
+// that samples every level from the block's lowest to its highest + 1: 112 of the 11,184
+// AVX2 texel-matrix blocks of this test, counted with callgrind). Either way each lane's
+// bytes must be scalar's, whose one-lane blocks never straddle.
+TEST_CASE("trilinear on a tilted quad: blocks across a level boundary give scalar's bytes") {
+    const std::int32_t sizes[][2] = {{320, 180}, {128, 96}, {16, 12}, {8, 6}};
+    for (const auto& wh : sizes) {
+        MippedQuad q(demo::QuadScene::dir, wh[0], wh[1]);
+        q.s.objects[0].model = glm::rotate(glm::mat4(1.0f), 0.9f, glm::vec3(1.0f, 0.0f, 0.0f)) *
+                               glm::scale(glm::mat4(1.0f), glm::vec3(1.05f));
         for (pl::Path path : {pl::Path::texel_matrix, pl::Path::surface_local}) {
             pl::RenderOptions o = trilinear(path);
             Image base;

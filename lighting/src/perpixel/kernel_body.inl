@@ -537,6 +537,25 @@ Texels<NC> fetch_float_blend(const pl::KernelMips& m, std::uint32_t mask, const 
     const I d = simd::trunc_i32(fl);   // 0 on lanes that do not minify (lod = 0 there)
     alignas(32) std::int32_t dl[kN];
     simd::store(dl, d);
+    constexpr std::size_t kNc = static_cast<std::size_t>(NC);
+    // Every covered lane on one level d0 (the common case: the level changes along a few
+    // lines of the screen): the general loop below would sample d0 and d0 + 1 and select
+    // them for every covered lane, so the two samples are its lo and hi on those lanes, the
+    // same bits without the selects (uncovered lanes take any level). mask != 0 here.
+    const std::int32_t d0 = dl[__builtin_ctz(mask)];
+    // One Texels for both paths (returned in place: a second one went through the stack).
+    Texels<NC> out;
+    if ((simd::movemask(d == splat_i(d0)) & mask) == mask) {
+        F hi[kNc];
+        bilinear_float<NC>(m.level[static_cast<std::size_t>(d0)], u, v, out.c);
+        if (d0 < top) {
+            bilinear_float<NC>(m.level[static_cast<std::size_t>(d0 + 1)], u, v, hi);
+        } else {
+            for (int c = 0; c < NC; ++c) hi[c] = splat(0.0f);
+        }
+        for (int c = 0; c < NC; ++c) out.c[c] = out.c[c] + (hi[c] - out.c[c]) * frac;
+        return out;
+    }
     std::int32_t dmin = top, dmax = 0;
     for (std::size_t i = 0; i < static_cast<std::size_t>(kN); ++i) {
         if (((mask >> i) & 1u) == 0) continue;
@@ -545,7 +564,6 @@ Texels<NC> fetch_float_blend(const pl::KernelMips& m, std::uint32_t mask, const 
     }
     if (dmin > dmax) dmin = dmax;
     const std::int32_t last = dmax + 1 < top ? dmax + 1 : top;
-    constexpr std::size_t kNc = static_cast<std::size_t>(NC);
     F lo[kNc], hi[kNc];
     for (int c = 0; c < NC; ++c) lo[c] = hi[c] = splat(0.0f);
     for (std::int32_t level = dmin; level <= last; ++level) {
@@ -558,7 +576,6 @@ Texels<NC> fetch_float_blend(const pl::KernelMips& m, std::uint32_t mask, const 
         }
     }
     // frac is 0 where d is the last level or the lane magnifies: lo + (hi - lo) * 0 = lo.
-    Texels<NC> out;
     for (int c = 0; c < NC; ++c) out.c[c] = lo[c] + (hi[c] - lo[c]) * frac;
     return out;
 }
