@@ -465,6 +465,39 @@ template <int NC>
 PIXLIT_SIMD_INLINE void bilinear_float(const pl::KernelTexture& t, F u, F v, F* out) {
     bilinear_float<NC>(t, tex_dims(t), u, v, out);
 }
+// Trilinear's second level: its bilinear value s of each channel blended into io as
+// io + (s - io) * frac, the blend of each half right after that half's taps, so that the
+// first level's values (io) and this level's eight tap vectors are not all live at once
+// (GCC spilled the weights of both halves). The same lane operations as bilinear_float then
+// the blend: the same bits.
+template <int NC, class IV, class FV>
+PIXLIT_SIMD_INLINE void blend_taps(IV t00, IV t10, IV t01, IV t11, FV fx, FV fy, const FV& frac, FV* io) {
+    if constexpr (kPaired) {
+        simd1::F32 s[static_cast<std::size_t>(NC)];
+        bilinear_taps1<NC>(t00.lo, t10.lo, t01.lo, t11.lo, fx.lo, fy.lo, s);
+        for (int c = 0; c < NC; ++c) io[c].lo = io[c].lo + (s[c] - io[c].lo) * frac.lo;
+        bilinear_taps1<NC>(t00.hi, t10.hi, t01.hi, t11.hi, fx.hi, fy.hi, s);
+        for (int c = 0; c < NC; ++c) io[c].hi = io[c].hi + (s[c] - io[c].hi) * frac.hi;
+    } else {
+        FV s[static_cast<std::size_t>(NC)];
+        bilinear_taps1<NC>(t00, t10, t01, t11, fx, fy, s);
+        for (int c = 0; c < NC; ++c) io[c] = io[c] + (s[c] - io[c]) * frac;
+    }
+}
+template <int NC>
+PIXLIT_SIMD_INLINE void bilinear_blend_float(const pl::KernelTexture& t, F u, F v, const F& frac, F* io) {
+    const pl::KernelTexDims d = tex_dims(t);
+    const std::int32_t* base = texel_base(t);
+    I x0, x1, y0, y1;
+    F fx, fy;
+    wrap_bilinear(u, d.width_f, d.width, x0, x1, fx);
+    wrap_bilinear(v, d.height_f, d.height, y0, y1, fy);
+    I r0, r1;
+    row_offsets(y0, y1, d.stride_texels, d.row_end, r0, r1);
+    I t00, t10, t01, t11;
+    gather_taps(base, r0, r1, x0, x1, d.width, d.last_x, t00, t10, t01, t11);
+    blend_taps<NC>(t00, t10, t01, t11, fx, fy, frac, io);
+}
 
 // RGBA in [0, 255] as floats (nearest or bilinear on level 0; trilinear without
 // derivatives reads as bilinear). Forced inline: GCC kept it inline at 8 lanes but not with
@@ -546,14 +579,12 @@ Texels<NC> fetch_float_blend(const pl::KernelMips& m, std::uint32_t mask, const 
     // One Texels for both paths (returned in place: a second one went through the stack).
     Texels<NC> out;
     if ((simd::movemask(d == splat_i(d0)) & mask) == mask) {
-        F hi[kNc];
         bilinear_float<NC>(m.level[static_cast<std::size_t>(d0)], u, v, out.c);
         if (d0 < top) {
-            bilinear_float<NC>(m.level[static_cast<std::size_t>(d0 + 1)], u, v, hi);
+            bilinear_blend_float<NC>(m.level[static_cast<std::size_t>(d0 + 1)], u, v, frac, out.c);
         } else {
-            for (int c = 0; c < NC; ++c) hi[c] = splat(0.0f);
+            for (int c = 0; c < NC; ++c) out.c[c] = out.c[c] + (splat(0.0f) - out.c[c]) * frac;
         }
-        for (int c = 0; c < NC; ++c) out.c[c] = out.c[c] + (hi[c] - out.c[c]) * frac;
         return out;
     }
     std::int32_t dmin = top, dmax = 0;
