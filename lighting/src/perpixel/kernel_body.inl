@@ -531,22 +531,16 @@ PIXLIT_SIMD_INLINE F mip_rho2(const pl::KernelTexture& t, const B& in, std::int3
 // each lane keeps its two, so a lane's value never depends on its neighbours (same bytes
 // for any lane count).
 // `mask`: the block's covered lanes (the others take any level).
-// Forced inline in the SIMD kernels (PIXLIT_PP_SHADE_INLINE): as a call its arguments and
-// texels went through memory and its prologue ran on every minifying block (84 instructions
-// a block at 640x368). It lands in the row loop's general copy only (the hot copy of
-// magnified chunks has no mip fetch); the price is code: +7.1 KB of the trilinear texel-
-// matrix rasterize_tile, +5.3 % of the quad_dir;tests benchmark binary's text.
 template <int NC>
 struct Texels {
     F c[static_cast<std::size_t>(NC)];
 };
 template <int NC>
-PIXLIT_PP_SHADE_INLINE inline Texels<NC> fetch_float_blend(const pl::KernelMips& m, std::uint32_t mask, const F& rho2,
-                                                           const M& minify, const F& u, const F& v);
+Texels<NC> fetch_float_blend(const pl::KernelMips& m, std::uint32_t mask, const F& rho2, const M& minify, const F& u,
+                             const F& v);
 
 // The magnifying case (every covered lane reads level 0) is inlined into the shader, so its
-// filtered texels stay in registers; blocks that minify take the blend (a call in the
-// scalar kernel, inline in the SIMD ones). The
+// filtered texels stay in registers; blocks that minify take the out-of-line blend. The
 // blend takes the mask rather than the block, its inputs by reference and returns the
 // texels, so that the shader's values do not go through memory on the magnifying path
 // (by value, GCC copied u, v, rho2 and the mask to the stack before the branch, and the
@@ -566,8 +560,8 @@ PIXLIT_SIMD_INLINE void fetch_float_mip(const pl::KernelMips& m, const B& in, st
 }
 
 template <int NC>
-PIXLIT_PP_SHADE_INLINE inline Texels<NC> fetch_float_blend(const pl::KernelMips& m, std::uint32_t mask, const F& rho2,
-                                                           const M& minify, const F& u, const F& v) {
+Texels<NC> fetch_float_blend(const pl::KernelMips& m, std::uint32_t mask, const F& rho2, const M& minify, const F& u,
+                             const F& v) {
     const std::int32_t top = m.count - 1;
     F lod = splat(0.5f) * log2_lanes(simd::select(minify, rho2, splat(1.0f)));
     lod = simd::min(lod, splat(static_cast<float>(top)));
