@@ -254,11 +254,27 @@ inline pl::KernelTexDims tex_dims(const pl::KernelTexture& t) {
     d.row_end = static_cast<std::int32_t>(static_cast<std::uint32_t>(t.height) * static_cast<std::uint32_t>(t.stride_texels));
     return d;
 }
+// The fetch helpers read a texture's dims as vectors through one of two views: DimsSplat
+// broadcasts a KernelTexDims (mip levels, the integer rungs, the scalar kernel), DimsLanes
+// (below) loads prepare()'s per-lane copies of the level-0 dims. The same integers and floats
+// either way. `copy` (0 or 1) names the operand's copy where a helper reads a size twice
+// (DimsLanes: one load with two uses would stay an instruction, as with lane_uniform).
+struct DimsSplat {
+    pl::KernelTexDims d;
+    F width_f() const { return splat(d.width_f); }
+    F height_f() const { return splat(d.height_f); }
+    I width(int = 0) const { return splat_i(d.width); }
+    I height(int = 0) const { return splat_i(d.height); }
+    I stride(int = 0) const { return splat_i(d.stride_texels); }
+    I last_x() const { return splat_i(d.last_x); }
+    I last_y() const { return splat_i(d.last_y); }
+    I row_end() const { return splat_i(d.row_end); }
+};
 
 // Wrapped integer texel coordinates for nearest (x0) or bilinear (x0, x1, frac in [0, 1)).
-inline I wrap_nearest(F u, float size_f, std::int32_t last) {
+inline I wrap_nearest(F u, F size_f, I last) {
     const F fu = u - simd::floor(u);
-    return simd::min(simd::trunc_i32(fu * splat(size_f)), splat_i(last));
+    return simd::min(simd::trunc_i32(fu * size_f), last);
 }
 // The wrap of i0 = trunc(floor(x)) in [-1, size - 1] to [0, size - 1] and of i1 = i0 + 1
 // from size to 0.
@@ -267,34 +283,34 @@ inline I wrap_nearest(F u, float size_f, std::int32_t last) {
 // min_u(i0, i0 + size) (-1 is the largest unsigned value), i1 in [1, size] is
 // min_u(i1, i1 - size) (i1 - size wraps above i1 unless it is 0); the same integers as the
 // selects for 1 <= size <= 2^30.
-inline void wrap_index1(simd1::I32& i0, simd1::I32& i1, std::int32_t size) {
-    const __m256i s = _mm256_set1_epi32(size);
-    i0.v = _mm256_min_epu32(i0.v, _mm256_add_epi32(i0.v, s));
+// size and size2 hold the same integer (two copies: see DimsSplat).
+inline void wrap_index1(simd1::I32& i0, simd1::I32& i1, simd1::I32 size, simd1::I32 size2) {
+    i0.v = _mm256_min_epu32(i0.v, _mm256_add_epi32(i0.v, size.v));
     i1.v = _mm256_add_epi32(i0.v, _mm256_set1_epi32(1));
-    i1.v = _mm256_min_epu32(i1.v, _mm256_sub_epi32(i1.v, s));
+    i1.v = _mm256_min_epu32(i1.v, _mm256_sub_epi32(i1.v, size2.v));
 }
 template <class IV>
-inline void wrap_index(IV& i0, IV& i1, std::int32_t size) {
+inline void wrap_index(IV& i0, IV& i1, IV size, IV size2) {
     if constexpr (kPaired) {
-        wrap_index1(i0.lo, i1.lo, size);
-        wrap_index1(i0.hi, i1.hi, size);
+        wrap_index1(i0.lo, i1.lo, size.lo, size2.lo);
+        wrap_index1(i0.hi, i1.hi, size.hi, size2.hi);
     } else {
-        wrap_index1(i0, i1, size);
+        wrap_index1(i0, i1, size, size2);
     }
 }
 #else
-inline void wrap_index(I& i0, I& i1, std::int32_t size) {
-    i0 = simd::select(i0 < splat_i(0), i0 + splat_i(size), i0);
+inline void wrap_index(I& i0, I& i1, I size, I) {
+    i0 = simd::select(i0 < splat_i(0), i0 + size, i0);
     i1 = i0 + splat_i(1);
-    i1 = simd::select(i1 >= splat_i(size), i1 - splat_i(size), i1);
+    i1 = simd::select(i1 >= size, i1 - size, i1);
 }
 #endif
-inline void wrap_bilinear(F u, float size_f, std::int32_t size, I& i0, I& i1, F& frac) {
-    const F x = (u - simd::floor(u)) * splat(size_f) - splat(0.5f);
+inline void wrap_bilinear(F u, F size_f, I size, I size2, I& i0, I& i1, F& frac) {
+    const F x = (u - simd::floor(u)) * size_f - splat(0.5f);
     const F xf = simd::floor(x);
     frac = x - xf;
     i0 = simd::trunc_i32(xf);
-    wrap_index(i0, i1, size);
+    wrap_index(i0, i1, size, size2);
 }
 
 // The four bilinear taps (texels at rows r0/r1, columns x0/x1): four lane gathers. The AVX2
@@ -307,13 +323,13 @@ inline void wrap_bilinear(F u, float size_f, std::int32_t size, I& i0, I& i1, F&
 // bilinear_float's time). Other blocks take the four 32-bit gathers.
 // x1 (the wrap of x0 + 1) is x0 + 1 unless x0 is width - 1, so the test reads x0 alone and
 // x1 is formed (wrap_index1's integers) only on the blocks that fall back.
-inline void gather_taps1(const std::int32_t* base, simd1::I32 r0, simd1::I32 r1, simd1::I32 x0, std::int32_t width,
-                         std::int32_t last_x, simd1::I32& t00, simd1::I32& t10, simd1::I32& t01, simd1::I32& t11) {
-    const __m256i last = _mm256_cmpeq_epi32(x0.v, _mm256_set1_epi32(last_x));
+inline void gather_taps1(const std::int32_t* base, simd1::I32 r0, simd1::I32 r1, simd1::I32 x0, simd1::I32 width,
+                         simd1::I32 last_x, simd1::I32& t00, simd1::I32& t10, simd1::I32& t01, simd1::I32& t11) {
+    const __m256i last = _mm256_cmpeq_epi32(x0.v, last_x.v);
     if (_mm256_movemask_epi8(last) != 0) {
         simd1::I32 x1;
         x1.v = _mm256_add_epi32(x0.v, _mm256_set1_epi32(1));
-        x1.v = _mm256_min_epu32(x1.v, _mm256_sub_epi32(x1.v, _mm256_set1_epi32(width)));
+        x1.v = _mm256_min_epu32(x1.v, _mm256_sub_epi32(x1.v, width.v));
         // Little-endian only (AVX2): texel_gather is the plain 32-bit gather.
         t00 = simd1::gather_i32(base, r0 + x0);
         t10 = simd1::gather_i32(base, r0 + x1);
@@ -341,40 +357,40 @@ inline void gather_taps1(const std::int32_t* base, simd1::I32 r0, simd1::I32 r1,
 }
 // x1 is not read (gather_taps1 forms it where needed; GCC drops the caller's).
 template <class IV>
-inline void gather_taps(const std::int32_t* base, IV r0, IV r1, IV x0, IV, std::int32_t width, std::int32_t last_x,
-                        IV& t00, IV& t10, IV& t01, IV& t11) {
+inline void gather_taps(const std::int32_t* base, IV r0, IV r1, IV x0, IV, IV width, IV last_x, IV& t00, IV& t10,
+                        IV& t01, IV& t11) {
     if constexpr (kPaired) {
-        gather_taps1(base, r0.lo, r1.lo, x0.lo, width, last_x, t00.lo, t10.lo, t01.lo, t11.lo);
-        gather_taps1(base, r0.hi, r1.hi, x0.hi, width, last_x, t00.hi, t10.hi, t01.hi, t11.hi);
+        gather_taps1(base, r0.lo, r1.lo, x0.lo, width.lo, last_x.lo, t00.lo, t10.lo, t01.lo, t11.lo);
+        gather_taps1(base, r0.hi, r1.hi, x0.hi, width.hi, last_x.hi, t00.hi, t10.hi, t01.hi, t11.hi);
     } else {
         gather_taps1(base, r0, r1, x0, width, last_x, t00, t10, t01, t11);
     }
 }
-// Row offsets r0 = y0 stride and r1 = y1 stride, y1 the wrap of y0 + 1: r1 is r0 + stride
-// unless that is height stride (y0 = height - 1; end = KernelTexDims::row_end), then 0,
+// Row offsets r0 = y0 stride and r1 = y1 stride (stride2: stride's second copy), y1 the wrap
+// of y0 + 1: r1 is r0 + stride unless that is height stride (y0 = height - 1; end = row_end), then 0,
 // formed as an unsigned minimum as in wrap_index1 (one multiply instead of two; y1 is not
 // read). Exact for height stride < 2^32, which holds wherever the gathers' int32 texel
 // indices do.
 template <class IV>
-inline void row_offsets(IV y0, IV, std::int32_t stride, std::int32_t end, IV& r0, IV& r1) {
-    r0 = simd::mullo(y0, splat_i(stride));
-    const IV n = r0 + splat_i(stride);
+inline void row_offsets(IV y0, IV, IV stride, IV stride2, IV end, IV& r0, IV& r1) {
+    r0 = simd::mullo(y0, stride);
+    const IV n = r0 + stride2;
     if constexpr (kPaired) {
-        r1.lo.v = _mm256_min_epu32(n.lo.v, _mm256_sub_epi32(n.lo.v, _mm256_set1_epi32(end)));
-        r1.hi.v = _mm256_min_epu32(n.hi.v, _mm256_sub_epi32(n.hi.v, _mm256_set1_epi32(end)));
+        r1.lo.v = _mm256_min_epu32(n.lo.v, _mm256_sub_epi32(n.lo.v, end.lo.v));
+        r1.hi.v = _mm256_min_epu32(n.hi.v, _mm256_sub_epi32(n.hi.v, end.hi.v));
     } else {
-        r1.v = _mm256_min_epu32(n.v, _mm256_sub_epi32(n.v, _mm256_set1_epi32(end)));
+        r1.v = _mm256_min_epu32(n.v, _mm256_sub_epi32(n.v, end.v));
     }
 }
 #else
 template <class IV>
-inline void row_offsets(IV y0, IV y1, std::int32_t stride, std::int32_t, IV& r0, IV& r1) {
-    r0 = simd::mullo(y0, splat_i(stride));
-    r1 = simd::mullo(y1, splat_i(stride));
+inline void row_offsets(IV y0, IV y1, IV stride, IV, IV, IV& r0, IV& r1) {
+    r0 = simd::mullo(y0, stride);
+    r1 = simd::mullo(y1, stride);
 }
 template <class IV>
-inline void gather_taps(const std::int32_t* base, IV r0, IV r1, IV x0, IV x1, std::int32_t, std::int32_t, IV& t00,
-                        IV& t10, IV& t01, IV& t11) {
+inline void gather_taps(const std::int32_t* base, IV r0, IV r1, IV x0, IV x1, IV, IV, IV& t00, IV& t10, IV& t01,
+                        IV& t11) {
     t00 = texel_gather(base, r0 + x0);
     t10 = texel_gather(base, r0 + x1);
     t01 = texel_gather(base, r1 + x0);
@@ -411,10 +427,9 @@ PIXLIT_SIMD_INLINE F channel_f(IV texel, int c) {
     else return channel_f1(texel, c);
 }
 // The first NC channels (RGBA order) in [0, 255] as floats, from one level.
-template <int NC>
-PIXLIT_SIMD_INLINE void nearest_float(const pl::KernelTexture& t, const pl::KernelTexDims& d, F u, F v, F* out) {
-    const I idx = simd::mullo(wrap_nearest(v, d.height_f, d.last_y), splat_i(d.stride_texels)) +
-                  wrap_nearest(u, d.width_f, d.last_x);
+template <int NC, class D>
+PIXLIT_SIMD_INLINE void nearest_float(const pl::KernelTexture& t, const D& d, F u, F v, F* out) {
+    const I idx = simd::mullo(wrap_nearest(v, d.height_f(), d.last_y()), d.stride()) + wrap_nearest(u, d.width_f(), d.last_x());
     const I tx = texel_gather(texel_base(t), idx);
     for (int c = 0; c < NC; ++c) out[c] = channel_f(tx, c);
 }
@@ -448,22 +463,22 @@ PIXLIT_SIMD_INLINE void bilinear_taps(IV t00, IV t10, IV t01, IV t11, FV fx, FV 
         bilinear_taps1<NC>(t00, t10, t01, t11, fx, fy, out);
     }
 }
-template <int NC>
-PIXLIT_SIMD_INLINE void bilinear_float(const pl::KernelTexture& t, const pl::KernelTexDims& d, F u, F v, F* out) {
+template <int NC, class D>
+PIXLIT_SIMD_INLINE void bilinear_float(const pl::KernelTexture& t, const D& d, F u, F v, F* out) {
     const std::int32_t* base = texel_base(t);
     I x0, x1, y0, y1;
     F fx, fy;
-    wrap_bilinear(u, d.width_f, d.width, x0, x1, fx);
-    wrap_bilinear(v, d.height_f, d.height, y0, y1, fy);
+    wrap_bilinear(u, d.width_f(), d.width(), d.width(1), x0, x1, fx);
+    wrap_bilinear(v, d.height_f(), d.height(), d.height(1), y0, y1, fy);
     I r0, r1;
-    row_offsets(y0, y1, d.stride_texels, d.row_end, r0, r1);
+    row_offsets(y0, y1, d.stride(), d.stride(1), d.row_end(), r0, r1);
     I t00, t10, t01, t11;
-    gather_taps(base, r0, r1, x0, x1, d.width, d.last_x, t00, t10, t01, t11);
+    gather_taps(base, r0, r1, x0, x1, d.width(), d.last_x(), t00, t10, t01, t11);
     bilinear_taps<NC>(t00, t10, t01, t11, fx, fy, out);
 }
 template <int NC>
 PIXLIT_SIMD_INLINE void bilinear_float(const pl::KernelTexture& t, F u, F v, F* out) {
-    bilinear_float<NC>(t, tex_dims(t), u, v, out);
+    bilinear_float<NC>(t, DimsSplat{tex_dims(t)}, u, v, out);
 }
 // Trilinear's second level: its bilinear value s of each channel blended into io as
 // io + (s - io) * frac, the blend of each half right after that half's taps, so that the
@@ -486,16 +501,16 @@ PIXLIT_SIMD_INLINE void blend_taps(IV t00, IV t10, IV t01, IV t11, FV fx, FV fy,
 }
 template <int NC>
 PIXLIT_SIMD_INLINE void bilinear_blend_float(const pl::KernelTexture& t, F u, F v, const F& frac, F* io) {
-    const pl::KernelTexDims d = tex_dims(t);
+    const DimsSplat d{tex_dims(t)};
     const std::int32_t* base = texel_base(t);
     I x0, x1, y0, y1;
     F fx, fy;
-    wrap_bilinear(u, d.width_f, d.width, x0, x1, fx);
-    wrap_bilinear(v, d.height_f, d.height, y0, y1, fy);
+    wrap_bilinear(u, d.width_f(), d.width(), d.width(1), x0, x1, fx);
+    wrap_bilinear(v, d.height_f(), d.height(), d.height(1), y0, y1, fy);
     I r0, r1;
-    row_offsets(y0, y1, d.stride_texels, d.row_end, r0, r1);
+    row_offsets(y0, y1, d.stride(), d.stride(1), d.row_end(), r0, r1);
     I t00, t10, t01, t11;
-    gather_taps(base, r0, r1, x0, x1, d.width, d.last_x, t00, t10, t01, t11);
+    gather_taps(base, r0, r1, x0, x1, d.width(), d.last_x(), t00, t10, t01, t11);
     blend_taps<NC>(t00, t10, t01, t11, fx, fy, frac, io);
 }
 
@@ -503,9 +518,8 @@ PIXLIT_SIMD_INLINE void bilinear_blend_float(const pl::KernelTexture& t, F u, F 
 // derivatives reads as bilinear). Forced inline: GCC kept it inline at 8 lanes but not with
 // paired lanes, whose 64-byte vectors then went through memory per block (nearest float
 // rungs 5-9 % slower).
-template <int NC = 4>
-PIXLIT_SIMD_INLINE void fetch_float(const pl::KernelTexture& t, const pl::KernelTexDims& d, pl::TexFilter filter, F u,
-                                    F v, F* out) {
+template <int NC = 4, class D>
+PIXLIT_SIMD_INLINE void fetch_float(const pl::KernelTexture& t, const D& d, pl::TexFilter filter, F u, F v, F* out) {
     if (filter == pl::TexFilter::nearest) nearest_float<NC>(t, d, u, v, out);
     else bilinear_float<NC>(t, d, u, v, out);
 }
@@ -615,26 +629,25 @@ Texels<NC> fetch_float_blend(const pl::KernelMips& m, std::uint32_t mask, const 
 // conversion, as the texture units of the GeForce2 did.
 PIXLIT_PP_HOT void fetch_bytes(const pl::KernelTexture& t, pl::TexFilter filter, F u, F v, I rgba[4]) {
     const std::int32_t* base = texel_base(t);
-    const pl::KernelTexDims d = tex_dims(t);
+    const DimsSplat d{tex_dims(t)};
     if (filter == pl::TexFilter::nearest) {
-        const I idx = simd::mullo(wrap_nearest(v, d.height_f, d.last_y), splat_i(d.stride_texels)) +
-                      wrap_nearest(u, d.width_f, d.last_x);
+        const I idx = simd::mullo(wrap_nearest(v, d.height_f(), d.last_y()), d.stride()) + wrap_nearest(u, d.width_f(), d.last_x());
         const I tx = texel_gather(base, idx);
         for (int c = 0; c < 4; ++c) rgba[c] = channel(tx, c);
         return;
     }
     I x0, x1, y0, y1;
     F fx, fy;
-    wrap_bilinear(u, d.width_f, d.width, x0, x1, fx);
-    wrap_bilinear(v, d.height_f, d.height, y0, y1, fy);
+    wrap_bilinear(u, d.width_f(), d.width(), d.width(1), x0, x1, fx);
+    wrap_bilinear(v, d.height_f(), d.height(), d.height(1), y0, y1, fy);
     const I wx = simd::trunc_i32(fx * splat(256.0f)), wy = simd::trunc_i32(fy * splat(256.0f));
     const I iwx = splat_i(256) - wx, iwy = splat_i(256) - wy;
     const I w00 = simd::mullo(iwx, iwy), w10 = simd::mullo(wx, iwy);
     const I w01 = simd::mullo(iwx, wy), w11 = simd::mullo(wx, wy);
     I r0, r1;
-    row_offsets(y0, y1, d.stride_texels, d.row_end, r0, r1);
+    row_offsets(y0, y1, d.stride(), d.stride(1), d.row_end(), r0, r1);
     I t00, t10, t01, t11;
-    gather_taps(base, r0, r1, x0, x1, d.width, d.last_x, t00, t10, t01, t11);
+    gather_taps(base, r0, r1, x0, x1, d.width(), d.last_x(), t00, t10, t01, t11);
     for (int c = 0; c < 4; ++c) {
         const I s = simd::mullo(channel(t00, c), w00) + simd::mullo(channel(t10, c), w10) +
                     simd::mullo(channel(t01, c), w01) + simd::mullo(channel(t11, c), w11);
@@ -667,9 +680,36 @@ struct LaneUniform {
 // ambient, diffuse, specular, half_eye[i] (3 each).
 inline constexpr int kLaneLight = 3, kLaneLightRows = 15;
 inline constexpr int kLaneRows = kLaneLight + kLaneLightRows * pl::kMaxPerPixelLights;
+// The level-0 dims of the normal map (0) and base texture (1) as kN copies per field, for the
+// same reason (the wrap, row-offset and gather helpers broadcast each per block otherwise).
+struct LaneDims {
+    alignas(32) float f[2][kSimdTu ? kN : 1];   // width_f, height_f
+    // width, height, stride twice each (DimsSplat's copies), then last_x, last_y, row_end.
+    alignas(32) std::int32_t i[9][kSimdTu ? kN : 1];
+};
 struct PreparedUniforms : pl::KernelUniforms {
     LaneUniform lane[kSimdTu ? kLaneRows : 1];
+    LaneDims dims[kSimdTu ? 2 : 1];
 };
+#if PIXLIT_PP_SIMD_TU
+struct DimsLanes {
+    const LaneDims& l;
+    F width_f() const { return simd::load_f32(l.f[0]); }
+    F height_f() const { return simd::load_f32(l.f[1]); }
+    I width(int copy = 0) const { return simd::load_i32(l.i[copy]); }
+    I height(int copy = 0) const { return simd::load_i32(l.i[2 + copy]); }
+    I stride(int copy = 0) const { return simd::load_i32(l.i[4 + copy]); }
+    I last_x() const { return simd::load_i32(l.i[6]); }
+    I last_y() const { return simd::load_i32(l.i[7]); }
+    I row_end() const { return simd::load_i32(l.i[8]); }
+};
+// The shader's view of texture tex's level-0 dims (0: normal map, 1: base texture).
+inline DimsLanes shader_dims(const PreparedUniforms& pu, int tex) { return {pu.dims[tex]}; }
+#else
+inline DimsSplat shader_dims(const PreparedUniforms& pu, int tex) {
+    return {tex == 0 ? pu.normal_map_dims : pu.base_texture_dims};
+}
+#endif
 // Row r of the copies (SIMD TUs), else scalar as splat().
 PIXLIT_SIMD_INLINE F lane_uniform(const PreparedUniforms& pu, int row, float scalar) {
     if constexpr (kSimdTu) return simd::load_f32(pu.lane[row].v);
@@ -691,6 +731,17 @@ inline void prepare_lanes(PreparedUniforms& pu) {
                 fill(r + 9 + c, lt.specular[c]);
                 fill(r + 12 + c, pu.half_eye[i][c]);
             }
+        }
+        for (int tex = 0; tex < 2; ++tex) {
+            const pl::KernelTexDims& d = tex == 0 ? pu.normal_map_dims : pu.base_texture_dims;
+            LaneDims& l = pu.dims[tex];
+            const float fv[2] = {d.width_f, d.height_f};
+            const std::int32_t iv[9] = {d.width,         d.width,  d.height, d.height, d.stride_texels,
+                                        d.stride_texels, d.last_x, d.last_y, d.row_end};
+            for (int k = 0; k < 2; ++k)
+                for (float& e : l.f[k]) e = fv[k];
+            for (int k = 0; k < 9; ++k)
+                for (std::int32_t& e : l.i[k]) e = iv[k];
         }
     }
 }
@@ -949,10 +1000,9 @@ struct PerPixelShader {
     // Forced inline into the shader: GCC left the trilinear texel-matrix fetch out of line
     // once it had two branches (the texels then came back through memory).
     // d: prepare()'s dims of t, which is m.level[0] too (render.cpp's kernel_mips).
-    template <int NC, class B>
-    PIXLIT_PP_SHADE_INLINE static void fetch(const pl::KernelUniforms& uu, const pl::KernelTexture& t,
-                                             const pl::KernelTexDims& d, const pl::KernelMips& m, const B& in, F* out,
-                                             std::uint32_t magnify_bit) {
+    template <int NC, class B, class D>
+    PIXLIT_PP_SHADE_INLINE static void fetch(const pl::KernelUniforms& uu, const pl::KernelTexture& t, const D& d,
+                                             const pl::KernelMips& m, const B& in, F* out, std::uint32_t magnify_bit) {
         if constexpr (Deriv) {
             // Proved for the chunk (row_facts sets the bit for trilinear draws only):
             // fetch_float_mip's level-0 branch without the lod, and without reloading the
@@ -992,7 +1042,7 @@ struct PerPixelShader {
                 sec[c] = clamp01(sec[c]);
             }
             F tex[4];
-            fetch<4>(*u, u->base_texture, u->base_texture_dims, u->base_texture_mips, in, tex, kMagnifiesBaseTexture);
+            fetch<4>(*u, u->base_texture, shader_dims(*u, 1), u->base_texture_mips, in, tex, kMagnifiesBaseTexture);
             const F k = splat(1.0f / 255.0f);
             for (int c = 0; c < 3; ++c) {
                 if constexpr (has(pl::kFeatSeparateSpecular)) pri[c] = pri[c] * (tex[c] * k) + sec[c];
@@ -1055,7 +1105,7 @@ struct PerPixelShader {
             // spilled and reloaded on every block).
             F tx[3];
             if constexpr (has(pl::kFeatNormalMap))
-                fetch<3>(uu, uu.normal_map, uu.normal_map_dims, uu.normal_map_mips, in, tx, kMagnifiesNormalMap);
+                fetch<3>(uu, uu.normal_map, shader_dims(*u, 0), uu.normal_map_mips, in, tx, kMagnifiesNormalMap);
             const V3 t_row = load_v3(in, kLay.frame);
             const V3 b_row = load_v3(in, kLay.frame + 3);
             n_row = load_v3(in, kLay.frame + 6);
@@ -1088,7 +1138,7 @@ struct PerPixelShader {
             n_geom = {splat(0.0f), splat(0.0f), splat(1.0f)};
             if constexpr (has(pl::kFeatNormalMap)) {
                 F tx[3];
-                fetch<3>(uu, uu.normal_map, uu.normal_map_dims, uu.normal_map_mips, in, tx, kMagnifiesNormalMap);
+                fetch<3>(uu, uu.normal_map, shader_dims(*u, 0), uu.normal_map_mips, in, tx, kMagnifiesNormalMap);
                 const F k = splat(1.0f / 255.0f);
                 n = {(tx[0] + tx[0] - splat(255.0f)) * k, (tx[1] + tx[1] - splat(255.0f)) * k,
                      (tx[2] + tx[2] - splat(255.0f)) * k};
