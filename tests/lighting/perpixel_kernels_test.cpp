@@ -185,6 +185,25 @@ TEST_CASE("trilinear: the same bytes on every ISA this CPU runs and on 1 or 2 th
     }
 }
 
+// Both paths, trilinear: every SIMD kernel this CPU runs gives the scalar kernel's bytes.
+void trilinear_isas_match_scalar(const MippedQuad& q, std::int32_t w, std::int32_t h) {
+    for (pl::Path path : {pl::Path::texel_matrix, pl::Path::surface_local}) {
+        pl::RenderOptions o = trilinear(path);
+        Image base;
+        if (!pixlit_test::pp::render_checked(q.s.scene, o, &base, w, h)) continue;
+        for (pixlit::Isa isa : {pixlit::Isa::sse2, pixlit::Isa::avx2, pixlit::Isa::neon}) {
+            if (!pixlit::isa_supported(isa)) continue;
+            o.isa = isa;
+            const Image other = pixlit_test::pp::render_image(q.s.scene, o, w, h);
+            REQUIRE(other.status == pixlit::Status::ok);
+            CAPTURE(w);
+            CAPTURE(static_cast<int>(path));
+            CAPTURE(static_cast<int>(isa));
+            CHECK(compare(other, base).max_diff == 0);
+        }
+    }
+}
+
 // Near lod 0 (quad-dir: about +0.3 at 640x360, 0 at 800x450, -0.3 at 960x540, -1.3 at
 // 1920x1080) the SIMD kernels skip the per-lane lod on chunks of rows whose planes prove
 // magnification (row_facts); the scalar kernel always forms it. A proof that held where a
@@ -193,21 +212,7 @@ TEST_CASE("trilinear near lod 0: the SIMD kernels' per-chunk magnification proof
     const std::int32_t sizes[][2] = {{640, 360}, {800, 450}, {960, 540}};
     for (const auto& wh : sizes) {
         MippedQuad q(demo::QuadScene::dir, wh[0], wh[1]);
-        for (pl::Path path : {pl::Path::texel_matrix, pl::Path::surface_local}) {
-            pl::RenderOptions o = trilinear(path);
-            Image base;
-            if (!pixlit_test::pp::render_checked(q.s.scene, o, &base, wh[0], wh[1])) continue;
-            for (pixlit::Isa isa : {pixlit::Isa::sse2, pixlit::Isa::avx2, pixlit::Isa::neon}) {
-                if (!pixlit::isa_supported(isa)) continue;
-                o.isa = isa;
-                const Image other = pixlit_test::pp::render_image(q.s.scene, o, wh[0], wh[1]);
-                REQUIRE(other.status == pixlit::Status::ok);
-                CAPTURE(wh[0]);
-                CAPTURE(static_cast<int>(path));
-                CAPTURE(static_cast<int>(isa));
-                CHECK(compare(other, base).max_diff == 0);
-            }
-        }
+        trilinear_isas_match_scalar(q, wh[0], wh[1]);
     }
 }
 
@@ -223,21 +228,7 @@ TEST_CASE("trilinear on a tilted quad: blocks across a level boundary give scala
         MippedQuad q(demo::QuadScene::dir, wh[0], wh[1]);
         q.s.objects[0].model = glm::rotate(glm::mat4(1.0f), 0.9f, glm::vec3(1.0f, 0.0f, 0.0f)) *
                                glm::scale(glm::mat4(1.0f), glm::vec3(1.05f));
-        for (pl::Path path : {pl::Path::texel_matrix, pl::Path::surface_local}) {
-            pl::RenderOptions o = trilinear(path);
-            Image base;
-            if (!pixlit_test::pp::render_checked(q.s.scene, o, &base, wh[0], wh[1])) continue;
-            for (pixlit::Isa isa : {pixlit::Isa::sse2, pixlit::Isa::avx2, pixlit::Isa::neon}) {
-                if (!pixlit::isa_supported(isa)) continue;
-                o.isa = isa;
-                const Image other = pixlit_test::pp::render_image(q.s.scene, o, wh[0], wh[1]);
-                REQUIRE(other.status == pixlit::Status::ok);
-                CAPTURE(wh[0]);
-                CAPTURE(static_cast<int>(path));
-                CAPTURE(static_cast<int>(isa));
-                CHECK(compare(other, base).max_diff == 0);
-            }
-        }
+        trilinear_isas_match_scalar(q, wh[0], wh[1]);
     }
 }
 
