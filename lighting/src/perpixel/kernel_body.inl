@@ -426,10 +426,15 @@ PIXLIT_SIMD_INLINE F channel_f(IV texel, int c) {
     if constexpr (kPaired) return {channel_f1(texel.lo, c), channel_f1(texel.hi, c)};
     else return channel_f1(texel, c);
 }
+// The texel index of nearest sampling at (u, v), wrapped (repeat).
+template <class D>
+PIXLIT_SIMD_INLINE I nearest_index(const D& d, F u, F v) {
+    return simd::mullo(wrap_nearest(v, d.height_f(), d.last_y()), d.stride()) + wrap_nearest(u, d.width_f(), d.last_x());
+}
 // The first NC channels (RGBA order) in [0, 255] as floats, from one level.
 template <int NC, class D>
 PIXLIT_SIMD_INLINE void nearest_float(const pl::KernelTexture& t, const D& d, F u, F v, F* out) {
-    const I idx = simd::mullo(wrap_nearest(v, d.height_f(), d.last_y()), d.stride()) + wrap_nearest(u, d.width_f(), d.last_x());
+    const I idx = nearest_index(d, u, v);
     const I tx = texel_gather(texel_base(t), idx);
     for (int c = 0; c < NC; ++c) out[c] = channel_f(tx, c);
 }
@@ -463,18 +468,27 @@ PIXLIT_SIMD_INLINE void bilinear_taps(IV t00, IV t10, IV t01, IV t11, FV fx, FV 
         bilinear_taps1<NC>(t00, t10, t01, t11, fx, fy, out);
     }
 }
-template <int NC, class D>
-PIXLIT_SIMD_INLINE void bilinear_float(const pl::KernelTexture& t, const D& d, F u, F v, F* out) {
-    const std::int32_t* base = texel_base(t);
-    I x0, x1, y0, y1;
+// The four bilinear taps of (u, v) on one level and their weights' fractions: the wrap, the
+// row offsets and the gathers that every bilinear fetch (float, blended, bytes) shares.
+struct BilinearTaps {
+    I t00, t10, t01, t11;
     F fx, fy;
-    wrap_bilinear(u, d.width_f(), d.width(), d.width(1), x0, x1, fx);
-    wrap_bilinear(v, d.height_f(), d.height(), d.height(1), y0, y1, fy);
+};
+template <class D>
+PIXLIT_SIMD_INLINE BilinearTaps bilinear_gather(const pl::KernelTexture& t, const D& d, F u, F v) {
+    BilinearTaps b;
+    I x0, x1, y0, y1;
+    wrap_bilinear(u, d.width_f(), d.width(), d.width(1), x0, x1, b.fx);
+    wrap_bilinear(v, d.height_f(), d.height(), d.height(1), y0, y1, b.fy);
     I r0, r1;
     row_offsets(y0, y1, d.stride(), d.stride(1), d.row_end(), r0, r1);
-    I t00, t10, t01, t11;
-    gather_taps(base, r0, r1, x0, x1, d.width(), d.last_x(), t00, t10, t01, t11);
-    bilinear_taps<NC>(t00, t10, t01, t11, fx, fy, out);
+    gather_taps(texel_base(t), r0, r1, x0, x1, d.width(), d.last_x(), b.t00, b.t10, b.t01, b.t11);
+    return b;
+}
+template <int NC, class D>
+PIXLIT_SIMD_INLINE void bilinear_float(const pl::KernelTexture& t, const D& d, F u, F v, F* out) {
+    const BilinearTaps b = bilinear_gather(t, d, u, v);
+    bilinear_taps<NC>(b.t00, b.t10, b.t01, b.t11, b.fx, b.fy, out);
 }
 template <int NC>
 PIXLIT_SIMD_INLINE void bilinear_float(const pl::KernelTexture& t, F u, F v, F* out) {
@@ -501,17 +515,8 @@ PIXLIT_SIMD_INLINE void blend_taps(IV t00, IV t10, IV t01, IV t11, FV fx, FV fy,
 }
 template <int NC>
 PIXLIT_SIMD_INLINE void bilinear_blend_float(const pl::KernelTexture& t, F u, F v, const F& frac, F* io) {
-    const DimsSplat d{tex_dims(t)};
-    const std::int32_t* base = texel_base(t);
-    I x0, x1, y0, y1;
-    F fx, fy;
-    wrap_bilinear(u, d.width_f(), d.width(), d.width(1), x0, x1, fx);
-    wrap_bilinear(v, d.height_f(), d.height(), d.height(1), y0, y1, fy);
-    I r0, r1;
-    row_offsets(y0, y1, d.stride(), d.stride(1), d.row_end(), r0, r1);
-    I t00, t10, t01, t11;
-    gather_taps(base, r0, r1, x0, x1, d.width(), d.last_x(), t00, t10, t01, t11);
-    blend_taps<NC>(t00, t10, t01, t11, fx, fy, frac, io);
+    const BilinearTaps b = bilinear_gather(t, DimsSplat{tex_dims(t)}, u, v);
+    blend_taps<NC>(b.t00, b.t10, b.t01, b.t11, b.fx, b.fy, frac, io);
 }
 
 // RGBA in [0, 255] as floats (nearest or bilinear on level 0; trilinear without
@@ -594,11 +599,9 @@ Texels<NC> fetch_float_blend(const pl::KernelMips& m, std::uint32_t mask, const 
     Texels<NC> out;
     if ((simd::movemask(d == splat_i(d0)) & mask) == mask) {
         bilinear_float<NC>(m.level[static_cast<std::size_t>(d0)], u, v, out.c);
-        if (d0 < top) {
-            bilinear_blend_float<NC>(m.level[static_cast<std::size_t>(d0 + 1)], u, v, frac, out.c);
-        } else {
-            for (int c = 0; c < NC; ++c) out.c[c] = out.c[c] + (splat(0.0f) - out.c[c]) * frac;
-        }
+        // On the last level the general loop's blend is lo + (0 - lo) * frac with frac = 0 on
+        // every covered lane (lod is clamped to top): lo itself, since lo >= +0 is finite.
+        if (d0 < top) bilinear_blend_float<NC>(m.level[static_cast<std::size_t>(d0 + 1)], u, v, frac, out.c);
         return out;
     }
     std::int32_t dmin = top, dmax = 0;
@@ -631,26 +634,19 @@ PIXLIT_PP_HOT void fetch_bytes(const pl::KernelTexture& t, pl::TexFilter filter,
     const std::int32_t* base = texel_base(t);
     const DimsSplat d{tex_dims(t)};
     if (filter == pl::TexFilter::nearest) {
-        const I idx = simd::mullo(wrap_nearest(v, d.height_f(), d.last_y()), d.stride()) + wrap_nearest(u, d.width_f(), d.last_x());
+        const I idx = nearest_index(d, u, v);
         const I tx = texel_gather(base, idx);
         for (int c = 0; c < 4; ++c) rgba[c] = channel(tx, c);
         return;
     }
-    I x0, x1, y0, y1;
-    F fx, fy;
-    wrap_bilinear(u, d.width_f(), d.width(), d.width(1), x0, x1, fx);
-    wrap_bilinear(v, d.height_f(), d.height(), d.height(1), y0, y1, fy);
-    const I wx = simd::trunc_i32(fx * splat(256.0f)), wy = simd::trunc_i32(fy * splat(256.0f));
+    const BilinearTaps b = bilinear_gather(t, d, u, v);
+    const I wx = simd::trunc_i32(b.fx * splat(256.0f)), wy = simd::trunc_i32(b.fy * splat(256.0f));
     const I iwx = splat_i(256) - wx, iwy = splat_i(256) - wy;
     const I w00 = simd::mullo(iwx, iwy), w10 = simd::mullo(wx, iwy);
     const I w01 = simd::mullo(iwx, wy), w11 = simd::mullo(wx, wy);
-    I r0, r1;
-    row_offsets(y0, y1, d.stride(), d.stride(1), d.row_end(), r0, r1);
-    I t00, t10, t01, t11;
-    gather_taps(base, r0, r1, x0, x1, d.width(), d.last_x(), t00, t10, t01, t11);
     for (int c = 0; c < 4; ++c) {
-        const I s = simd::mullo(channel(t00, c), w00) + simd::mullo(channel(t10, c), w10) +
-                    simd::mullo(channel(t01, c), w01) + simd::mullo(channel(t11, c), w11);
+        const I s = simd::mullo(channel(b.t00, c), w00) + simd::mullo(channel(b.t10, c), w10) +
+                    simd::mullo(channel(b.t01, c), w01) + simd::mullo(channel(b.t11, c), w11);
         rgba[c] = simd::sra<16>(s + splat_i(32768));
     }
 }
@@ -1085,7 +1081,7 @@ struct PerPixelShader {
         constexpr bool kTm = K.path == pl::Path::texel_matrix;
         constexpr bool kDeferN = (K.rung == pl::Rung::float_exact || K.rung == pl::Rung::float_fast) &&
                                  (kTm || has(pl::kFeatNormalMap));
-        const pl::KernelUniforms& uu = *u;
+        const PreparedUniforms& uu = *u;
         // Normal, geometric normal (self-shadowing), view vector, in the path's space.
         V3 n, n_geom, view;
         // Texel matrix: the interpolated N row, normalised (n_geom) only when a light's
@@ -1105,7 +1101,7 @@ struct PerPixelShader {
             // spilled and reloaded on every block).
             F tx[3];
             if constexpr (has(pl::kFeatNormalMap))
-                fetch<3>(uu, uu.normal_map, shader_dims(*u, 0), uu.normal_map_mips, in, tx, kMagnifiesNormalMap);
+                fetch<3>(uu, uu.normal_map, shader_dims(uu, 0), uu.normal_map_mips, in, tx, kMagnifiesNormalMap);
             const V3 t_row = load_v3(in, kLay.frame);
             const V3 b_row = load_v3(in, kLay.frame + 3);
             n_row = load_v3(in, kLay.frame + 6);
@@ -1138,7 +1134,7 @@ struct PerPixelShader {
             n_geom = {splat(0.0f), splat(0.0f), splat(1.0f)};
             if constexpr (has(pl::kFeatNormalMap)) {
                 F tx[3];
-                fetch<3>(uu, uu.normal_map, shader_dims(*u, 0), uu.normal_map_mips, in, tx, kMagnifiesNormalMap);
+                fetch<3>(uu, uu.normal_map, shader_dims(uu, 0), uu.normal_map_mips, in, tx, kMagnifiesNormalMap);
                 const F k = splat(1.0f / 255.0f);
                 n = {(tx[0] + tx[0] - splat(255.0f)) * k, (tx[1] + tx[1] - splat(255.0f)) * k,
                      (tx[2] + tx[2] - splat(255.0f)) * k};
@@ -1151,8 +1147,7 @@ struct PerPixelShader {
             view = renorm<K.rung>(uu, load_v3(in, kLay.view));
         }
 
-        const PreparedUniforms& pu = *u;
-        F pri[3] = {lane_uniform(pu, 0, uu.base[0]), lane_uniform(pu, 1, uu.base[1]), lane_uniform(pu, 2, uu.base[2])};
+        F pri[3] = {lane_uniform(uu, 0, uu.base[0]), lane_uniform(uu, 1, uu.base[1]), lane_uniform(uu, 2, uu.base[2])};
         F sec[3] = {splat(0.0f), splat(0.0f), splat(0.0f)};
         for (int i = 0; i < K.light_count; ++i) {
             const pl::KernelLight& lt = uu.light[i];
@@ -1187,8 +1182,8 @@ struct PerPixelShader {
                         att = load_v(in, kLay.atten[i]);
                     }
                 } else {
-                    l = {lane_uniform(pu, lr, lt.position_eye[0]), lane_uniform(pu, lr + 1, lt.position_eye[1]),
-                         lane_uniform(pu, lr + 2, lt.position_eye[2])};
+                    l = {lane_uniform(uu, lr, lt.position_eye[0]), lane_uniform(uu, lr + 1, lt.position_eye[1]),
+                         lane_uniform(uu, lr + 2, lt.position_eye[2])};
                 }
             } else {
                 l = renorm<K.rung>(uu, load_v3(in, kLay.light[i]));
@@ -1239,15 +1234,15 @@ struct PerPixelShader {
             }
             if (!ss_one) lit = lit * ss;
             for (int c = 0; c < 3; ++c)
-                pri[c] = pri[c] + att * (lane_uniform(pu, lr + 3 + c, lt.ambient[c]) +
-                                         lit * lane_uniform(pu, lr + 6 + c, lt.diffuse[c]));
+                pri[c] = pri[c] + att * (lane_uniform(uu, lr + 3 + c, lt.ambient[c]) +
+                                         lit * lane_uniform(uu, lr + 6 + c, lt.diffuse[c]));
             if constexpr (has(pl::kFeatSpecular)) {
                 // H is formed per pixel from the (renormalised) L and V; with rung none it is
                 // normalised exactly, since it is not an interpolated vector here.
                 V3 h;
                 if (constant_half(i))
-                    h = {lane_uniform(pu, lr + 12, uu.half_eye[i][0]), lane_uniform(pu, lr + 13, uu.half_eye[i][1]),
-                         lane_uniform(pu, lr + 14, uu.half_eye[i][2])};
+                    h = {lane_uniform(uu, lr + 12, uu.half_eye[i][0]), lane_uniform(uu, lr + 13, uu.half_eye[i][1]),
+                         lane_uniform(uu, lr + 14, uu.half_eye[i][2])};
                 else h = half_vector(uu, l, view);
                 const F ndh = simd::max(kDeferN ? dot(n, h) * n_inv : dot(n, h), splat(0.0f));
                 F sp = pow_uniform(ndh, uu.shininess, uu.shininess_int);
@@ -1256,7 +1251,7 @@ struct PerPixelShader {
                 // x = -0, which finish_float's clamp (max(x, 0)) turns into +0 either way,
                 // so the bytes and the clamped floats are the same.
                 for (int c = 0; c < 3; ++c) {
-                    const F spec = lane_uniform(pu, lr + 9 + c, lt.specular[c]);
+                    const F spec = lane_uniform(uu, lr + 9 + c, lt.specular[c]);
                     sec[c] = i == 0 ? sp * spec : sec[c] + sp * spec;
                 }
             }
