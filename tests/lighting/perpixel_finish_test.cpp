@@ -37,19 +37,19 @@ std::vector<float> finish_values() {
     return v;
 }
 
-template <class S>
-void check_finish_identity(const char* isa) {
-    using F = typename S::F32;
+// One backend's lanes: its set1, min, max and store (overloads picked by the pointer types).
+template <class F, int kLanes>
+void check_finish_identity(const char* isa, F (*set1)(float), F (*min)(F, F), F (*max)(F, F), void (*store)(float*, F)) {
     const std::vector<float> v = finish_values();
-    const F zero = S::set1_f32(0.0f), one = S::set1_f32(1.0f);
-    const auto clamp01 = [&](F x) { return S::min(S::max(x, zero), one); };
+    const F zero = set1(0.0f), one = set1(1.0f);
+    const auto clamp01 = [&](F x) { return min(max(x, zero), one); };
     std::size_t mismatches = 0;
     for (float p : v)
         for (float s : v) {
-            const F fp = S::set1_f32(p), fs = S::set1_f32(s);
-            float was[S::kLanes], now[S::kLanes];
-            S::store(was, S::min(clamp01(fp) + clamp01(fs), one));
-            S::store(now, S::min(S::max(fp, zero) + S::max(fs, zero), one));
+            const F fp = set1(p), fs = set1(s);
+            float was[kLanes], now[kLanes];
+            store(was, min(clamp01(fp) + clamp01(fs), one));
+            store(now, min(max(fp, zero) + max(fs, zero), one));
             if (bits(was[0]) != bits(now[0])) ++mismatches;
             CHECK(!std::isnan(now[0]));
         }
@@ -57,30 +57,13 @@ void check_finish_identity(const char* isa) {
     CHECK(mismatches == 0);
 }
 
-struct ScalarOps {
-    using F32 = pixlit::simd::scalar::F32;
-    static constexpr int kLanes = pixlit::simd::scalar::kLanes;
-    static F32 set1_f32(float x) { return pixlit::simd::scalar::set1_f32(x); }
-    static F32 min(F32 a, F32 b) { return pixlit::simd::scalar::min(a, b); }
-    static F32 max(F32 a, F32 b) { return pixlit::simd::scalar::max(a, b); }
-    static void store(float* p, F32 x) { pixlit::simd::scalar::store(p, x); }
-};
-#if defined(PIXLIT_FINISH_TEST_SSE2)
-struct Sse2Ops {
-    using F32 = pixlit::simd::sse2::F32;
-    static constexpr int kLanes = pixlit::simd::sse2::kLanes;
-    static F32 set1_f32(float x) { return pixlit::simd::sse2::set1_f32(x); }
-    static F32 min(F32 a, F32 b) { return pixlit::simd::sse2::min(a, b); }
-    static F32 max(F32 a, F32 b) { return pixlit::simd::sse2::max(a, b); }
-    static void store(float* p, F32 x) { pixlit::simd::sse2::store(p, x); }
-};
-#endif
-
 }  // namespace
 
 TEST_CASE("perpixel: finish_float's sum without the inner minima stores the same float") {
-    check_finish_identity<ScalarOps>("scalar");
+    namespace sc = pixlit::simd::scalar;
+    check_finish_identity<sc::F32, sc::kLanes>("scalar", &sc::set1_f32, &sc::min, &sc::max, &sc::store);
 #if defined(PIXLIT_FINISH_TEST_SSE2)
-    check_finish_identity<Sse2Ops>("sse2");
+    namespace s2 = pixlit::simd::sse2;
+    check_finish_identity<s2::F32, s2::kLanes>("sse2", &s2::set1_f32, &s2::min, &s2::max, &s2::store);
 #endif
 }
