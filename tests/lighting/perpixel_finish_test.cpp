@@ -6,6 +6,7 @@
 #include <doctest/doctest.h>
 
 #include <cfloat>
+#include <cstddef>
 #include <cmath>
 #include <cstdint>
 #include <cstring>
@@ -38,7 +39,7 @@ std::vector<float> finish_values() {
 }
 
 // One backend's lanes: its set1, min, max and store (overloads picked by the pointer types).
-template <class F, int kLanes>
+template <class F, std::size_t kLanes>
 void check_finish_identity(const char* isa, F (*set1)(float), F (*min)(F, F), F (*max)(F, F), void (*store)(float*, F)) {
     const std::vector<float> v = finish_values();
     const F zero = set1(0.0f), one = set1(1.0f);
