@@ -293,7 +293,8 @@ inline RcDraw rc_prepare(const pl::KernelUniforms& uu) {
 // for every lod: where lod <= 0 or there is one level it is fetch_bytes' bilinear on level 0
 // (the same bytes).
 
-inline void fetch_bytes_mip(const pl::KernelMips& m, const Block& in, std::int32_t uv_slot, F u, F v, I rgba[4]) {
+template <class B>
+inline void fetch_bytes_mip(const pl::KernelMips& m, const B& in, std::int32_t uv_slot, F u, F v, I rgba[4]) {
     const F rho2 = mip_rho2(m.level[0], in, uv_slot);
     const M minify = (rho2 > splat(1.0f)) & (rho2 <= splat(3.40282347e38f));
     const std::uint32_t live = simd::movemask(minify) & in.mask;
@@ -334,14 +335,15 @@ inline void fetch_bytes_mip(const pl::KernelMips& m, const Block& in, std::int32
 }
 
 // The filtered texture for the program: trilinear only in the derivative kernel (Deriv),
-// otherwise fetch_bytes (trilinear without derivatives reads bilinearly).
-template <bool Deriv>
+// otherwise fetch_bytes (trilinear without derivatives reads bilinearly). uv: the variant's
+// uv slot (a compile-time constant at the call sites).
+template <bool Deriv, class B>
 PIXLIT_PP_HOT void rc_fetch(const pl::KernelUniforms& uu, const pl::KernelTexture& t, const pl::KernelMips& m,
-                     const Block& in, I rgba[4]) {
-    const F tu = load_v(in, uu.layout.uv), tv = load_v(in, uu.layout.uv + 1);
+                     const B& in, std::int32_t uv, I rgba[4]) {
+    const F tu = load_v(in, uv), tv = load_v(in, uv + 1);
     if constexpr (Deriv) {
         if (uu.filter == pl::TexFilter::trilinear) {
-            fetch_bytes_mip(m, in, uu.layout.uv, tu, tv, rgba);
+            fetch_bytes_mip(m, in, uv, tu, tv, rgba);
             return;
         }
     }
@@ -375,18 +377,19 @@ inline void to_row_rc9(const V3& r, F k, I out[3]) {
 // - register_combiners: the normalization cube map looked up with n_eye (exact int -> float),
 //   whose length does not matter (cube_map.h states the angular error per face size).
 // The geometric normal (self-shadowing) goes through the same steps in the other half.
-template <pl::VariantCode Code, bool Deriv>
-inline void shade_combiners_tm(const pl::KernelUniforms& uu, const RcDraw& dc, const Block& in, Out& out) {
+template <pl::VariantCode Code, bool Deriv, class B>
+inline void shade_combiners_tm(const pl::KernelUniforms& uu, const RcDraw& dc, const B& in, Out& out) {
 constexpr pl::VariantKey K = pl::decode(Code);
+constexpr pl::VaryingLayout kLay = pl::detail::layout_for(K);
 constexpr auto has = [](std::uint16_t f) { return (K.features & f) != 0; };
 constexpr auto positional = [](int i) { return ((K.positional_mask >> i) & 1) != 0; };
 constexpr bool kCube = K.rung == pl::Rung::register_combiners;
-    const V3 t_row = load_v3(in, uu.layout.frame);
-    const V3 b_row = load_v3(in, uu.layout.frame + 3);
-    const V3 n_row = load_v3(in, uu.layout.frame + 6);
+    const V3 t_row = load_v3(in, kLay.frame);
+    const V3 b_row = load_v3(in, kLay.frame + 3);
+    const V3 n_row = load_v3(in, kLay.frame + 6);
     constexpr bool kNeedsPosition = K.positional_mask != 0 || has(pl::kFeatLocalViewer);
     V3 p_eye{splat(0.0f), splat(0.0f), splat(0.0f)};
-    if constexpr (kNeedsPosition) p_eye = load_v3(in, uu.layout.position);
+    if constexpr (kNeedsPosition) p_eye = load_v3(in, kLay.position);
     I nr[3];
     P ng[3];   // (n_eye | n_geometric)
     if constexpr (has(pl::kFeatNormalMap)) {
@@ -400,7 +403,7 @@ constexpr bool kCube = K.rung == pl::Rung::register_combiners;
         to_row_rc9(b_row, k, br);
         to_row_rc9(n_row, k, nr);
         I m[4];
-        rc_fetch<Deriv>(uu, uu.normal_map, uu.normal_map_mips, in, m);
+        rc_fetch<Deriv>(uu, uu.normal_map, uu.normal_map_mips, in, kLay.uv, m);
         P mm[3];
         for (int c = 0; c < 3; ++c) {
             const I e = m[c] + m[c] - splat_i(255);
@@ -463,8 +466,8 @@ constexpr bool kCube = K.rung == pl::Rung::register_combiners;
                         has_att = true;
                     }
                 }
-            } else if (uu.layout.atten[i] >= 0) {
-                att_f = load_v(in, uu.layout.atten[i]);
+            } else if (kLay.atten[i] >= 0) {
+                att_f = load_v(in, kLay.atten[i]);
                 has_att = true;
             }
         } else {
@@ -494,7 +497,7 @@ constexpr bool kCube = K.rung == pl::Rung::register_combiners;
                                                                    dc.exponent, acc);
     }
     I tex[4] = {splat_i(0), splat_i(0), splat_i(0), splat_i(0)};
-    if constexpr (has(pl::kFeatBaseTexture)) rc_fetch<Deriv>(uu, uu.base_texture, uu.base_texture_mips, in, tex);
+    if constexpr (has(pl::kFeatBaseTexture)) rc_fetch<Deriv>(uu, uu.base_texture, uu.base_texture_mips, in, kLay.uv, tex);
     const I packed = rc_finish<has(pl::kFeatBaseTexture), has(pl::kFeatSeparateSpecular)>(acc, uu.rc_alpha, tex);
     simd::store(reinterpret_cast<std::int32_t*>(out.rgba8), packed);
 }
@@ -504,19 +507,20 @@ constexpr bool kCube = K.rung == pl::Rung::register_combiners;
 // (expand_normal), L and H renormalised by the combiner Newton step or the cube map,
 // dot3, self-shadowing by x8 scale and clamp, specular by repeated squaring, final
 // combiner for the decal and the colour sum. Integers only after the varyings.
-template <pl::VariantCode Code, bool Deriv>
-inline void shade_combiners(const pl::KernelUniforms& uu, const RcDraw& dc, const Block& in, Out& out) {
+template <pl::VariantCode Code, bool Deriv, class B>
+inline void shade_combiners(const pl::KernelUniforms& uu, const RcDraw& dc, const B& in, Out& out) {
 constexpr pl::VariantKey K = pl::decode(Code);
+constexpr pl::VaryingLayout kLay = pl::detail::layout_for(K);
 constexpr auto has = [](std::uint16_t f) { return (K.features & f) != 0; };
 constexpr auto positional = [](int i) { return ((K.positional_mask >> i) & 1) != 0; };
     if constexpr (K.path == pl::Path::texel_matrix) {
-        shade_combiners_tm<Code, Deriv>(uu, dc, in, out);
+        shade_combiners_tm<Code, Deriv, B>(uu, dc, in, out);
         return;
     }
     P n[3];
     if constexpr (has(pl::kFeatNormalMap)) {
         I b[4];
-        rc_fetch<Deriv>(uu, uu.normal_map, uu.normal_map_mips, in, b);
+        rc_fetch<Deriv>(uu, uu.normal_map, uu.normal_map_mips, in, kLay.uv, b);
         for (int c = 0; c < 3; ++c) {
             const I e = b[c] + b[c] - splat_i(255);
             n[c] = pair(e, e);
@@ -526,7 +530,7 @@ constexpr auto positional = [](int i) { return ((K.positional_mask >> i) & 1) !=
         n[1] = ps(0);
         n[2] = ps(255);
     }
-    const V3 view_f = load_v3(in, uu.layout.view);
+    const V3 view_f = load_v3(in, kLay.view);
     I v0[3] = {splat_i(0), splat_i(0), splat_i(0)};
     if constexpr (K.rung != pl::Rung::register_combiners) {
         v0[0] = to_rc(view_f.x);
@@ -535,7 +539,7 @@ constexpr auto positional = [](int i) { return ((K.positional_mask >> i) & 1) !=
     }
     P acc[3] = {pair(uu.rc_base[0], 0), pair(uu.rc_base[1], 0), pair(uu.rc_base[2], 0)};
     for (int i = 0; i < K.light_count; ++i) {
-        const V3 l_f = load_v3(in, uu.layout.light[i]);
+        const V3 l_f = load_v3(in, kLay.light[i]);
         P lh[3];
         if constexpr (K.rung == pl::Rung::register_combiners) {
             I lb[3], hb[3];
@@ -549,13 +553,13 @@ constexpr auto positional = [](int i) { return ((K.positional_mask >> i) & 1) !=
         P ss = ps(255);
         if constexpr (has(pl::kFeatSelfShadow)) ss = dup_lo(p_clamp_u(simd::sll<3>(lh[2])));   // x4 then x2
         I att = splat_i(255);
-        const bool has_att = positional(i) && uu.layout.atten[i] >= 0;
-        if (has_att) att = to_rc_u(load_v(in, uu.layout.atten[i]));
+        const bool has_att = positional(i) && kLay.atten[i] >= 0;
+        if (has_att) att = to_rc_u(load_v(in, kLay.atten[i]));
         rc_light<has(pl::kFeatSpecular), has(pl::kFeatSelfShadow)>(n, lh, ss, has_att ? &att : nullptr, dc.k[i],
                                                                    dc.exponent, acc);
     }
     I tex[4] = {splat_i(0), splat_i(0), splat_i(0), splat_i(0)};
-    if constexpr (has(pl::kFeatBaseTexture)) rc_fetch<Deriv>(uu, uu.base_texture, uu.base_texture_mips, in, tex);
+    if constexpr (has(pl::kFeatBaseTexture)) rc_fetch<Deriv>(uu, uu.base_texture, uu.base_texture_mips, in, kLay.uv, tex);
     const I packed = rc_finish<has(pl::kFeatBaseTexture), has(pl::kFeatSeparateSpecular)>(acc, uu.rc_alpha, tex);
     simd::store(reinterpret_cast<std::int32_t*>(out.rgba8), packed);
 }
@@ -579,9 +583,15 @@ struct CombinerShader {
     static constexpr std::int32_t kVaryingCount = pl::detail::layout_for(K).count;
     static constexpr bool kReadsDepthW = false;
     static constexpr std::int32_t kFixedCount = 0;
+    // The varyings from the raster's LazyBlock, formed where the program reads them (the same
+    // floats as the FragmentBlock's: traverse.inl's varying_value and varying_derivative).
+    static constexpr bool kLazyVaryings = true;
     const pl::KernelUniforms* u;
     RcDraw dc;
-    void shade(const Block& in, Out& out) const { shade_combiners<Code, Deriv>(*u, dc, in, out); }
+    template <class B>
+    void shade(const B& in, Out& out) const {
+        shade_combiners<Code, Deriv, B>(*u, dc, in, out);
+    }
 };
 
 // ---- test hooks (integer_rungs.h): this ISA's lane code on plain arrays -------------------
