@@ -378,7 +378,7 @@ inline void to_row_rc9(const V3& r, F k, I out[3]) {
 //   whose length does not matter (cube_map.h states the angular error per face size).
 // The geometric normal (self-shadowing) goes through the same steps in the other half.
 template <pl::VariantCode Code, bool Deriv, class B>
-inline void shade_combiners_tm(const pl::KernelUniforms& uu, const RcDraw& dc, const B& in, Out& out) {
+PIXLIT_PP_SHADE_INLINE inline void shade_combiners_tm(const pl::KernelUniforms& uu, const RcDraw& dc, const B& in, Out& out) {
 constexpr pl::VariantKey K = pl::decode(Code);
 constexpr pl::VaryingLayout kLay = pl::detail::layout_for(K);
 constexpr auto has = [](std::uint16_t f) { return (K.features & f) != 0; };
@@ -508,7 +508,7 @@ constexpr bool kCube = K.rung == pl::Rung::register_combiners;
 // dot3, self-shadowing by x8 scale and clamp, specular by repeated squaring, final
 // combiner for the decal and the colour sum. Integers only after the varyings.
 template <pl::VariantCode Code, bool Deriv, class B>
-inline void shade_combiners(const pl::KernelUniforms& uu, const RcDraw& dc, const B& in, Out& out) {
+PIXLIT_PP_SHADE_INLINE inline void shade_combiners(const pl::KernelUniforms& uu, const RcDraw& dc, const B& in, Out& out) {
 constexpr pl::VariantKey K = pl::decode(Code);
 constexpr pl::VaryingLayout kLay = pl::detail::layout_for(K);
 constexpr auto has = [](std::uint16_t f) { return (K.features & f) != 0; };
@@ -588,8 +588,10 @@ struct CombinerShader {
     static constexpr bool kLazyVaryings = true;
     const pl::KernelUniforms* u;
     RcDraw dc;
+    // Forced inline into the row loop (SIMD kernels), as PerPixelShader's: as a call the
+    // LazyBlock goes through memory and each varying is formed from it there.
     template <class B>
-    void shade(const B& in, Out& out) const {
+    PIXLIT_PP_SHADE_INLINE void shade(const B& in, Out& out) const {
         shade_combiners<Code, Deriv, B>(*u, dc, in, out);
     }
 };
