@@ -202,9 +202,8 @@ PIXLIT_PP_HOT void rc_light(const P n[3], const P lh[3], P ss, const I* att, con
 // Final combiner and the RGBA8 store: A*B + (1-A)*C + D with A = colour, B = texel, C = 0,
 // D = specular (separate specular) or the clamped sum times the texel.
 template <bool kBaseTexture, bool kSeparateSpecular>
-inline I rc_finish(const P acc[3], std::int32_t rc_alpha, const I tex[4]) {
+inline I rc_finish(const P acc[3], I alpha, const I tex[4]) {
     I rgb[3];
-    I alpha = splat_i(rc_alpha);
     for (int c = 0; c < 3; ++c) {
         P v;
         if constexpr (kBaseTexture && kSeparateSpecular) {
@@ -237,12 +236,16 @@ PIXLIT_SIMD_INLINE void rc_newton_lh(const I l0[3], const I v0[3], P lh[3]) {
 
 // What the program computes identically for every pixel of a draw, computed once per draw
 // (CombinerShader, from draw_variant) by the same lane functions on splat inputs, so the
-// bits are those of the per-pixel evaluation: the reachable exponent, each light's paired
-// colours, and on the texel-matrix path (L | H) of a directional light with an infinite
+// bits are those of the per-pixel evaluation: the reachable exponent, the paired base colour
+// (the accumulator's start) and the alpha, each light's paired colours, and on the texel-matrix path (L | H) of a directional light with an infinite
 // viewer (L and V are uniforms there; the renormalisation of L, V and (L + V) / 2 by cube
 // lookups or Newton steps is the same for every pixel).
 struct RcDraw {
     std::int32_t exponent = 1;
+    // As vectors: built per block from the scalars, each was a broadcast and a pack (GCC keeps
+    // no uniform in a register across blocks: the colour stores may alias them).
+    P base[3];   // (rc_base_c | 0)
+    I alpha;     // rc_alpha
     bool constant_lh[pl::kMaxPerPixelLights] = {false, false, false};
     RcLightConst k[pl::kMaxPerPixelLights];
     P lh[pl::kMaxPerPixelLights][3];
@@ -255,6 +258,8 @@ inline RcDraw rc_prepare(const pl::KernelUniforms& uu) {
     constexpr bool kLocalViewer = (K.features & pl::kFeatLocalViewer) != 0;
     RcDraw d;
     d.exponent = pl::rc::reachable_exponent(uu.rc_exponent, uu.budget);
+    for (int c = 0; c < 3; ++c) d.base[c] = pair(uu.rc_base[c], 0);
+    d.alpha = splat_i(uu.rc_alpha);
     for (int i = 0; i < K.light_count; ++i) {
         const pl::KernelLight& lt = uu.light[i];
         d.k[i] = rc_light_const(lt.rc_ambient, lt.rc_diffuse, lt.rc_specular);
@@ -438,7 +443,7 @@ constexpr bool kCube = K.rung == pl::Rung::register_combiners;
         view = normalize_float<pl::Rung::float_exact>({-p_eye.x, -p_eye.y, -p_eye.z});
     [[maybe_unused]] const I v0[3] = {to_rc(view.x), to_rc(view.y), to_rc(view.z)};
 
-    P acc[3] = {pair(uu.rc_base[0], 0), pair(uu.rc_base[1], 0), pair(uu.rc_base[2], 0)};
+    P acc[3] = {dc.base[0], dc.base[1], dc.base[2]};
     for (int i = 0; i < K.light_count; ++i) {
         const pl::KernelLight& lt = uu.light[i];
         // L per pixel in float (unit), converted once; attenuation likewise.
@@ -498,7 +503,7 @@ constexpr bool kCube = K.rung == pl::Rung::register_combiners;
     }
     I tex[4] = {splat_i(0), splat_i(0), splat_i(0), splat_i(0)};
     if constexpr (has(pl::kFeatBaseTexture)) rc_fetch<Deriv>(uu, uu.base_texture, uu.base_texture_mips, in, kLay.uv, tex);
-    const I packed = rc_finish<has(pl::kFeatBaseTexture), has(pl::kFeatSeparateSpecular)>(acc, uu.rc_alpha, tex);
+    const I packed = rc_finish<has(pl::kFeatBaseTexture), has(pl::kFeatSeparateSpecular)>(acc, dc.alpha, tex);
     simd::store(reinterpret_cast<std::int32_t*>(out.rgba8), packed);
 }
 
@@ -537,7 +542,7 @@ constexpr auto positional = [](int i) { return ((K.positional_mask >> i) & 1) !=
         v0[1] = to_rc(view_f.y);
         v0[2] = to_rc(view_f.z);
     }
-    P acc[3] = {pair(uu.rc_base[0], 0), pair(uu.rc_base[1], 0), pair(uu.rc_base[2], 0)};
+    P acc[3] = {dc.base[0], dc.base[1], dc.base[2]};
     for (int i = 0; i < K.light_count; ++i) {
         const V3 l_f = load_v3(in, kLay.light[i]);
         P lh[3];
@@ -560,7 +565,7 @@ constexpr auto positional = [](int i) { return ((K.positional_mask >> i) & 1) !=
     }
     I tex[4] = {splat_i(0), splat_i(0), splat_i(0), splat_i(0)};
     if constexpr (has(pl::kFeatBaseTexture)) rc_fetch<Deriv>(uu, uu.base_texture, uu.base_texture_mips, in, kLay.uv, tex);
-    const I packed = rc_finish<has(pl::kFeatBaseTexture), has(pl::kFeatSeparateSpecular)>(acc, uu.rc_alpha, tex);
+    const I packed = rc_finish<has(pl::kFeatBaseTexture), has(pl::kFeatSeparateSpecular)>(acc, dc.alpha, tex);
     simd::store(reinterpret_cast<std::int32_t*>(out.rgba8), packed);
 }
 
@@ -650,7 +655,7 @@ inline void rc_hook_block(const pl::detail::RcHookCase& c, std::int32_t first, s
     if constexpr (kBaseTexture)
         for (int k = 0; k < 4; ++k) tex[k] = load1(c.tex, 4, k);
     alignas(32) std::int32_t o[kN];
-    simd::store(o, rc_finish<kBaseTexture, kSeparateSpecular>(acc, c.alpha, tex));
+    simd::store(o, rc_finish<kBaseTexture, kSeparateSpecular>(acc, splat_i(c.alpha), tex));
     for (int i = 0; i < kN && first + i < c.count; ++i) rgba[first + i] = static_cast<std::uint32_t>(o[i]);
 }
 
