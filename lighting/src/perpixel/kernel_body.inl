@@ -266,7 +266,7 @@ struct DimsSplat {
     I width(int = 0) const { return splat_i(d.width); }
     I height(int = 0) const { return splat_i(d.height); }
     I stride(int = 0) const { return splat_i(d.stride_texels); }
-    I last_x() const { return splat_i(d.last_x); }
+    I last_x(int = 0) const { return splat_i(d.last_x); }
     I last_y() const { return splat_i(d.last_y); }
     I row_end() const { return splat_i(d.row_end); }
 };
@@ -426,10 +426,14 @@ PIXLIT_SIMD_INLINE F channel_f(IV texel, int c) {
     if constexpr (kPaired) return {channel_f1(texel.lo, c), channel_f1(texel.hi, c)};
     else return channel_f1(texel, c);
 }
-// The texel index of nearest sampling at (u, v), wrapped (repeat).
+// The texel index of nearest sampling at (u, v), wrapped (repeat). Its stride and last_x are
+// copies that the bilinear fetch does not read (DimsLanes: stride's third, last_x's second):
+// where a kernel takes either branch per block, GCC hoisted the loads the two share above the
+// filter test, and the hoisted ones stayed instructions of their own instead of memory
+// operands (4 a block in the nearest texel-matrix kernels).
 template <class D>
 PIXLIT_SIMD_INLINE I nearest_index(const D& d, F u, F v) {
-    return simd::mullo(wrap_nearest(v, d.height_f(), d.last_y()), d.stride()) + wrap_nearest(u, d.width_f(), d.last_x());
+    return simd::mullo(wrap_nearest(v, d.height_f(), d.last_y()), d.stride(2)) + wrap_nearest(u, d.width_f(), d.last_x(1));
 }
 // The first NC channels (RGBA order) in [0, 255] as floats, from one level.
 template <int NC, class D>
@@ -680,8 +684,9 @@ inline constexpr int kLaneRows = kLaneLight + kLaneLightRows * pl::kMaxPerPixelL
 // same reason (the wrap, row-offset and gather helpers broadcast each per block otherwise).
 struct LaneDims {
     alignas(32) float f[2][kSimdTu ? kN : 1];   // width_f, height_f
-    // width, height, stride twice each (DimsSplat's copies), then last_x, last_y, row_end.
-    alignas(32) std::int32_t i[9][kSimdTu ? kN : 1];
+    // width, height, stride twice each (DimsSplat's copies), then last_x, last_y, row_end,
+    // then nearest_index's own copies of stride and last_x.
+    alignas(32) std::int32_t i[11][kSimdTu ? kN : 1];
 };
 struct PreparedUniforms : pl::KernelUniforms {
     LaneUniform lane[kSimdTu ? kLaneRows : 1];
@@ -694,8 +699,8 @@ struct DimsLanes {
     F height_f() const { return simd::load_f32(l.f[1]); }
     I width(int copy = 0) const { return simd::load_i32(l.i[copy]); }
     I height(int copy = 0) const { return simd::load_i32(l.i[2 + copy]); }
-    I stride(int copy = 0) const { return simd::load_i32(l.i[4 + copy]); }
-    I last_x() const { return simd::load_i32(l.i[6]); }
+    I stride(int copy = 0) const { return simd::load_i32(l.i[copy == 2 ? 9 : 4 + copy]); }
+    I last_x(int copy = 0) const { return simd::load_i32(l.i[copy == 1 ? 10 : 6]); }
     I last_y() const { return simd::load_i32(l.i[7]); }
     I row_end() const { return simd::load_i32(l.i[8]); }
 };
@@ -732,11 +737,12 @@ inline void prepare_lanes(PreparedUniforms& pu) {
             const pl::KernelTexDims& d = tex == 0 ? pu.normal_map_dims : pu.base_texture_dims;
             LaneDims& l = pu.dims[tex];
             const float fv[2] = {d.width_f, d.height_f};
-            const std::int32_t iv[9] = {d.width,         d.width,  d.height, d.height, d.stride_texels,
-                                        d.stride_texels, d.last_x, d.last_y, d.row_end};
+            const std::int32_t iv[11] = {d.width,         d.width,  d.height,  d.height,       d.stride_texels,
+                                         d.stride_texels, d.last_x, d.last_y,  d.row_end,      d.stride_texels,
+                                         d.last_x};
             for (int k = 0; k < 2; ++k)
                 for (float& e : l.f[k]) e = fv[k];
-            for (int k = 0; k < 9; ++k)
+            for (int k = 0; k < 11; ++k)
                 for (std::int32_t& e : l.i[k]) e = iv[k];
         }
     }
