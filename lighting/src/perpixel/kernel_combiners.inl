@@ -237,9 +237,10 @@ PIXLIT_SIMD_INLINE void rc_newton_lh(const I l0[3], const I v0[3], P lh[3]) {
 // What the program computes identically for every pixel of a draw, computed once per draw
 // (CombinerShader, from draw_variant) by the same lane functions on splat inputs, so the
 // bits are those of the per-pixel evaluation: the reachable exponent, the paired base colour
-// (the accumulator's start) and the alpha, each light's paired colours, and on the texel-matrix path (L | H) of a directional light with an infinite
-// viewer (L and V are uniforms there; the renormalisation of L, V and (L + V) / 2 by cube
-// lookups or Newton steps is the same for every pixel).
+// (the accumulator's start) and the alpha, each light's paired colours, and on the
+// texel-matrix path (L | H) of a directional light with an infinite viewer (L and V are
+// uniforms there; the renormalisation of L, V and (L + V) / 2 by cube lookups or Newton steps
+// is the same for every pixel).
 struct RcDraw {
     std::int32_t exponent = 1;
     // As vectors: built per block from the scalars, each was a broadcast and a pack (GCC keeps
