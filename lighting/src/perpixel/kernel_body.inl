@@ -684,8 +684,9 @@ inline constexpr int kLaneRows = kLaneLight + kLaneLightRows * pl::kMaxPerPixelL
 // same reason (the wrap, row-offset and gather helpers broadcast each per block otherwise).
 struct LaneDims {
     alignas(32) float f[2][kSimdTu ? kN : 1];   // width_f, height_f
-    // width, height, stride twice each (DimsSplat's copies), then last_x, last_y, row_end,
-    // then nearest_index's own copies of stride and last_x.
+    // Each field's copies in consecutive rows (DimsLanes's copy index): width 2, height 2,
+    // stride 3 (the third is nearest_index's), last_x 2 (the second is nearest_index's),
+    // last_y, row_end.
     alignas(32) std::int32_t i[11][kSimdTu ? kN : 1];
 };
 struct PreparedUniforms : pl::KernelUniforms {
@@ -699,10 +700,10 @@ struct DimsLanes {
     F height_f() const { return simd::load_f32(l.f[1]); }
     I width(int copy = 0) const { return simd::load_i32(l.i[copy]); }
     I height(int copy = 0) const { return simd::load_i32(l.i[2 + copy]); }
-    I stride(int copy = 0) const { return simd::load_i32(l.i[copy == 2 ? 9 : 4 + copy]); }
-    I last_x(int copy = 0) const { return simd::load_i32(l.i[copy == 1 ? 10 : 6]); }
-    I last_y() const { return simd::load_i32(l.i[7]); }
-    I row_end() const { return simd::load_i32(l.i[8]); }
+    I stride(int copy = 0) const { return simd::load_i32(l.i[4 + copy]); }
+    I last_x(int copy = 0) const { return simd::load_i32(l.i[7 + copy]); }
+    I last_y() const { return simd::load_i32(l.i[9]); }
+    I row_end() const { return simd::load_i32(l.i[10]); }
 };
 // The shader's view of texture tex's level-0 dims (0: normal map, 1: base texture).
 inline DimsLanes shader_dims(const PreparedUniforms& pu, int tex) { return {pu.dims[tex]}; }
@@ -737,9 +738,9 @@ inline void prepare_lanes(PreparedUniforms& pu) {
             const pl::KernelTexDims& d = tex == 0 ? pu.normal_map_dims : pu.base_texture_dims;
             LaneDims& l = pu.dims[tex];
             const float fv[2] = {d.width_f, d.height_f};
-            const std::int32_t iv[11] = {d.width,         d.width,  d.height,  d.height,       d.stride_texels,
-                                         d.stride_texels, d.last_x, d.last_y,  d.row_end,      d.stride_texels,
-                                         d.last_x};
+            const std::int32_t iv[11] = {d.width,         d.width,         d.height,         d.height,
+                                         d.stride_texels, d.stride_texels, d.stride_texels,  d.last_x,
+                                         d.last_x,        d.last_y,        d.row_end};
             for (int k = 0; k < 2; ++k)
                 for (float& e : l.f[k]) e = fv[k];
             for (int k = 0; k < 11; ++k)
