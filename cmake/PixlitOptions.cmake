@@ -44,7 +44,7 @@ set(PIXLIT_SANITIZE "" CACHE STRING "Sanitizers for every pixlit target, e.g. ad
 # takes 44 s at -O0, and ASan checks every access at -O0 too. Only these: the raster shaders
 # and the lane tests at -O0 made the raster and platform suites ten times slower.
 set(PIXLIT_PERPIXEL_KERNEL_OPTIONS "" CACHE STRING "Extra compile options for the per-pixel kernel translation units, e.g. -O0")
-# Extra options for the SIMD ones among them (kernel_sse2/avx2/neon and their parts), after
+# Extra options for the SIMD ones among them (kernel_sse2/avx2/avx512/neon and their parts), after
 # PIXLIT_PERPIXEL_KERNEL_OPTIONS. Under ASan GCC 12 compiled an AVX2 kernel TU in 72 s at -O0
 # and 42 s at -Og (-O1: 72), but the scalar kernel TU in 59 s at -O0 and 108 s at -Og: so the
 # sanitize preset gives the SIMD kernels -Og and leaves the scalar ones at -O0.
@@ -111,6 +111,32 @@ if((PIXLIT_ENABLE_SSE2 OR PIXLIT_ENABLE_AVX2) AND NOT _pixlit_x86)
   message(FATAL_ERROR "PIXLIT_SIMD=${PIXLIT_SIMD} needs an x86-64 target")
 endif()
 
+# avx512 (cpu.h Isa::avx512): the AVX2 per-pixel kernels compiled a second time for x86-64-v4,
+# the same lane code with EVEX encodings and 32 vector registers (docs/per-pixel.md,
+# "Eighteenth session"). Wherever AVX2 is on and the compiler takes the flags; PIXLIT_AVX512=OFF
+# drops it (one more kernel copy to compile and link). -mprefer-vector-width=256 keeps any
+# auto-vectorised code at ymm width; -ffp-contract=off (pixlit_build_flags) still forbids the
+# FMA contractions that -mavx512f would allow.
+option(PIXLIT_AVX512 "Also compile the AVX2 per-pixel kernels for x86-64-v4 (AVX-512 F/BW/DQ/VL), selected at run time" ON)
+set(PIXLIT_AVX512_FLAGS -mavx2 -mpopcnt -mavx512f -mavx512vl -mavx512bw -mavx512dq -mprefer-vector-width=256)
+set(PIXLIT_ENABLE_AVX512 OFF)
+if(PIXLIT_AVX512 AND PIXLIT_ENABLE_AVX2 AND NOT _pixlit_bare_metal)
+  include(CheckCXXSourceCompiles)
+  set(_pixlit_saved_required_flags "${CMAKE_REQUIRED_FLAGS}")
+  string(REPLACE ";" " " CMAKE_REQUIRED_FLAGS "${PIXLIT_AVX512_FLAGS}")
+  check_cxx_source_compiles("
+    #include <immintrin.h>
+    #if !defined(__AVX512F__) || !defined(__AVX512VL__) || !defined(__AVX512BW__) || !defined(__AVX512DQ__)
+    #error no avx512
+    #endif
+    int main() { __m256i a = _mm256_set1_epi32(1); return _mm256_cmpeq_epi32_mask(a, a) == 0xff ? 0 : 1; }"
+    PIXLIT_HAVE_AVX512_FLAGS)
+  set(CMAKE_REQUIRED_FLAGS "${_pixlit_saved_required_flags}")
+  if(PIXLIT_HAVE_AVX512_FLAGS)
+    set(PIXLIT_ENABLE_AVX512 ON)
+  endif()
+endif()
+
 if(_pixlit_bare_metal AND PIXLIT_HOST_IO)
   message(FATAL_ERROR "PIXLIT_HOST_IO needs a hosted target")
 endif()
@@ -166,6 +192,6 @@ endif()
 set(PIXLIT_BARE_METAL ${_pixlit_bare_metal})
 set(PIXLIT_X86 ${_pixlit_x86})
 
-message(STATUS "pixlit: SIMD=${PIXLIT_SIMD} (sse2=${PIXLIT_ENABLE_SSE2} avx2=${PIXLIT_ENABLE_AVX2} "
+message(STATUS "pixlit: SIMD=${PIXLIT_SIMD} (sse2=${PIXLIT_ENABLE_SSE2} avx2=${PIXLIT_ENABLE_AVX2} avx512=${PIXLIT_ENABLE_AVX512} "
                "neon=${PIXLIT_ENABLE_NEON}) host_io=${PIXLIT_HOST_IO} threads=${PIXLIT_THREADS} "
                "bare_metal=${PIXLIT_BARE_METAL} tests=${PIXLIT_BUILD_TESTS}")

@@ -3,7 +3,7 @@
 # include roots of the modules it depends on.
 
 set(PIXLIT_GENERATED_INCLUDE_DIR ${PROJECT_BINARY_DIR}/generated/include)
-foreach(_flag PIXLIT_ENABLE_SSE2 PIXLIT_ENABLE_AVX2 PIXLIT_ENABLE_NEON PIXLIT_HOST_IO
+foreach(_flag PIXLIT_ENABLE_SSE2 PIXLIT_ENABLE_AVX2 PIXLIT_ENABLE_AVX512 PIXLIT_ENABLE_NEON PIXLIT_HOST_IO
               PIXLIT_THREADS PIXLIT_STATS PIXLIT_BARE_METAL PIXLIT_RASTER_SPECIALIZE)
   if(${_flag})
     set(${_flag}_01 1)
@@ -50,6 +50,12 @@ function(pixlit_isa_source target isa file)
       target_sources(${target} PRIVATE ${file})
       set_source_files_properties(${file} TARGET_DIRECTORY ${target}
                                   PROPERTIES COMPILE_OPTIONS "-mavx2;-mpopcnt")
+    endif()
+  elseif(isa STREQUAL "avx512")
+    if(PIXLIT_ENABLE_AVX512)
+      target_sources(${target} PRIVATE ${file})
+      set_source_files_properties(${file} TARGET_DIRECTORY ${target}
+                                  PROPERTIES COMPILE_OPTIONS "${PIXLIT_AVX512_FLAGS}")
     endif()
   elseif(isa STREQUAL "neon")
     if(PIXLIT_ENABLE_NEON)

@@ -44,6 +44,7 @@ const char* isa_label(pixlit::Isa i) {
         case pixlit::Isa::sse2: return "sse2";
         case pixlit::Isa::avx2: return "avx2";
         case pixlit::Isa::neon: return "neon";
+        case pixlit::Isa::avx512: return "avx512";
     }
     return "?";
 }
@@ -190,7 +191,24 @@ int main(int argc, char** argv) {
         demo::QuadScene kind;
     } scenes[] = {{"quad-dir", demo::QuadScene::dir}, {"quad-dir-diffuse", demo::QuadScene::dir_diffuse_only},
                   {"quad-spot", demo::QuadScene::spot}};
-    const pixlit::Isa isas[] = {pixlit::Isa::scalar, pixlit::Isa::sse2, pixlit::Isa::avx2, pixlit::Isa::neon};
+    // avx512 beside avx2: the same lane code in other encodings, so the pair of rows is the
+    // side-by-side ratio of one run.
+    const pixlit::Isa isas[] = {pixlit::Isa::scalar, pixlit::Isa::sse2, pixlit::Isa::avx2, pixlit::Isa::avx512,
+                                pixlit::Isa::neon};
+    bool isa_known = only_isa.empty();
+    for (pixlit::Isa isa : isas) {
+        if (only_isa == isa_label(isa)) isa_known = true;
+        if (!only_isa.empty() && only_isa != isa_label(isa)) continue;
+        if (pixlit::isa_compiled(isa) && !pixlit::isa_supported(isa))
+            std::fprintf(stderr, "pixlit-bench-perpixel: isa %s compiled but not run (CPU lacks it or PIXLIT_FORCE_ISA caps it)\n",
+                         isa_label(isa));
+        else if (!only_isa.empty() && !pixlit::isa_compiled(isa))
+            std::fprintf(stderr, "pixlit-bench-perpixel: isa %s not compiled in this build: no rows\n", isa_label(isa));
+    }
+    if (!isa_known) {
+        std::fprintf(stderr, "pixlit-bench-perpixel: unknown --isa %s (scalar sse2 avx2 avx512 neon)\n", only_isa.c_str());
+        return 2;
+    }
 #if PIXLIT_HAVE_THREADS
     pixlit::ThreadPool pool2(2);
     const int max_threads = 2;
@@ -256,7 +274,6 @@ int main(int argc, char** argv) {
                                     pl::path_name(c.path), rung_label, pixlit::status_name(st));
                     continue;
                 }
-                const Err e = compare(t.px, ref);
                 for (pixlit::Isa isa : isas) {
                     if (!pixlit::isa_supported(isa)) continue;
                     if (c.path == pl::Path::reference && isa != pixlit::Isa::scalar) continue;
@@ -273,6 +290,9 @@ int main(int argc, char** argv) {
                     }
                     o.pool = nullptr;
                     if (st != pixlit::Status::ok) continue;
+                    // Each ISA's own image (its last render): equal columns across ISAs are then
+                    // a measured result, not one scalar figure copied to every row.
+                    const Err e = compare(t.px, ref);
                     const double mpc = pixels / cpu1 / 1e6;
                     const double mp1 = pixels / sec[0] / 1e6;
                     const double mp2 = max_threads > 1 ? pixels / sec[1] / 1e6 : 0.0;

@@ -16,6 +16,7 @@ const char* isa_name(Isa isa) noexcept {
         case Isa::sse2: return "sse2";
         case Isa::avx2: return "avx2";
         case Isa::neon: return "neon";
+        case Isa::avx512: return "avx512";
     }
     return "unknown";
 }
@@ -41,6 +42,23 @@ bool cpu_has_avx2() noexcept {
 }
 #endif
 
+#if PIXLIT_ENABLE_AVX512
+// x86-64-v4's AVX-512 subset: AVX2's requirements, CPUID.(EAX=7,ECX=0):EBX bits 16 (F),
+// 17 (DQ), 30 (BW), 31 (VL), and the OS saving opmask and ZMM state (XCR0 bits 5, 6, 7 on
+// top of AVX's 1 and 2).
+bool cpu_has_avx512() noexcept {
+    if (!cpu_has_avx2()) return false;
+    unsigned a = 0, b = 0, c = 0, d = 0;
+    __cpuid_count(7, 0, a, b, c, d);
+    const unsigned need = (1u << 16) | (1u << 17) | (1u << 30) | (1u << 31);
+    if ((b & need) != need) return false;
+    unsigned xcr0_lo = 0, xcr0_hi = 0;
+    __asm__ volatile("xgetbv" : "=a"(xcr0_lo), "=d"(xcr0_hi) : "c"(0));
+    (void)xcr0_hi;
+    return (xcr0_lo & 0xE6u) == 0xE6u;
+}
+#endif
+
 unsigned detect_mask() noexcept {
     unsigned mask = 1u << static_cast<unsigned>(Isa::scalar);
 #if PIXLIT_ENABLE_SSE2
@@ -48,6 +66,9 @@ unsigned detect_mask() noexcept {
 #endif
 #if PIXLIT_ENABLE_AVX2
     if (cpu_has_avx2()) mask |= 1u << static_cast<unsigned>(Isa::avx2);
+#endif
+#if PIXLIT_ENABLE_AVX512
+    if (cpu_has_avx512()) mask |= 1u << static_cast<unsigned>(Isa::avx512);
 #endif
 #if PIXLIT_ENABLE_NEON
     mask |= 1u << static_cast<unsigned>(Isa::neon);  // compiled only where the flags allow it
@@ -72,6 +93,7 @@ Cap read_cap() noexcept {
     if (std::strcmp(v, "scalar") == 0) cap = {s, true};
     else if (std::strcmp(v, "sse2") == 0) cap = {s | bit(Isa::sse2), true};
     else if (std::strcmp(v, "avx2") == 0) cap = {s | bit(Isa::sse2) | bit(Isa::avx2), true};
+    else if (std::strcmp(v, "avx512") == 0) cap = {s | bit(Isa::sse2) | bit(Isa::avx2) | bit(Isa::avx512), true};
     else if (std::strcmp(v, "neon") == 0) cap = {s | bit(Isa::neon), true};
 #endif
     return cap;
@@ -99,6 +121,7 @@ bool isa_supported(Isa isa) noexcept {
 bool isa_forced() noexcept { return state().forced; }
 
 Isa best_isa() noexcept {
+    if (isa_supported(Isa::avx512)) return Isa::avx512;
     if (isa_supported(Isa::avx2)) return Isa::avx2;
     if (isa_supported(Isa::neon)) return Isa::neon;
     if (isa_supported(Isa::sse2)) return Isa::sse2;

@@ -17,7 +17,8 @@ Status draw_flat(Rasterizer& r, const DrawCall& call, const FlatUniforms& u, Isa
         case Isa::sse2: return isa_sse2::draw_flat(r, call, u);
 #endif
 #if PIXLIT_ENABLE_AVX2
-        case Isa::avx2: return isa_avx2::draw_flat(r, call, u);
+        case Isa::avx2:
+        case Isa::avx512: return isa_avx2::draw_flat(r, call, u);  // no avx512 TU: avx2's code
 #endif
 #if PIXLIT_ENABLE_NEON
         case Isa::neon: return isa_neon::draw_flat(r, call, u);
@@ -36,7 +37,8 @@ Status draw_varying_color(Rasterizer& r, const DrawCall& call, const VaryingColo
         case Isa::sse2: return isa_sse2::draw_varying_color(r, call, u);
 #endif
 #if PIXLIT_ENABLE_AVX2
-        case Isa::avx2: return isa_avx2::draw_varying_color(r, call, u);
+        case Isa::avx2:
+        case Isa::avx512: return isa_avx2::draw_varying_color(r, call, u);  // no avx512 TU: avx2's code
 #endif
 #if PIXLIT_ENABLE_NEON
         case Isa::neon: return isa_neon::draw_varying_color(r, call, u);

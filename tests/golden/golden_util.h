@@ -26,7 +26,7 @@ struct RunConfig {
 // threads, at 2. The first entry (scalar, 1 thread) is the host reference configuration.
 inline std::vector<RunConfig> run_configs() {
     std::vector<RunConfig> out;
-    const Isa isas[] = {Isa::scalar, Isa::sse2, Isa::avx2, Isa::neon};
+    const Isa isas[] = {Isa::scalar, Isa::sse2, Isa::avx2, Isa::avx512, Isa::neon};
     for (Isa isa : isas) {
         if (!isa_supported(isa)) continue;
         out.push_back({isa, 1});

@@ -271,7 +271,7 @@ TEST_CASE("gouraud: the same bytes on every ISA kernel of the build") {
     VertexStageOptions o;
     Image ref;
     REQUIRE(render(sc, o, &ref, nullptr, nullptr, Isa::scalar) == Status::ok);
-    const Isa isas[] = {Isa::sse2, Isa::avx2, Isa::neon};
+    const Isa isas[] = {Isa::sse2, Isa::avx2, Isa::avx512, Isa::neon};
     int compared = 0;
     for (Isa isa : isas) {
         Image img;

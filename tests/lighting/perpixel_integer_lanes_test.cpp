@@ -44,6 +44,11 @@ std::vector<Backend> backends() {
     b.push_back({"avx2", pixlit::Isa::avx2, &pl::k_avx2::pp_kernel::rc_program_hook, &pl::k_avx2::pp_kernel::cube_lookup_hook,
                  &pl::k_avx2::pp_kernel::trilinear_hook, &pl::k_avx2::pp_kernel::rc_ops_hook});
 #endif
+#if PIXLIT_ENABLE_AVX512
+    b.push_back({"avx512", pixlit::Isa::avx512, &pl::k_avx512::pp_kernel::rc_program_hook,
+                 &pl::k_avx512::pp_kernel::cube_lookup_hook, &pl::k_avx512::pp_kernel::trilinear_hook,
+                 &pl::k_avx512::pp_kernel::rc_ops_hook});
+#endif
 #if PIXLIT_ENABLE_NEON
     b.push_back({"neon", pixlit::Isa::neon, &pl::k_neon::pp_kernel::rc_program_hook, &pl::k_neon::pp_kernel::cube_lookup_hook,
                  &pl::k_neon::pp_kernel::trilinear_hook, &pl::k_neon::pp_kernel::rc_ops_hook});

@@ -91,7 +91,7 @@ ImageDiff diff(const Image& a, const Image& b) {
 
 TEST_CASE("perpixel: every kernel gives identical bytes on every ISA and on 1 or 2 threads") {
     const demo::QuadScene kinds[] = {demo::QuadScene::dir, demo::QuadScene::spot};
-    const pixlit::Isa isas[] = {pixlit::Isa::scalar, pixlit::Isa::sse2, pixlit::Isa::avx2, pixlit::Isa::neon};
+    const pixlit::Isa isas[] = {pixlit::Isa::scalar, pixlit::Isa::sse2, pixlit::Isa::avx2, pixlit::Isa::avx512, pixlit::Isa::neon};
     for (pixlit::Isa isa : isas)
         if (pixlit::isa_supported(isa))
             MESSAGE((std::string("isa ") + pixlit::isa_name(isa) +

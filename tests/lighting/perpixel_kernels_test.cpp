@@ -141,7 +141,7 @@ TEST_CASE("float_exact: the reordered float arithmetic stays within 1 LSB, on al
             for (pl::Path path : {pl::Path::texel_matrix, pl::Path::surface_local}) {
                 // Surface-local interpolates att x spot per vertex: only quad-dir is exact there.
                 if (path == pl::Path::surface_local && kind == demo::QuadScene::spot) continue;
-                for (pixlit::Isa isa : {pixlit::Isa::scalar, pixlit::Isa::sse2, pixlit::Isa::avx2, pixlit::Isa::neon}) {
+                for (pixlit::Isa isa : {pixlit::Isa::scalar, pixlit::Isa::sse2, pixlit::Isa::avx2, pixlit::Isa::avx512, pixlit::Isa::neon}) {
                     if (!pixlit::isa_supported(isa)) continue;
                     pl::RenderOptions o = trilinear(path);
                     o.filter = f;
@@ -173,7 +173,7 @@ TEST_CASE("trilinear: the same bytes on every ISA this CPU runs and on 1 or 2 th
             pl::RenderOptions o = trilinear(path);
             Image base;
             if (!pixlit_test::pp::render_checked(q.s.scene, o, &base)) continue;
-            for (pixlit::Isa isa : {pixlit::Isa::sse2, pixlit::Isa::avx2, pixlit::Isa::neon}) {
+            for (pixlit::Isa isa : {pixlit::Isa::sse2, pixlit::Isa::avx2, pixlit::Isa::avx512, pixlit::Isa::neon}) {
                 if (!pixlit::isa_supported(isa)) continue;
                 o.isa = isa;
                 Image other;
@@ -191,7 +191,7 @@ void trilinear_isas_match_scalar(const MippedQuad& q, std::int32_t w, std::int32
         pl::RenderOptions o = trilinear(path);
         Image base;
         if (!pixlit_test::pp::render_checked(q.s.scene, o, &base, w, h)) continue;
-        for (pixlit::Isa isa : {pixlit::Isa::sse2, pixlit::Isa::avx2, pixlit::Isa::neon}) {
+        for (pixlit::Isa isa : {pixlit::Isa::sse2, pixlit::Isa::avx2, pixlit::Isa::avx512, pixlit::Isa::neon}) {
             if (!pixlit::isa_supported(isa)) continue;
             o.isa = isa;
             const Image other = pixlit_test::pp::render_image(q.s.scene, o, w, h);
@@ -250,7 +250,7 @@ TEST_CASE("self-shadow near saturation: the SIMD kernels' per-chunk proof gives 
                 o.rung = rung;
                 Image base;
                 if (!pixlit_test::pp::render_checked(q.s.scene, o, &base)) continue;
-                for (pixlit::Isa isa : {pixlit::Isa::sse2, pixlit::Isa::avx2, pixlit::Isa::neon}) {
+                for (pixlit::Isa isa : {pixlit::Isa::sse2, pixlit::Isa::avx2, pixlit::Isa::avx512, pixlit::Isa::neon}) {
                     if (!pixlit::isa_supported(isa)) continue;
                     o.isa = isa;
                     const Image other = pixlit_test::pp::render_image(q.s.scene, o);
@@ -343,7 +343,7 @@ TEST_CASE("trilinear with a base texture: kernels agree across ISAs, and with th
         CHECK(et.rmse <= eb.rmse + 0.05);
         CHECK(compare(ref_tri, ref_bil).max_diff > 4);   // the chains are read
         pl::RenderOptions o = textured(path, pl::TexFilter::trilinear);
-        for (pixlit::Isa isa : {pixlit::Isa::sse2, pixlit::Isa::avx2, pixlit::Isa::neon}) {
+        for (pixlit::Isa isa : {pixlit::Isa::sse2, pixlit::Isa::avx2, pixlit::Isa::avx512, pixlit::Isa::neon}) {
             if (!pixlit::isa_supported(isa)) continue;
             o.isa = isa;
             Image other;

@@ -20,6 +20,9 @@ pixlit_isa_source(pixlit-tests-platform neon simd_neon_test.cpp)
 pixlit_isa_source(pixlit-tests-platform sse2 simd_sse2x2_test.cpp)
 pixlit_isa_source(pixlit-tests-platform avx2 simd_avx2x2_test.cpp)
 pixlit_isa_source(pixlit-tests-platform neon simd_neonx2_test.cpp)
+# The avx2 lanes compiled with the avx512 flags: every op's EVEX encoding against scalar.
+pixlit_isa_source(pixlit-tests-platform avx512 simd_avx512_test.cpp)
+pixlit_isa_source(pixlit-tests-platform avx512 simd_avx512x2_test.cpp)
 
 # The same binary with the ISA capped: the cpu test checks the cap, the lane test then runs
 # only what the cap allows (and says so).
@@ -29,5 +32,14 @@ if(NOT PIXLIT_BARE_METAL)
   if(PIXLIT_ENABLE_SSE2)
     add_test(NAME platform_force_sse2 COMMAND pixlit-tests-platform -tc=cpu*,lanes:*every*)
     set_tests_properties(platform_force_sse2 PROPERTIES LABELS platform ENVIRONMENT PIXLIT_FORCE_ISA=sse2)
+  endif()
+  # avx2 must now also exclude avx512; avx512 keeps avx2 and sse2 (platform_sys_test).
+  if(PIXLIT_ENABLE_AVX2)
+    add_test(NAME platform_force_avx2 COMMAND pixlit-tests-platform -tc=cpu*,lanes:*every*)
+    set_tests_properties(platform_force_avx2 PROPERTIES LABELS platform ENVIRONMENT PIXLIT_FORCE_ISA=avx2)
+  endif()
+  if(PIXLIT_ENABLE_AVX512)
+    add_test(NAME platform_force_avx512 COMMAND pixlit-tests-platform -tc=cpu*,lanes:*every*)
+    set_tests_properties(platform_force_avx512 PROPERTIES LABELS platform ENVIRONMENT PIXLIT_FORCE_ISA=avx512)
   endif()
 endif()

@@ -44,25 +44,52 @@ TEST_CASE("cpu: isa_supported, best_isa and PIXLIT_FORCE_ISA agree") {
     }
     const Isa best = pixlit::best_isa();
     CHECK(pixlit::isa_supported(best));
-    if (pixlit::isa_supported(Isa::avx2)) CHECK(best == Isa::avx2);
+    if (pixlit::isa_supported(Isa::avx512)) {
+        CHECK(best == Isa::avx512);
+        // Every dispatcher without an avx512 TU runs avx2's code there.
+        CHECK(pixlit::isa_supported(Isa::avx2));
+        CHECK(pixlit::isa_supported(Isa::sse2));
+    } else if (pixlit::isa_supported(Isa::avx2)) {
+        CHECK(best == Isa::avx2);
+    }
+    CHECK(std::strcmp(pixlit::isa_name(Isa::avx512), "avx512") == 0);
+    CHECK(pixlit::isa_compiled(Isa::avx512) == (PIXLIT_ENABLE_AVX512 != 0));
+    if (pixlit::isa_compiled(Isa::avx512)) CHECK(pixlit::isa_compiled(Isa::avx2));
 #if !PIXLIT_BARE_METAL
     const char* forced = std::getenv("PIXLIT_FORCE_ISA");
     const bool recognised = forced != nullptr &&
                             (std::strcmp(forced, "scalar") == 0 || std::strcmp(forced, "sse2") == 0 ||
-                             std::strcmp(forced, "avx2") == 0 || std::strcmp(forced, "neon") == 0);
+                             std::strcmp(forced, "avx2") == 0 || std::strcmp(forced, "avx512") == 0 ||
+                             std::strcmp(forced, "neon") == 0);
     CHECK(pixlit::isa_forced() == recognised);
     if (recognised) {
         MESSAGE("PIXLIT_FORCE_ISA=", doctest::String(forced), " best_isa=", doctest::String(pixlit::isa_name(best)));
         const bool sc = std::strcmp(forced, "scalar") == 0;
         const bool s2 = std::strcmp(forced, "sse2") == 0;
+        const bool a2 = std::strcmp(forced, "avx2") == 0;
         const bool ne = std::strcmp(forced, "neon") == 0;
         if (sc) CHECK(best == Isa::scalar);
         if (sc || s2 || ne) CHECK_FALSE(pixlit::isa_supported(Isa::avx2));
+        if (sc || s2 || a2 || ne) CHECK_FALSE(pixlit::isa_supported(Isa::avx512));
         if (sc || ne) CHECK_FALSE(pixlit::isa_supported(Isa::sse2));
         if (!ne) CHECK_FALSE(pixlit::isa_supported(Isa::neon));
         if (s2 && pixlit::isa_compiled(Isa::sse2)) CHECK(best == Isa::sse2);
     }
-#else
+#endif
+#if !PIXLIT_BARE_METAL && PIXLIT_ENABLE_AVX512 && defined(__GNUC__)
+    // Detection against the compiler runtime's own (libgcc / compiler-rt, which also checks
+    // that the OS saves the AVX-512 state): uncapped, avx512 is supported exactly when the
+    // CPU has all four subsets.
+    if (!pixlit::isa_forced()) {
+        __builtin_cpu_init();
+        const bool cpu_v4 = __builtin_cpu_supports("avx2") && __builtin_cpu_supports("avx512f") &&
+                            __builtin_cpu_supports("avx512dq") && __builtin_cpu_supports("avx512bw") &&
+                            __builtin_cpu_supports("avx512vl");
+        MESSAGE("CPU with AVX-512 F/DQ/BW/VL: ", doctest::String(cpu_v4 ? "yes" : "no"));
+        CHECK(pixlit::isa_supported(Isa::avx512) == cpu_v4);
+    }
+#endif
+#if PIXLIT_BARE_METAL
     CHECK_FALSE(pixlit::isa_forced());
 #endif
 }

@@ -363,6 +363,9 @@ TEST_CASE("lanes: sse2 matches scalar") { run_backend_test(sse2_backend(), Isa::
 #if PIXLIT_ENABLE_AVX2
 TEST_CASE("lanes: avx2 matches scalar") { run_backend_test(avx2_backend(), Isa::avx2); }
 #endif
+#if PIXLIT_ENABLE_AVX512
+TEST_CASE("lanes: avx512 (avx2's lanes, EVEX encodings) matches scalar") { run_backend_test(avx512_backend(), Isa::avx512); }
+#endif
 #if PIXLIT_ENABLE_NEON
 TEST_CASE("lanes: neon matches scalar") { run_backend_test(neon_backend(), Isa::neon); }
 #endif
@@ -376,6 +379,9 @@ TEST_CASE("lanes: sse2x2 matches scalar") { run_backend_test(sse2x2_backend(), I
 #endif
 #if PIXLIT_ENABLE_AVX2
 TEST_CASE("lanes: avx2x2 matches scalar") { run_backend_test(avx2x2_backend(), Isa::avx2, avx2_backend().lanes); }
+#endif
+#if PIXLIT_ENABLE_AVX512
+TEST_CASE("lanes: avx512x2 matches scalar") { run_backend_test(avx512x2_backend(), Isa::avx512, avx512_backend().lanes); }
 #endif
 #if PIXLIT_ENABLE_NEON
 TEST_CASE("lanes: neonx2 matches scalar") { run_backend_test(neonx2_backend(), Isa::neon, neon_backend().lanes); }
@@ -396,6 +402,9 @@ TEST_CASE("lanes: every SIMD backend this CPU supports is tested") {
 #endif
 #if PIXLIT_ENABLE_AVX2
         {Isa::avx2, &avx2_backend, &avx2x2_backend},
+#endif
+#if PIXLIT_ENABLE_AVX512
+        {Isa::avx512, &avx512_backend, &avx512x2_backend},
 #endif
 #if PIXLIT_ENABLE_NEON
         {Isa::neon, &neon_backend, &neonx2_backend},

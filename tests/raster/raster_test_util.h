@@ -134,7 +134,7 @@ inline Status draw_flat(pr::Rasterizer& r, const pr::DrawCall& c, std::uint32_t 
 
 inline std::vector<Isa> supported_isas() {
     std::vector<Isa> v;
-    for (Isa i : {Isa::scalar, Isa::sse2, Isa::avx2, Isa::neon})
+    for (Isa i : {Isa::scalar, Isa::sse2, Isa::avx2, Isa::avx512, Isa::neon})
         if (isa_supported(i)) v.push_back(i);
     return v;
 }

@@ -17,7 +17,8 @@ Status draw_gouraud(raster::Rasterizer& r, const raster::DrawCall& call, const G
         case Isa::sse2: return isa_sse2::draw_gouraud(r, call, u);
 #endif
 #if PIXLIT_ENABLE_AVX2
-        case Isa::avx2: return isa_avx2::draw_gouraud(r, call, u);
+        case Isa::avx2:
+        case Isa::avx512: return isa_avx2::draw_gouraud(r, call, u);  // no avx512 TU: avx2's code
 #endif
 #if PIXLIT_ENABLE_NEON
         case Isa::neon: return isa_neon::draw_gouraud(r, call, u);

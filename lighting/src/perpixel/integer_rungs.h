@@ -78,6 +78,11 @@ namespace k_avx2 {
 PIXLIT_PP_INT_HOOKS
 }
 #endif
+#if PIXLIT_ENABLE_AVX512
+namespace k_avx512 {
+PIXLIT_PP_INT_HOOKS
+}
+#endif
 #if PIXLIT_ENABLE_NEON
 namespace k_neon {
 PIXLIT_PP_INT_HOOKS

@@ -308,6 +308,9 @@ detail::KernelTables table_for(Isa isa) {
 #if PIXLIT_ENABLE_AVX2
         case Isa::avx2: return PIXLIT_PP_TABLES(avx2);
 #endif
+#if PIXLIT_ENABLE_AVX512
+        case Isa::avx512: return PIXLIT_PP_TABLES(avx512);
+#endif
 #if PIXLIT_ENABLE_NEON
         case Isa::neon: return PIXLIT_PP_TABLES(neon);
 #endif

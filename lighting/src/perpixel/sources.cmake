@@ -238,7 +238,7 @@ target_sources(pixlit_lighting PRIVATE
 )
 # Part 0 of each ISA is kernel_<isa>.cpp itself; part N a generated file that includes it.
 math(EXPR _pp_last_part "${PIXLIT_KERNEL_PARTS} - 1")
-foreach(_isa scalar sse2 avx2 neon)
+foreach(_isa scalar sse2 avx2 avx512 neon)
   pixlit_isa_source(pixlit_lighting ${_isa} ${CMAKE_CURRENT_LIST_DIR}/kernel_${_isa}.cpp)
   if(_pp_last_part GREATER 0)
     foreach(_part RANGE 1 ${_pp_last_part})

@@ -9,8 +9,13 @@
 
 namespace pixlit {
 
-enum class Isa : std::uint8_t { scalar = 0, sse2 = 1, avx2 = 2, neon = 3 };
-inline constexpr int kIsaCount = 4;
+// avx512: the AVX2 kernels compiled for x86-64-v4 (AVX-512 F, BW, DQ, VL). The same lane code
+// (pixlit::simd::avx2 / avx2x2) and so the same bits as avx2; only the instruction encodings
+// differ (EVEX, 32 vector registers, embedded broadcasts). Only the per-pixel kernels have an
+// avx512 translation unit; everything else runs its avx2 code on such a CPU (isa_supported(
+// Isa::avx2) is true wherever isa_supported(Isa::avx512) is).
+enum class Isa : std::uint8_t { scalar = 0, sse2 = 1, avx2 = 2, neon = 3, avx512 = 4 };
+inline constexpr int kIsaCount = 5;
 
 const char* isa_name(Isa isa) noexcept;
 
@@ -21,6 +26,7 @@ constexpr bool isa_compiled(Isa isa) noexcept {
         case Isa::sse2: return PIXLIT_ENABLE_SSE2 != 0;
         case Isa::avx2: return PIXLIT_ENABLE_AVX2 != 0;
         case Isa::neon: return PIXLIT_ENABLE_NEON != 0;
+        case Isa::avx512: return PIXLIT_ENABLE_AVX512 != 0;
     }
     return false;
 }
@@ -30,14 +36,16 @@ constexpr bool isa_compiled(Isa isa) noexcept {
 // function-local static (read-only afterwards, so two renderers may share it).
 //
 // PIXLIT_FORCE_ISA (environment, hosted builds only; read once, at the first call of any
-// function here): scalar | sse2 | avx2 | neon caps the answer for tests and benchmarks.
-// The forced ISA, the ISAs it includes (avx2 includes sse2) and scalar stay supported if
+// function here): scalar | sse2 | avx2 | avx512 | neon caps the answer for tests and
+// benchmarks. The forced ISA, the ISAs it includes (avx512 includes avx2 and sse2, avx2
+// includes sse2; avx2 excludes avx512) and scalar stay supported if
 // the build and CPU have them; everything else reports false. Forcing an ISA never enables
 // one that the CPU or build lacks (PIXLIT_FORCE_ISA=avx2 on a pre-AVX2 CPU gives sse2).
 // Unset, empty or unrecognised values leave detection alone. Bare-metal builds ignore it.
 bool isa_supported(Isa isa) noexcept;
 
-// The widest ISA for which isa_supported() holds.
+// The widest ISA for which isa_supported() holds (avx512 before avx2). A dispatcher without
+// an avx512 translation unit maps avx512 to avx2 explicitly.
 Isa best_isa() noexcept;
 
 // True when PIXLIT_FORCE_ISA held a recognised value (so isa_supported() may be capped).

@@ -9,6 +9,12 @@
 //   simd_avx2.h    pixlit::simd::avx2    kLanes 8  TU compiled with -mavx2 -mpopcnt
 //   simd_neon.h    pixlit::simd::neon    kLanes 4  aarch64, or armv7 with NEON flags
 //
+// Isa::avx512 (cpu.h) has no backend of its own: it is the avx2 / avx2x2 backends in a TU
+// compiled with pixlit_isa_source(<target> avx512 <file>), i.e. for x86-64-v4 (AVX-512 F, BW,
+// DQ, VL, -mprefer-vector-width=256). The same lane code and so the same bits as avx2; only
+// the encodings differ (EVEX, 32 vector registers, embedded broadcasts). Its functions live
+// in the inline namespace tu_avx512 (PIXLIT_SIMD_TU_NS), apart from the -mavx2 copies.
+//
 // Paired lanes (simd_pair.h): the same API at twice a backend's width, as two independent
 // halves, for kernels whose blocks are latency-bound (two dependency chains in flight):
 //   simd_pair.h    pixlit::simd::scalarx2  kLanes 8   any target
@@ -40,7 +46,7 @@
 //          #include "shade_body.inl"
 //          }
 //   3. In the module's sources.cmake, list the scalar TU normally and the others with
-//      pixlit_isa_source(<target> <isa> <file>) (sse2, avx2, neon): the file gets that ISA's
+//      pixlit_isa_source(<target> <isa> <file>) (sse2, avx2, avx512, neon): the file gets that ISA's
 //      flags and is left out when the ISA is not enabled (check PIXLIT_ENABLE_<ISA> from
 //      pixlit/config.h before referring to its functions).
 //   4. Pick the function once per renderer/draw setup with pixlit::best_isa() (cpu.h), never
