@@ -20,7 +20,6 @@ pixlit_isa_source(pixlit-tests-platform neon simd_neon_test.cpp)
 pixlit_isa_source(pixlit-tests-platform sse2 simd_sse2x2_test.cpp)
 pixlit_isa_source(pixlit-tests-platform avx2 simd_avx2x2_test.cpp)
 pixlit_isa_source(pixlit-tests-platform neon simd_neonx2_test.cpp)
-# The avx2 lanes compiled with the avx512 flags: every op's EVEX encoding against scalar.
 pixlit_isa_source(pixlit-tests-platform avx512 simd_avx512_test.cpp)
 pixlit_isa_source(pixlit-tests-platform avx512 simd_avx512x2_test.cpp)
 

@@ -1,12 +1,5 @@
-// Lane test of the avx2 backend compiled with the avx512 flags (cpu.h Isa::avx512; the same
-// lane code, EVEX encodings): every op against scalar (simd_test_tu.inl).
-#include "pixlit/platform/simd_avx2.h"
+// Lane test of the avx512 backend (simd_test_tu.inl).
+#include "pixlit/platform/simd_avx512.h"
 
-#if !defined(__AVX512F__) || !defined(__AVX512VL__) || !defined(__AVX512BW__) || !defined(__AVX512DQ__)
-#error "simd_avx512_test.cpp needs the avx512 flags (pixlit_isa_source(<target> avx512 <file>))"
-#endif
-
-#define PIXLIT_LANE_TEST_BACKEND avx2
-#define PIXLIT_LANE_TEST_NAME avx512
-#define PIXLIT_LANE_TEST_ISA ::pixlit::Isa::avx512
+#define PIXLIT_LANE_TEST_BACKEND avx512
 #include "simd_test_tu.inl"

@@ -166,7 +166,8 @@ void reference_one(Op op, int n_lanes, const std::uint32_t* a, const std::uint32
                 break;
             case Op::mask_first_n: sc::store_bytes(o, sc::as_i32(sc::mask_first_n(count - kS * k))); break;
             case Op::mask_from_bits:
-                sc::store_bytes(o, sc::as_i32(sc::mask_from_bits((a[0] & ((1u << n_lanes) - 1u)) >> (kS * k))));
+                // (1u << 32 is undefined: avx512x2 has 32 lanes.)
+                sc::store_bytes(o, sc::as_i32(sc::mask_from_bits((a[0] & (n_lanes >= 32 ? ~0u : (1u << n_lanes) - 1u)) >> (kS * k))));
                 break;
             case Op::load_partial_f32:
             case Op::load_partial_i32:
@@ -364,7 +365,7 @@ TEST_CASE("lanes: sse2 matches scalar") { run_backend_test(sse2_backend(), Isa::
 TEST_CASE("lanes: avx2 matches scalar") { run_backend_test(avx2_backend(), Isa::avx2); }
 #endif
 #if PIXLIT_ENABLE_AVX512
-TEST_CASE("lanes: avx512 (avx2's lanes, EVEX encodings) matches scalar") { run_backend_test(avx512_backend(), Isa::avx512); }
+TEST_CASE("lanes: avx512 matches scalar") { run_backend_test(avx512_backend(), Isa::avx512); }
 #endif
 #if PIXLIT_ENABLE_NEON
 TEST_CASE("lanes: neon matches scalar") { run_backend_test(neon_backend(), Isa::neon); }

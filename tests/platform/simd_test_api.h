@@ -179,7 +179,7 @@ struct LaneBackend {
 LaneBackend scalar_backend() noexcept;
 LaneBackend sse2_backend() noexcept;
 LaneBackend avx2_backend() noexcept;
-LaneBackend avx512_backend() noexcept;   // avx2's lanes compiled with the avx512 flags
+LaneBackend avx512_backend() noexcept;
 LaneBackend neon_backend() noexcept;
 // The paired backends (simd_pair.h): twice the base's lanes, as two halves.
 LaneBackend scalarx2_backend() noexcept;

@@ -17,26 +17,16 @@
 #define PIXLIT_LANE_TEST_STR_(a) #a
 #define PIXLIT_LANE_TEST_STR(a) PIXLIT_LANE_TEST_STR_(a)
 
-// A TU that tests one backend compiled for another ISA's flags (simd_avx512_test.cpp: the avx2
-// lanes built for x86-64-v4) also defines PIXLIT_LANE_TEST_NAME (its own name, so that
-// <name>_backend() is distinct) and PIXLIT_LANE_TEST_ISA (the Isa it stands for).
-#ifndef PIXLIT_LANE_TEST_NAME
-#define PIXLIT_LANE_TEST_NAME PIXLIT_LANE_TEST_BACKEND
-#endif
-#ifndef PIXLIT_LANE_TEST_ISA
-#define PIXLIT_LANE_TEST_ISA ::pixlit::simd::PIXLIT_LANE_TEST_BACKEND::kIsa
-#endif
-
 namespace pixlit::test::lanes {
-namespace PIXLIT_LANE_TEST_NAME {
+namespace PIXLIT_LANE_TEST_BACKEND {
 namespace simd = ::pixlit::simd::PIXLIT_LANE_TEST_BACKEND;
 #include "simd_test_body.inl"
-}  // namespace PIXLIT_LANE_TEST_NAME
+}  // namespace PIXLIT_LANE_TEST_BACKEND
 
-LaneBackend PIXLIT_LANE_TEST_CAT(PIXLIT_LANE_TEST_NAME, _backend)() noexcept {
+LaneBackend PIXLIT_LANE_TEST_CAT(PIXLIT_LANE_TEST_BACKEND, _backend)() noexcept {
     namespace b = ::pixlit::simd::PIXLIT_LANE_TEST_BACKEND;
-    return {PIXLIT_LANE_TEST_STR(PIXLIT_LANE_TEST_NAME), PIXLIT_LANE_TEST_ISA, b::kLanes, b::kFlushesDenormals,
-            &PIXLIT_LANE_TEST_NAME::run_ops};
+    return {PIXLIT_LANE_TEST_STR(PIXLIT_LANE_TEST_BACKEND), b::kIsa, b::kLanes, b::kFlushesDenormals,
+            &PIXLIT_LANE_TEST_BACKEND::run_ops};
 }
 
 }  // namespace pixlit::test::lanes

@@ -9,11 +9,9 @@
 
 namespace pixlit {
 
-// avx512: the AVX2 kernels compiled for x86-64-v4 (AVX-512 F, BW, DQ, VL). The same lane code
-// (pixlit::simd::avx2 / avx2x2) and so the same bits as avx2; only the instruction encodings
-// differ (EVEX, 32 vector registers, embedded broadcasts). Only the per-pixel kernels have an
-// avx512 translation unit; everything else runs its avx2 code on such a CPU (isa_supported(
-// Isa::avx2) is true wherever isa_supported(Isa::avx512) is).
+// avx512: x86-64-v4 (AVX-512 F, BW, DQ, VL), the lanes of simd_avx512.h. Only the per-pixel
+// kernels have an avx512 translation unit; everything else runs its avx2 code on such a CPU
+// (isa_supported(Isa::avx2) is true wherever isa_supported(Isa::avx512) is).
 enum class Isa : std::uint8_t { scalar = 0, sse2 = 1, avx2 = 2, neon = 3, avx512 = 4 };
 inline constexpr int kIsaCount = 5;
 

@@ -7,19 +7,16 @@
 //   simd_scalar.h  pixlit::simd::scalar  kLanes 4  any target, the reference
 //   simd_sse2.h    pixlit::simd::sse2    kLanes 4  x86-64 baseline (SSE2 only, no SSE4.1)
 //   simd_avx2.h    pixlit::simd::avx2    kLanes 8  TU compiled with -mavx2 -mpopcnt
+//   simd_avx512.h  pixlit::simd::avx512  kLanes 16 TU compiled with the avx512 flags (x86-64-v4:
+//                                                  AVX-512 F, BW, DQ, VL; M32 is an opmask)
 //   simd_neon.h    pixlit::simd::neon    kLanes 4  aarch64, or armv7 with NEON flags
-//
-// Isa::avx512 (cpu.h) has no backend of its own: it is the avx2 / avx2x2 backends in a TU
-// compiled with pixlit_isa_source(<target> avx512 <file>), i.e. for x86-64-v4 (AVX-512 F, BW,
-// DQ, VL, -mprefer-vector-width=256). The same lane code and so the same bits as avx2; only
-// the encodings differ (EVEX, 32 vector registers, embedded broadcasts). Its functions live
-// in the inline namespace tu_avx512 (PIXLIT_SIMD_TU_NS), apart from the -mavx2 copies.
 //
 // Paired lanes (simd_pair.h): the same API at twice a backend's width, as two independent
 // halves, for kernels whose blocks are latency-bound (two dependency chains in flight):
 //   simd_pair.h    pixlit::simd::scalarx2  kLanes 8   any target
 //   simd_sse2x2.h  pixlit::simd::sse2x2    kLanes 8   TU rules of sse2
 //   simd_avx2x2.h  pixlit::simd::avx2x2    kLanes 16  TU rules of avx2
+//   simd_avx512x2.h pixlit::simd::avx512x2 kLanes 32  TU rules of avx512
 //   simd_neonx2.h  pixlit::simd::neonx2    kLanes 8   TU rules of neon
 //
 // Every operation gives the same bits on every backend for every input (tests/platform

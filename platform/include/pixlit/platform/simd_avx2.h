@@ -1,6 +1,5 @@
 // pixlit lane API, AVX2 backend (8 lanes). Include only in a translation unit compiled with
-// -mavx2 -mpopcnt (pixlit_isa_source(<target> avx2 <file>)), or with the avx512 flags, which
-// include them (Isa::avx512, simd.h). Semantics: see simd_scalar.h.
+// -mavx2 -mpopcnt (pixlit_isa_source(<target> avx2 <file>)). Semantics: see simd_scalar.h.
 //
 // Lane order is the scalar order, lane 0 first, across the whole 256-bit register. AVX2's
 // packs (packs_epi32, packus_epi16) work inside each 128-bit half and interleave the two
