@@ -111,13 +111,14 @@ if((PIXLIT_ENABLE_SSE2 OR PIXLIT_ENABLE_AVX2) AND NOT _pixlit_x86)
   message(FATAL_ERROR "PIXLIT_SIMD=${PIXLIT_SIMD} needs an x86-64 target")
 endif()
 
-# avx512 (cpu.h Isa::avx512): the AVX2 per-pixel kernels compiled a second time for x86-64-v4,
-# the same lane code with EVEX encodings and 32 vector registers (docs/per-pixel.md,
-# "Eighteenth session"). Wherever AVX2 is on and the compiler takes the flags; PIXLIT_AVX512=OFF
-# drops it (one more kernel copy to compile and link). -mprefer-vector-width=256 keeps any
-# auto-vectorised code at ymm width; -ffp-contract=off (pixlit_build_flags) still forbids the
-# FMA contractions that -mavx512f would allow.
-option(PIXLIT_AVX512 "Also compile the AVX2 per-pixel kernels for x86-64-v4 (AVX-512 F/BW/DQ/VL), selected at run time" ON)
+# avx512 (cpu.h Isa::avx512): the per-pixel kernels in 16-lane AVX-512 vectors
+# (simd_avx512.h; x86-64-v4: AVX-512 F, BW, DQ, VL), the same bytes as every other ISA
+# (docs/per-pixel.md, "Eighteenth session"). Wherever AVX2 is on and the compiler takes the
+# flags; PIXLIT_AVX512=OFF drops it (one more kernel copy to compile and link).
+# -mprefer-vector-width=256 keeps auto-vectorised code at ymm width (the kernels' zmm
+# operations are explicit); -ffp-contract=off (pixlit_build_flags) still forbids the FMA
+# contractions that -mavx512f would allow.
+option(PIXLIT_AVX512 "Compile the per-pixel kernels for x86-64-v4 (AVX-512 F/BW/DQ/VL) too, selected at run time" ON)
 set(PIXLIT_AVX512_FLAGS -mavx2 -mpopcnt -mavx512f -mavx512vl -mavx512bw -mavx512dq -mprefer-vector-width=256)
 set(PIXLIT_ENABLE_AVX512 OFF)
 if(PIXLIT_AVX512 AND PIXLIT_ENABLE_AVX2 AND NOT _pixlit_bare_metal)

@@ -298,6 +298,13 @@ inline void wrap_index(IV& i0, IV& i1, IV size, IV size2) {
         wrap_index1(i0, i1, size, size2);
     }
 }
+#elif defined(PIXLIT_PLATFORM_SIMD_AVX512_H)
+// AVX-512: the unsigned minima of the AVX2 form above (vpminud), the same integers.
+inline void wrap_index(I& i0, I& i1, I size, I size2) {
+    i0.v = _mm512_min_epu32(i0.v, _mm512_add_epi32(i0.v, size.v));
+    i1.v = _mm512_add_epi32(i0.v, _mm512_set1_epi32(1));
+    i1.v = _mm512_min_epu32(i1.v, _mm512_sub_epi32(i1.v, size2.v));
+}
 #else
 inline void wrap_index(I& i0, I& i1, I size, I) {
     i0 = simd::select(i0 < splat_i(0), i0 + size, i0);
@@ -382,6 +389,42 @@ inline void row_offsets(IV y0, IV, IV stride, IV stride2, IV end, IV& r0, IV& r1
         r1.v = _mm256_min_epu32(n.v, _mm256_sub_epi32(n.v, end.v));
     }
 }
+#elif defined(PIXLIT_PLATFORM_SIMD_AVX512_H)
+// AVX-512, per 16-lane block: the AVX2 form above. Where no lane's x0 is the last column,
+// two 64-bit gathers of 8 lanes each fetch a row's (x0, x1) pairs and one two-source dword
+// permute per tap takes the even (x0) or odd (x1) dwords of both: the same texels.
+template <class IV>
+inline void gather_taps(const std::int32_t* base, IV r0, IV r1, IV x0, IV, IV width, IV last_x, IV& t00, IV& t10,
+                        IV& t01, IV& t11) {
+    if (_mm512_cmpeq_epi32_mask(x0.v, last_x.v) != 0) {
+        IV x1;
+        x1.v = _mm512_add_epi32(x0.v, _mm512_set1_epi32(1));
+        x1.v = _mm512_min_epu32(x1.v, _mm512_sub_epi32(x1.v, width.v));
+        t00 = simd::gather_i32(base, r0 + x0);
+        t10 = simd::gather_i32(base, r0 + x1);
+        t01 = simd::gather_i32(base, r1 + x0);
+        t11 = simd::gather_i32(base, r1 + x1);
+        return;
+    }
+    const __m512i i0 = _mm512_add_epi32(r0.v, x0.v), i1 = _mm512_add_epi32(r1.v, x0.v);
+    const __m512i a = _mm512_i32gather_epi64(_mm512_castsi512_si256(i0), base, 4);
+    const __m512i bb = _mm512_i32gather_epi64(_mm512_extracti64x4_epi64(i0, 1), base, 4);
+    const __m512i c = _mm512_i32gather_epi64(_mm512_castsi512_si256(i1), base, 4);
+    const __m512i d = _mm512_i32gather_epi64(_mm512_extracti64x4_epi64(i1, 1), base, 4);
+    // Lane j's pair is dwords 2j, 2j + 1 of (a, bb) as one 32-dword table.
+    const __m512i even = _mm512_set_epi32(30, 28, 26, 24, 22, 20, 18, 16, 14, 12, 10, 8, 6, 4, 2, 0);
+    const __m512i odd = _mm512_add_epi32(even, _mm512_set1_epi32(1));
+    t00.v = _mm512_permutex2var_epi32(a, even, bb);
+    t10.v = _mm512_permutex2var_epi32(a, odd, bb);
+    t01.v = _mm512_permutex2var_epi32(c, even, d);
+    t11.v = _mm512_permutex2var_epi32(c, odd, d);
+}
+template <class IV>
+inline void row_offsets(IV y0, IV, IV stride, IV stride2, IV end, IV& r0, IV& r1) {
+    r0 = simd::mullo(y0, stride);
+    const IV n = r0 + stride2;
+    r1.v = _mm512_min_epu32(n.v, _mm512_sub_epi32(n.v, end.v));
+}
 #else
 template <class IV>
 inline void row_offsets(IV y0, IV y1, IV stride, IV, IV, IV& r0, IV& r1) {
@@ -409,6 +452,16 @@ PIXLIT_SIMD_INLINE simd1::F32 channel_f1(simd1::I32 texel, int c) {
     const __m256i lane = _mm256_add_epi32(pick, _mm256_set1_epi32(c));
     simd1::I32 r;
     r.v = _mm256_shuffle_epi8(texel.v, lane);
+    return simd1::to_f32(r);
+}
+#elif defined(PIXLIT_PLATFORM_SIMD_AVX512_H)
+// AVX-512: the AVX2 byte shuffle above, per 128-bit lane (vpshufb zmm).
+PIXLIT_SIMD_INLINE simd1::F32 channel_f1(simd1::I32 texel, int c) {
+    const std::int32_t z = static_cast<std::int32_t>(0x80808000u);   // 0x80: a zero byte
+    const __m512i pick = _mm512_add_epi32(_mm512_set1_epi32(z), _mm512_set4_epi32(12, 8, 4, 0));
+    const __m512i lane = _mm512_add_epi32(pick, _mm512_set1_epi32(c));
+    simd1::I32 r;
+    r.v = _mm512_shuffle_epi8(texel.v, lane);
     return simd1::to_f32(r);
 }
 #else

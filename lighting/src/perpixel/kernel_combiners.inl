@@ -66,11 +66,13 @@ inline P p_apply_sign(P m, P s) { return (m ^ s) - s; }
 // is m signed by a b, and is 0 (= m) when a or b is 0.
 // The intrinsics take one block of the ISA (simd1, kernel_body.inl); per_block runs them on
 // each half of paired lanes.
-#if defined(PIXLIT_PLATFORM_SIMD_AVX2_H) || defined(PIXLIT_PLATFORM_SIMD_SSE2_H)
+#if defined(PIXLIT_PLATFORM_SIMD_AVX2_H) || defined(PIXLIT_PLATFORM_SIMD_SSE2_H) || defined(PIXLIT_PLATFORM_SIMD_AVX512_H)
 inline P p_mulhi_u16(P a, P b) {   // high 16 bits of the unsigned 32-bit product
     return per_block(a, b, [](simd1::I16 x, simd1::I16 y) {
 #if defined(PIXLIT_PLATFORM_SIMD_AVX2_H)
         return simd1::I16{_mm256_mulhi_epu16(x.v, y.v)};
+#elif defined(PIXLIT_PLATFORM_SIMD_AVX512_H)
+        return simd1::I16{_mm512_mulhi_epu16(x.v, y.v)};
 #else
         return simd1::I16{_mm_mulhi_epu16(x.v, y.v)};
 #endif
@@ -108,7 +110,7 @@ inline P p_mul_u(P a, P b) { return p_div255(simd::mullo(a, b)); }   // both in 
 // (mulhu(p + 383, 257)) >> 1, one add fewer: (floor(257 (p + 128) / 65536) + 1) >> 1 =
 // floor((257 (p + 383) + 1) / 131072), which equals floor(257 (p + 383) / 131072) unless
 // 257 (p + 383) = -1 mod 131072; no p in [0, 65025] is (checked exhaustively).
-#if defined(PIXLIT_PLATFORM_SIMD_AVX2_H) || defined(PIXLIT_PLATFORM_SIMD_SSE2_H)
+#if defined(PIXLIT_PLATFORM_SIMD_AVX2_H) || defined(PIXLIT_PLATFORM_SIMD_SSE2_H) || defined(PIXLIT_PLATFORM_SIMD_AVX512_H)
 inline P p_half_div255(P p) { return simd::srl<1>(p_mulhi_u16(p + ps(383), ps(257))); }
 #else
 inline P p_half_div255(P p) { return simd::srl<1>(p_div255(p) + ps(1)); }
