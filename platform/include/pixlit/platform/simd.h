@@ -7,6 +7,8 @@
 //   simd_scalar.h  pixlit::simd::scalar  kLanes 4  any target, the reference
 //   simd_sse2.h    pixlit::simd::sse2    kLanes 4  x86-64 baseline (SSE2 only, no SSE4.1)
 //   simd_avx2.h    pixlit::simd::avx2    kLanes 8  TU compiled with -mavx2 -mpopcnt
+//   simd_avx512.h  pixlit::simd::avx512  kLanes 16 TU compiled with the avx512 flags (x86-64-v4:
+//                                                  AVX-512 F, BW, DQ, VL; M32 is an opmask)
 //   simd_neon.h    pixlit::simd::neon    kLanes 4  aarch64, or armv7 with NEON flags
 //
 // Paired lanes (simd_pair.h): the same API at twice a backend's width, as two independent
@@ -14,6 +16,7 @@
 //   simd_pair.h    pixlit::simd::scalarx2  kLanes 8   any target
 //   simd_sse2x2.h  pixlit::simd::sse2x2    kLanes 8   TU rules of sse2
 //   simd_avx2x2.h  pixlit::simd::avx2x2    kLanes 16  TU rules of avx2
+//   simd_avx512x2.h pixlit::simd::avx512x2 kLanes 32  TU rules of avx512
 //   simd_neonx2.h  pixlit::simd::neonx2    kLanes 8   TU rules of neon
 //
 // Every operation gives the same bits on every backend for every input (tests/platform
@@ -40,7 +43,7 @@
 //          #include "shade_body.inl"
 //          }
 //   3. In the module's sources.cmake, list the scalar TU normally and the others with
-//      pixlit_isa_source(<target> <isa> <file>) (sse2, avx2, neon): the file gets that ISA's
+//      pixlit_isa_source(<target> <isa> <file>) (sse2, avx2, avx512, neon): the file gets that ISA's
 //      flags and is left out when the ISA is not enabled (check PIXLIT_ENABLE_<ISA> from
 //      pixlit/config.h before referring to its functions).
 //   4. Pick the function once per renderer/draw setup with pixlit::best_isa() (cpu.h), never
