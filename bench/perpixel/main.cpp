@@ -191,8 +191,8 @@ int main(int argc, char** argv) {
         demo::QuadScene kind;
     } scenes[] = {{"quad-dir", demo::QuadScene::dir}, {"quad-dir-diffuse", demo::QuadScene::dir_diffuse_only},
                   {"quad-spot", demo::QuadScene::spot}};
-    // avx512 beside avx2: the same lane code in other encodings, so the pair of rows is the
-    // side-by-side ratio of one run.
+    // avx512 beside avx2 (the same bytes), so the pair of rows is the side-by-side ratio of
+    // one run.
     const pixlit::Isa isas[] = {pixlit::Isa::scalar, pixlit::Isa::sse2, pixlit::Isa::avx2, pixlit::Isa::avx512,
                                 pixlit::Isa::neon};
     bool isa_known = only_isa.empty();
