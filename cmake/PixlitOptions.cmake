@@ -119,7 +119,8 @@ endif()
 # operations are explicit); -ffp-contract=off (pixlit_build_flags) still forbids the FMA
 # contractions that -mavx512f would allow.
 option(PIXLIT_AVX512 "Compile the per-pixel kernels for x86-64-v4 (AVX-512 F/BW/DQ/VL) too, selected at run time" ON)
-set(PIXLIT_AVX512_FLAGS -mavx2 -mpopcnt -mavx512f -mavx512vl -mavx512bw -mavx512dq -mprefer-vector-width=256)
+set(PIXLIT_AVX2_FLAGS -mavx2 -mpopcnt)
+set(PIXLIT_AVX512_FLAGS ${PIXLIT_AVX2_FLAGS} -mavx512f -mavx512vl -mavx512bw -mavx512dq -mprefer-vector-width=256)
 set(PIXLIT_ENABLE_AVX512 OFF)
 if(PIXLIT_AVX512 AND PIXLIT_ENABLE_AVX2 AND NOT _pixlit_bare_metal)
   include(CheckCXXSourceCompiles)

@@ -21,7 +21,6 @@ pixlit_isa_source(pixlit-tests-platform sse2 simd_sse2x2_test.cpp)
 pixlit_isa_source(pixlit-tests-platform avx2 simd_avx2x2_test.cpp)
 pixlit_isa_source(pixlit-tests-platform neon simd_neonx2_test.cpp)
 pixlit_isa_source(pixlit-tests-platform avx512 simd_avx512_test.cpp)
-pixlit_isa_source(pixlit-tests-platform avx512 simd_avx512x2_test.cpp)
 
 # The same binary with the ISA capped: the cpu test checks the cap, the lane test then runs
 # only what the cap allows (and says so).

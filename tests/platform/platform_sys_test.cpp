@@ -53,7 +53,6 @@ TEST_CASE("cpu: isa_supported, best_isa and PIXLIT_FORCE_ISA agree") {
         CHECK(best == Isa::avx2);
     }
     CHECK(std::strcmp(pixlit::isa_name(Isa::avx512), "avx512") == 0);
-    CHECK(pixlit::isa_compiled(Isa::avx512) == (PIXLIT_ENABLE_AVX512 != 0));
     if (pixlit::isa_compiled(Isa::avx512)) CHECK(pixlit::isa_compiled(Isa::avx2));
 #if !PIXLIT_BARE_METAL
     const char* forced = std::getenv("PIXLIT_FORCE_ISA");

@@ -166,8 +166,7 @@ void reference_one(Op op, int n_lanes, const std::uint32_t* a, const std::uint32
                 break;
             case Op::mask_first_n: sc::store_bytes(o, sc::as_i32(sc::mask_first_n(count - kS * k))); break;
             case Op::mask_from_bits:
-                // (1u << 32 is undefined: avx512x2 has 32 lanes.)
-                sc::store_bytes(o, sc::as_i32(sc::mask_from_bits((a[0] & (n_lanes >= 32 ? ~0u : (1u << n_lanes) - 1u)) >> (kS * k))));
+                sc::store_bytes(o, sc::as_i32(sc::mask_from_bits((a[0] & ((1u << n_lanes) - 1u)) >> (kS * k))));
                 break;
             case Op::load_partial_f32:
             case Op::load_partial_i32:
@@ -381,9 +380,6 @@ TEST_CASE("lanes: sse2x2 matches scalar") { run_backend_test(sse2x2_backend(), I
 #if PIXLIT_ENABLE_AVX2
 TEST_CASE("lanes: avx2x2 matches scalar") { run_backend_test(avx2x2_backend(), Isa::avx2, avx2_backend().lanes); }
 #endif
-#if PIXLIT_ENABLE_AVX512
-TEST_CASE("lanes: avx512x2 matches scalar") { run_backend_test(avx512x2_backend(), Isa::avx512, avx512_backend().lanes); }
-#endif
 #if PIXLIT_ENABLE_NEON
 TEST_CASE("lanes: neonx2 matches scalar") { run_backend_test(neonx2_backend(), Isa::neon, neon_backend().lanes); }
 #endif
@@ -395,7 +391,7 @@ TEST_CASE("lanes: every SIMD backend this CPU supports is tested") {
     const struct {
         Isa isa;
         LaneBackend (*single)() noexcept;
-        LaneBackend (*pair)() noexcept;
+        LaneBackend (*pair)() noexcept;   // null: no pair (avx512: its kernels do not pair)
     } compiled[] = {
         {Isa::scalar, &scalar_backend, &scalarx2_backend},
 #if PIXLIT_ENABLE_SSE2
@@ -405,7 +401,7 @@ TEST_CASE("lanes: every SIMD backend this CPU supports is tested") {
         {Isa::avx2, &avx2_backend, &avx2x2_backend},
 #endif
 #if PIXLIT_ENABLE_AVX512
-        {Isa::avx512, &avx512_backend, &avx512x2_backend},
+        {Isa::avx512, &avx512_backend, nullptr},
 #endif
 #if PIXLIT_ENABLE_NEON
         {Isa::neon, &neon_backend, &neonx2_backend},
@@ -420,6 +416,7 @@ TEST_CASE("lanes: every SIMD backend this CPU supports is tested") {
             expected |= bit;
             if (!(g_ran_mask & bit)) run_backend_test(entry.single(), entry.isa, 0, vectors);
         }
+        if (entry.pair == nullptr) continue;
         expected_pairs |= bit;
         if (!(g_ran_pair_mask & bit)) run_backend_test(entry.pair(), entry.isa, entry.single().lanes, vectors);
     }

@@ -185,7 +185,6 @@ LaneBackend neon_backend() noexcept;
 LaneBackend scalarx2_backend() noexcept;
 LaneBackend sse2x2_backend() noexcept;
 LaneBackend avx2x2_backend() noexcept;
-LaneBackend avx512x2_backend() noexcept;
 LaneBackend neonx2_backend() noexcept;
 
 }  // namespace pixlit::test::lanes

@@ -16,7 +16,6 @@
 //   simd_pair.h    pixlit::simd::scalarx2  kLanes 8   any target
 //   simd_sse2x2.h  pixlit::simd::sse2x2    kLanes 8   TU rules of sse2
 //   simd_avx2x2.h  pixlit::simd::avx2x2    kLanes 16  TU rules of avx2
-//   simd_avx512x2.h pixlit::simd::avx512x2 kLanes 32  TU rules of avx512
 //   simd_neonx2.h  pixlit::simd::neonx2    kLanes 8   TU rules of neon
 //
 // Every operation gives the same bits on every backend for every input (tests/platform
