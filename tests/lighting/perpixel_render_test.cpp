@@ -12,6 +12,7 @@
 #include <glm/gtc/matrix_transform.hpp>
 
 #include "../../examples/demo/scene.h"
+#include "../../lighting/src/perpixel/kernel_isa.h"
 #include "perpixel_render_util.h"
 #include "perpixel_test_util.h"
 #include "pixlit/config.h"
@@ -107,6 +108,73 @@ TEST_CASE("perpixel: each rung's error against the reference on quad-dir stays w
             MESSAGE((std::string(fi ? "nearest " : "bilinear ") + pl::path_name(c.path) + " " + pl::rung_name(c.rung))
                     << ": max " << e.max_diff << " rmse " << e.rmse);
             CHECK(e.max_diff <= bound);
+        }
+    }
+}
+
+// Rung none on the texel matrix with one directional light and an infinite viewer takes the
+// rows' dots with L and H as its varyings (texel_dots); with a second light it keeps the nine
+// rows. The second light here has zero colour: it adds +0 to every sum, so the two images
+// differ only where the dots' roundings move a byte.
+TEST_CASE("perpixel: texel matrix, rung none: the texel-space dots draw the rows' image") {
+    pl::VariantKey one;
+    one.path = pl::Path::texel_matrix;
+    one.rung = pl::Rung::none;
+    one.light_count = 1;
+    one.features = pl::kFeatSpecular | pl::kFeatNormalMap | pl::kFeatSelfShadow;
+    pl::VariantKey two = one;
+    two.light_count = 2;
+    CHECK(pl::detail::texel_dots(one));   // the comparison needs one key of each form
+    CHECK(!pl::detail::texel_dots(two));
+    CHECK(pl::detail::layout_for(one).frame < 0);
+    CHECK(pl::detail::layout_for(one).count == 8);
+    CHECK(pl::detail::layout_for(two).frame >= 0);
+    for (int scaled = 0; scaled < 2; ++scaled) {
+        for (pl::TexFilter filter : {pl::TexFilter::nearest, pl::TexFilter::bilinear}) {
+            demo::OwnedScene s;
+            demo::build_quad_scene(s, demo::QuadScene::dir, kW, kH);
+            // Non-uniform scale and a tilt: the rows are then neither unit nor orthogonal.
+            if (scaled)
+                s.objects[0].model = glm::rotate(glm::mat4(1.0f), 0.5f, glm::vec3(1, 1, 0)) *
+                                     glm::scale(glm::mat4(1.0f), glm::vec3(1.6f, 0.7f, 1.0f)) * s.objects[0].model;
+            pl::RenderOptions o;
+            o.path = pl::Path::texel_matrix;
+            o.rung = pl::Rung::none;
+            o.filter = filter;
+            CHECK(pl::variant_for(s.scene, s.objects[0], o).light_count == 1);
+            Image dots[pixlit::kIsaCount], rows;
+            bool have[pixlit::kIsaCount] = {};
+            for (int ii = 0; ii < pixlit::kIsaCount; ++ii) {
+                o.isa = static_cast<pixlit::Isa>(ii);
+                if (!pixlit::isa_supported(o.isa)) continue;
+                if (!render_checked(s.scene, o, &dots[ii])) return;
+                have[ii] = true;
+            }
+            pl::SceneLight zero = s.lights[0];
+            zero.position_world = glm::vec4(0.3f, -0.5f, 0.8f, 0.0f);
+            zero.ambient = zero.diffuse = zero.specular = glm::vec3(0.0f);
+            s.lights.push_back(zero);
+            s.scene.lights = s.lights.data();
+            s.scene.light_count = 2;
+            for (int ii = 0; ii < pixlit::kIsaCount; ++ii) {
+                if (!have[ii]) continue;
+                o.isa = static_cast<pixlit::Isa>(ii);
+                if (!render_checked(s.scene, o, &rows)) return;
+                const Err e = compare(dots[ii], rows);
+                std::size_t moved = 0, lit = 0;
+                for (std::size_t i = 0; i < rows.px.size(); ++i) {
+                    moved += dots[ii].px[i] != rows.px[i] ? 1u : 0u;
+                    lit += i % 4 != 3 && rows.px[i] > 20 ? 1u : 0u;
+                }
+                CAPTURE(ii);
+                CAPTURE(scaled);
+                MESSAGE("texel dots vs rows, isa " << ii << std::string(scaled ? " non-uniform" : " uniform") << ": max "
+                                                   << e.max_diff << ", " << moved << " of " << rows.px.size() * 3 / 4
+                                                   << " channels");
+                CHECK(lit > rows.px.size() / 4);   // lit: the comparison is not of black images
+                CHECK(e.max_diff <= 1);
+                CHECK(moved * 200 <= rows.px.size() * 3 / 4);   // at most 0.5 % of the channels
+            }
         }
     }
 }

@@ -729,8 +729,8 @@ inline constexpr bool kSimdTu = false;
 struct LaneUniform {
     alignas(32) float v[kSimdTu ? kN : 1];
 };
-// Rows: base[0..2], then per light i at kLaneLight + kLaneLightRows i: position_eye[0..2],
-// ambient, diffuse, specular, half_eye[i] (3 each).
+// Rows: base_directional[0..2], then per light i at kLaneLight + kLaneLightRows i:
+// position_eye[0..2], ambient, diffuse, specular, half_eye[i] (3 each).
 inline constexpr int kLaneLight = 3, kLaneLightRows = 15;
 inline constexpr int kLaneRows = kLaneLight + kLaneLightRows * pl::kMaxPerPixelLights;
 // The level-0 dims of the normal map (0) and base texture (1) as kN copies per field, for the
@@ -743,6 +743,10 @@ struct LaneDims {
     alignas(32) std::int32_t i[11][kSimdTu ? kN : 1];
 };
 struct PreparedUniforms : pl::KernelUniforms {
+    // base plus the ambient terms of the directional lights, in light order (set by the float
+    // shader's prepare(); lane rows 0..2): a directional light's att is exactly 1, so its
+    // ambient term is the same per pixel and the shader adds only its diffuse per pixel.
+    float base_directional[3] = {0.0f, 0.0f, 0.0f};
     LaneUniform lane[kSimdTu ? kLaneRows : 1];
     LaneDims dims[kSimdTu ? 2 : 1];
 };
@@ -775,7 +779,7 @@ inline void prepare_lanes(PreparedUniforms& pu) {
         const auto fill = [&](int row, float x) {
             for (float& e : pu.lane[row].v) e = x;
         };
-        for (int c = 0; c < 3; ++c) fill(c, pu.base[c]);
+        for (int c = 0; c < 3; ++c) fill(c, pu.base_directional[c]);
         for (int i = 0; i < pl::kMaxPerPixelLights; ++i) {
             const pl::KernelLight& lt = pu.light[i];
             const int r = kLaneLight + kLaneLightRows * i;
@@ -981,6 +985,8 @@ struct PerPixelShader {
     static constexpr std::uint32_t kHotFacts = hot_facts();
     // p_eye is a varying only where a light is positional or the viewer is local.
     static constexpr bool kNeedsPosition = K.positional_mask != 0 || (K.features & pl::kFeatLocalViewer) != 0;
+    // Texel matrix, rung none: the rows' dots with L and H are the varyings (texel_dots).
+    static constexpr bool kDots = pl::detail::texel_dots(K);
 
     const PreparedUniforms* u;
 
@@ -988,7 +994,7 @@ struct PerPixelShader {
     // an infinite viewer (texel matrix): formed once here, by the same lane operations the
     // shader would run per pixel, so the bits are those of the per-pixel computation.
     static constexpr bool constant_half(int i) {
-        return K.path == pl::Path::texel_matrix && !positional(i) && (K.features & pl::kFeatLocalViewer) == 0;
+        return K.path == pl::Path::texel_matrix && !kDots && !positional(i) && (K.features & pl::kFeatLocalViewer) == 0;
     }
     static V3 half_vector(const pl::KernelUniforms& uu, const V3& l, const V3& view) {
         return K.rung == pl::Rung::none ? normalize_float<pl::Rung::float_exact>(add(l, view))
@@ -1003,6 +1009,12 @@ struct PerPixelShader {
             alignas(32) float tmp[kN];
             simd::store(tmp, clamp01(splat(uu.alpha)));
             uu.alpha_clamped = tmp[0];
+        }
+        for (int c = 0; c < 3; ++c) {
+            float b = uu.base[c];
+            for (int i = 0; i < K.light_count; ++i)
+                if (!positional(i)) b = b + uu.light[i].ambient[c];
+            uu.base_directional[c] = b;
         }
         for (int i = 0; i < K.light_count; ++i) {
             pl::KernelLight& lt = uu.light[i];
@@ -1036,7 +1048,12 @@ struct PerPixelShader {
         if constexpr (kProvesSelfShadow) {
             for (int i = 0; i < K.light_count; ++i) {
                 if (positional(i)) continue;
-                const bool sat = K.rung == pl::Rung::none
+                // Texel dots: the shader's term is clamp01(fl(scale v)) for v the third varying
+                // at the light's slots (N . L, interpolated), which is self_shadow_unit's dot
+                // with l = (0, 0, 1) without that dot's rounding (which its bound allows for).
+                constexpr float kUnitZ[3] = {0.0f, 0.0f, 1.0f};
+                const bool sat = kDots ? self_shadow_unit(b, kLay.light[i], kUnitZ, uu.self_shadow_scale)
+                                 : K.rung == pl::Rung::none
                                      ? self_shadow_unit(b, kLay.frame + 6, uu.light[i].position_eye, uu.self_shadow_scale)
                                      : self_shadow_saturates(b, kLay.frame + 6, uu.light[i].position_eye, uu.self_shadow_scale);
                 if (sat) f |= kSelfShadowSaturated << i;
@@ -1138,7 +1155,9 @@ struct PerPixelShader {
 
     template <class B>
     PIXLIT_PP_SHADE_INLINE void shade_float(const B& in, Out& out) const {
-        constexpr bool kTm = K.path == pl::Path::texel_matrix;
+        // Texel dots take the surface-local forms: n the decoded texel, l and h the texel-space
+        // vectors (not renormalised: rung none), the self-shadow term l.z.
+        constexpr bool kTm = K.path == pl::Path::texel_matrix && !kDots;
         constexpr bool kDeferN = (K.rung == pl::Rung::float_exact || K.rung == pl::Rung::float_fast) &&
                                  (kTm || has(pl::kFeatNormalMap));
         const PreparedUniforms& uu = *u;
@@ -1195,19 +1214,23 @@ struct PerPixelShader {
             if constexpr (has(pl::kFeatNormalMap)) {
                 F tx[3];
                 fetch<3>(uu, uu.normal_map, shader_dims(uu, 0), uu.normal_map_mips, in, tx, kMagnifiesNormalMap);
-                const F k = splat(1.0f / 255.0f);
-                n = {(tx[0] + tx[0] - splat(255.0f)) * k, (tx[1] + tx[1] - splat(255.0f)) * k,
-                     (tx[2] + tx[2] - splat(255.0f)) * k};
+                // (2 t - 255) / 255 as t (2 / 255) - 1, one operation fewer a channel: within
+                // 3e-7 of the exact decode (2/255's and the product's roundings on a value
+                // <= 2, the subtraction's on one <= 1).
+                const F k2 = splat(2.0f / 255.0f), one = splat(1.0f);
+                n = {tx[0] * k2 - one, tx[1] * k2 - one, tx[2] * k2 - one};
                 // The map's normals are unit up to 8-bit rounding and filtering: the exact
                 // rungs renormalise them, the hardware rungs use them as fetched.
                 if constexpr (kDeferN) n_inv = inv_length<K.rung>(n);
             } else {
                 n = n_geom;
             }
-            view = renorm<K.rung>(uu, load_v3(in, kLay.view));
+            if constexpr (kDots) view = {splat(0.0f), splat(0.0f), splat(1.0f)};   // not read
+            else view = renorm<K.rung>(uu, load_v3(in, kLay.view));
         }
 
-        F pri[3] = {lane_uniform(uu, 0, uu.base[0]), lane_uniform(uu, 1, uu.base[1]), lane_uniform(uu, 2, uu.base[2])};
+        F pri[3] = {lane_uniform(uu, 0, uu.base_directional[0]), lane_uniform(uu, 1, uu.base_directional[1]),
+                    lane_uniform(uu, 2, uu.base_directional[2])};
         F sec[3] = {splat(0.0f), splat(0.0f), splat(0.0f)};
         for (int i = 0; i < K.light_count; ++i) {
             const pl::KernelLight& lt = uu.light[i];
@@ -1266,7 +1289,7 @@ struct PerPixelShader {
                 // so a block with the fact set skips the per-block tests of the scale (the
                 // uniforms are reloaded on every block: the colour stores may alias them).
                 bool saturated = false;
-                if (kTm && K.rung == pl::Rung::none && proved_fact(in, kSelfShadowSaturated << i)) {
+                if ((kTm || kDots) && K.rung == pl::Rung::none && proved_fact(in, kSelfShadowSaturated << i)) {
                     saturated = true;   // clamp01 of a product >= 1 (self_shadow_unit)
                 } else if (!have_n_geom && proved_fact(in, kSelfShadowSaturated << i)) {
                     saturated = true;   // proved for the chunk (self_shadow_saturates)
@@ -1293,14 +1316,18 @@ struct PerPixelShader {
                 }
             }
             if (!ss_one) lit = lit * ss;
-            for (int c = 0; c < 3; ++c)
-                pri[c] = pri[c] + att * (lane_uniform(uu, lr + 3 + c, lt.ambient[c]) +
-                                         lit * lane_uniform(uu, lr + 6 + c, lt.diffuse[c]));
+            for (int c = 0; c < 3; ++c) {
+                const F diffuse = lit * lane_uniform(uu, lr + 6 + c, lt.diffuse[c]);
+                if (positional(i)) pri[c] = pri[c] + att * (lane_uniform(uu, lr + 3 + c, lt.ambient[c]) + diffuse);
+                else pri[c] = pri[c] + diffuse;   // its ambient is in base_directional
+            }
             if constexpr (has(pl::kFeatSpecular)) {
                 // H is formed per pixel from the (renormalised) L and V; with rung none it is
-                // normalised exactly, since it is not an interpolated vector here.
+                // normalised exactly, since it is not an interpolated vector here. Texel dots
+                // read the rows' dots with the per-draw H (render.cpp, normalised there).
                 V3 h;
-                if (constant_half(i))
+                if constexpr (kDots) h = load_v3(in, kLay.half[i]);
+                else if (constant_half(i))
                     h = {lane_uniform(uu, lr + 12, uu.half_eye[i][0]), lane_uniform(uu, lr + 13, uu.half_eye[i][1]),
                          lane_uniform(uu, lr + 14, uu.half_eye[i][2])};
                 else h = half_vector(uu, l, view);

@@ -14,6 +14,22 @@ namespace detail {
 
 using DrawFn = Status (*)(raster::Rasterizer& r, const raster::DrawCall& call, const KernelUniforms& u);
 
+// Texel matrix, rung none, directional lights and an infinite viewer: n is never normalised,
+// so n . l = (M t) . l = t . (M^T l) for the interpolated frame M (rows T, B, N) and the
+// texel's decoded normal t, with l a per-draw constant. M^T l is affine in M, so it is
+// interpolated like M's rows: the vertex stage writes the rows' dots with L and with H
+// (3 varyings each) instead of the 9 rows, and the shader forms each dot product from the
+// texel in 5 operations instead of moving the texel to eye space first. The same real
+// number; the roundings differ (a few ulp of each dot; the self-shadow term's N . L is the
+// interpolated third dot instead of the dot of the interpolated N row). Taken only where it
+// needs no more varyings than the rows (one light with specular; up to three without).
+constexpr bool texel_dots(const VariantKey& k) {
+    const bool spec = (k.features & kFeatSpecular) != 0;
+    return k.path == Path::texel_matrix && k.rung == Rung::none && (k.features & kFeatNormalMap) != 0 &&
+           (k.features & kFeatLocalViewer) == 0 && k.positional_mask == 0 && k.light_count >= 1 &&
+           k.light_count * (spec ? 6 : 3) <= 9;
+}
+
 // The varying slots of a variant: a function of its key only, so the kernel of a variant
 // knows them at compile time (PerPixelShader::kLay) and render.cpp writes the same layout.
 constexpr VaryingLayout layout_for(const VariantKey& k) {
@@ -46,6 +62,18 @@ constexpr VaryingLayout layout_for(const VariantKey& k) {
         case Path::texel_matrix:
         case Path::reference:
             l.uv = uv_slot(k.path);
+            if (texel_dots(k)) {
+                n = l.uv + 2;
+                for (int i = 0; i < k.light_count; ++i) {
+                    l.light[i] = n;
+                    n += 3;
+                    if (k.features & kFeatSpecular) {
+                        l.half[i] = n;
+                        n += 3;
+                    }
+                }
+                break;
+            }
             n = l.uv + 2;
             // p_eye only feeds light and view vectors of positional lights / a local viewer
             // (the float kernel's kNeedsPosition; the integer texel-matrix kernel of

@@ -20,7 +20,7 @@ template <::pixlit::lighting::VariantCode C>
                 lay.position == kLay.position && lay.frame == kLay.frame && lay.primary == kLay.primary &&
                 lay.secondary == kLay.secondary && call.vertices.varying_count == kLay.count;
     for (int i = 0; i < pl::kMaxPerPixelLights; ++i)
-        same = same && lay.light[i] == kLay.light[i] && lay.atten[i] == kLay.atten[i];
+        same = same && lay.light[i] == kLay.light[i] && lay.half[i] == kLay.half[i] && lay.atten[i] == kLay.atten[i];
     if (!same) return ::pixlit::Status::invalid_value;
     pp_kernel::PreparedUniforms local;
     static_cast<pl::KernelUniforms&>(local) = u;

@@ -203,6 +203,24 @@ struct VertexStage {
         const float len = glm::length(n_e);
         const float s = len > 0.0f ? 1.0f / len : 1.0f;
         const glm::vec3 t_e = nm * t_obj * s, b_e = nm * b_obj * s, nn_e = n_e * s;
+        if (lay.frame < 0) {
+            // detail::texel_dots: the rows' dots with each light's direction and half vector
+            // (directional lights, infinite viewer: both per-draw constants).
+            const auto to_texel = [&](const glm::vec3& d) {
+                return glm::vec3(glm::dot(t_e, d), glm::dot(b_e, d), glm::dot(nn_e, d));
+            };
+            for (std::int32_t i = 0; i < scene->light_count; ++i) {
+                const glm::vec3 l(eye_lights[i].position);
+                const glm::vec3 lt = to_texel(l);
+                for (int c = 0; c < 3; ++c) var[lay.light[i] + c] = lt[c];
+                if (lay.half[i] < 0) continue;
+                const glm::vec3 h = l + glm::vec3(0.0f, 0.0f, 1.0f);
+                const float hl = glm::length(h);
+                const glm::vec3 ht = to_texel(hl > 0.0f ? h / hl : glm::vec3(0.0f));
+                for (int c = 0; c < 3; ++c) var[lay.half[i] + c] = ht[c];
+            }
+            return;
+        }
         for (int c = 0; c < 3; ++c) {
             if (lay.position >= 0) var[lay.position + c] = p_eye[c];
             var[lay.frame + c] = t_e[c];

@@ -138,6 +138,15 @@ constexpr SetBuilder build_compiled_set() {
     // One positional light with per-vertex attenuation and a base texture; and no normal map.
     b.add_all_paths(1, 0x1, kFeatAttenuation | kFeatSpecular | kFeatLocalViewer | kFeatNormalMap | kFeatBaseTexture);
     b.add_all_paths(1, 0x0, kFeatSpecular);
+    {   // quad-dir's features with two directional lights: rung none keeps the frame rows
+        // there (texel_dots), for the test that compares them with quad-dir's dots
+        VariantKey k;
+        k.path = Path::texel_matrix;
+        k.rung = Rung::none;
+        k.light_count = 2;
+        k.features = kQuadDirFeatures;
+        b.add(k);
+    }
 #endif
     for (const ConfiguredKey& c : kConfiguredKeys)
         if (c.text != nullptr) b.add(decode(c.code));

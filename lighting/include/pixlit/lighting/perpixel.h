@@ -72,7 +72,10 @@ struct VaryingLayout {
     std::int32_t count = 0;
     std::int32_t uv = -1;                                  // 2
     std::int32_t view = -1;                                // 3: v_tangent (surface-local)
-    std::int32_t light[kMaxPerPixelLights] = {-1, -1, -1}; // 3 each: l_tangent, unit per vertex
+    // 3 each: surface-local l_tangent, unit per vertex; texel-space dots (detail::texel_dots) the
+    // dots of the eye-space frame rows T, B, N with the light's direction.
+    std::int32_t light[kMaxPerPixelLights] = {-1, -1, -1};
+    std::int32_t half[kMaxPerPixelLights] = {-1, -1, -1};  // 3 each: the rows' dots with H (detail::texel_dots)
     std::int32_t atten[kMaxPerPixelLights] = {-1, -1, -1}; // 1 each: att * spot per vertex
     std::int32_t position = -1;                            // 3: p_eye (texel matrix, reference)
     std::int32_t frame = -1;                               // 9: t_eye, b_eye, n_eye rows
