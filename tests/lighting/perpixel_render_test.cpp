@@ -173,7 +173,12 @@ TEST_CASE("perpixel: texel matrix, rung none: the texel-space dots draw the rows
                                                    << " channels");
                 CHECK(lit > rows.px.size() / 4);   // lit: the comparison is not of black images
                 CHECK(e.max_diff <= 1);
-                CHECK(moved * 200 <= rows.px.size() * 3 / 4);   // at most 0.5 % of the channels
+                // The two forms' dots differ by a few ulp (about 2.4e-7 relative); the
+                // specular exponent 24 amplifies that to about 6e-6, under 1e-3 of an 8-bit
+                // step on a term of at most 128 steps. A channel moves only where its value
+                // lies that close to a rounding boundary: about 0.1 % of the lit channels at
+                // most, 0.5 % with margin (measured: 0 or 1 of 36,864).
+                CHECK(moved * 200 <= rows.px.size() * 3 / 4);
             }
         }
     }

@@ -145,6 +145,7 @@ struct VertexStage {
     glm::mat3 nm{1.0f};                                // inverse transpose of mv
     glm::vec3 eye_object{0.0f}, view_dir_object{0.0f, 0.0f, 1.0f};   // surface_local
     glm::vec4 light_object[kMaxPerPixelLights];
+    glm::vec3 half_eye[kMaxPerPixelLights];            // texel dots: unit H of each light, per draw
 
     void run(std::uint32_t v, float* out) const {
         const Mesh& m = *mesh;
@@ -203,20 +204,17 @@ struct VertexStage {
         const float len = glm::length(n_e);
         const float s = len > 0.0f ? 1.0f / len : 1.0f;
         const glm::vec3 t_e = nm * t_obj * s, b_e = nm * b_obj * s, nn_e = n_e * s;
-        if (lay.frame < 0) {
-            // detail::texel_dots: the rows' dots with each light's direction and half vector
-            // (directional lights, infinite viewer: both per-draw constants).
+        if (detail::texel_dots(key)) {
+            // The rows' dots with each light's direction and half vector (directional lights,
+            // infinite viewer: both per-draw constants).
             const auto to_texel = [&](const glm::vec3& d) {
                 return glm::vec3(glm::dot(t_e, d), glm::dot(b_e, d), glm::dot(nn_e, d));
             };
             for (std::int32_t i = 0; i < scene->light_count; ++i) {
-                const glm::vec3 l(eye_lights[i].position);
-                const glm::vec3 lt = to_texel(l);
+                const glm::vec3 lt = to_texel(glm::vec3(eye_lights[i].position));
                 for (int c = 0; c < 3; ++c) var[lay.light[i] + c] = lt[c];
                 if (lay.half[i] < 0) continue;
-                const glm::vec3 h = l + glm::vec3(0.0f, 0.0f, 1.0f);
-                const float hl = glm::length(h);
-                const glm::vec3 ht = to_texel(hl > 0.0f ? h / hl : glm::vec3(0.0f));
+                const glm::vec3 ht = to_texel(half_eye[i]);
                 for (int c = 0; c < 3; ++c) var[lay.half[i] + c] = ht[c];
             }
             return;
@@ -561,6 +559,13 @@ Status render(const Scene& scene, const RenderOptions& opt, const ColorView& col
         if (k.path == Path::per_vertex) {
             vs.gl = pv_lighting.prepare(scene, mat, &st);
             if (st != Status::ok) return st;
+        }
+        if (detail::texel_dots(k)) {
+            for (std::int32_t i = 0; i < scene.light_count; ++i) {
+                const glm::vec3 h = glm::vec3(eye_lights[i].position) + glm::vec3(0.0f, 0.0f, 1.0f);
+                const float hl = glm::length(h);
+                vs.half_eye[i] = hl > 0.0f ? h / hl : glm::vec3(0.0f);
+            }
         }
         if constexpr (VertexStage::kSl) {
             const glm::mat4 inv_mv = glm::inverse(vs.mv);
