@@ -29,29 +29,34 @@ struct Backend {
     void (*cube)(const std::uint8_t*, std::int32_t, bool, const float*, std::int32_t, std::uint8_t*) noexcept;
     void (*trilinear)(const pl::KernelMips&, const float*, std::int32_t, std::int32_t*, float*) noexcept;
     void (*ops)(const std::int16_t*, const std::int16_t*, const std::int16_t*, std::int32_t, std::int16_t*) noexcept;
+    void (*nearest)(const pl::KernelTexture&, const float*, std::int32_t, std::uint32_t*) noexcept;
 };
 
 std::vector<Backend> backends() {
     std::vector<Backend> b;
     b.push_back({"scalar", pixlit::Isa::scalar, &pl::k_scalar::pp_kernel::rc_program_hook,
                  &pl::k_scalar::pp_kernel::cube_lookup_hook,
-                 &pl::k_scalar::pp_kernel::trilinear_hook, &pl::k_scalar::pp_kernel::rc_ops_hook});
+                 &pl::k_scalar::pp_kernel::trilinear_hook, &pl::k_scalar::pp_kernel::rc_ops_hook,
+                 &pl::k_scalar::pp_kernel::nearest_hook});
 #if PIXLIT_ENABLE_SSE2
     b.push_back({"sse2", pixlit::Isa::sse2, &pl::k_sse2::pp_kernel::rc_program_hook, &pl::k_sse2::pp_kernel::cube_lookup_hook,
-                 &pl::k_sse2::pp_kernel::trilinear_hook, &pl::k_sse2::pp_kernel::rc_ops_hook});
+                 &pl::k_sse2::pp_kernel::trilinear_hook, &pl::k_sse2::pp_kernel::rc_ops_hook,
+                 &pl::k_sse2::pp_kernel::nearest_hook});
 #endif
 #if PIXLIT_ENABLE_AVX2
     b.push_back({"avx2", pixlit::Isa::avx2, &pl::k_avx2::pp_kernel::rc_program_hook, &pl::k_avx2::pp_kernel::cube_lookup_hook,
-                 &pl::k_avx2::pp_kernel::trilinear_hook, &pl::k_avx2::pp_kernel::rc_ops_hook});
+                 &pl::k_avx2::pp_kernel::trilinear_hook, &pl::k_avx2::pp_kernel::rc_ops_hook,
+                 &pl::k_avx2::pp_kernel::nearest_hook});
 #endif
 #if PIXLIT_ENABLE_AVX512
     b.push_back({"avx512", pixlit::Isa::avx512, &pl::k_avx512::pp_kernel::rc_program_hook,
                  &pl::k_avx512::pp_kernel::cube_lookup_hook, &pl::k_avx512::pp_kernel::trilinear_hook,
-                 &pl::k_avx512::pp_kernel::rc_ops_hook});
+                 &pl::k_avx512::pp_kernel::rc_ops_hook, &pl::k_avx512::pp_kernel::nearest_hook});
 #endif
 #if PIXLIT_ENABLE_NEON
     b.push_back({"neon", pixlit::Isa::neon, &pl::k_neon::pp_kernel::rc_program_hook, &pl::k_neon::pp_kernel::cube_lookup_hook,
-                 &pl::k_neon::pp_kernel::trilinear_hook, &pl::k_neon::pp_kernel::rc_ops_hook});
+                 &pl::k_neon::pp_kernel::trilinear_hook, &pl::k_neon::pp_kernel::rc_ops_hook,
+                 &pl::k_neon::pp_kernel::nearest_hook});
 #endif
     std::vector<Backend> usable;
     for (const Backend& x : b)
@@ -384,6 +389,140 @@ TEST_CASE("perpixel integer: trilinear bytes are within kTrilinearBytesMaxError 
         // The fixed-point result is the same on every ISA.
         if (first_bytes.empty()) first_bytes = bytes;
         else CHECK(bytes == first_bytes);
+    }
+}
+
+namespace {
+
+// Textures for the fetches' run paths (texel_gather_near, and the AVX-512 bilinear taps'
+// runs): each has exactly the texels a view's buffer must hold, (height - 1) stride + width,
+// so a run that read past them fails a sanitizer build, and the padding between rows holds
+// texels of its own, so a run that read a wrong texel fails a comparison.
+struct RunTexture {
+    std::int32_t w, h, stride;
+};
+const RunTexture kRunTextures[] = {{256, 256, 256}, {37, 19, 40}, {64, 8, 64}, {8, 8, 8}, {5, 3, 9}, {1, 1, 1}};
+
+pl::KernelTexture run_texture(const RunTexture& tx, pixlit_test::Rng& rng, std::vector<std::uint32_t>& storage) {
+    storage.assign(static_cast<std::size_t>((tx.h - 1) * tx.stride + tx.w), 0u);
+    for (std::uint32_t& t : storage) t = static_cast<std::uint32_t>(rng.next());
+    pl::KernelTexture t;
+    t.texels = storage.data();
+    t.width = tx.w;
+    t.height = tx.h;
+    t.stride_texels = tx.stride;
+    return t;
+}
+
+// (u, v) pairs: rows of 64 pixels along u (blocks of 16 and 8 lanes start on a row),
+// magnified to minified, forwards and backwards, on the first, a middle and the last row,
+// starting at the left, near the right end (runs that would end past the buffer, and those
+// that end at it) and anywhere (across the wrap); then pixels anywhere. offset: added to
+// each row's texel coordinates (0.5: nearest at texel centres; bilinear anywhere between).
+std::vector<float> run_uv(const RunTexture& tx, pixlit_test::Rng& rng, double offset) {
+    const double steps[] = {0.1, 0.38, 1.0, 1.9, 2.5, 4.0, -0.38, -1.0, -2.5};
+    std::vector<float> uv;
+    const std::int32_t rows[3] = {0, tx.h / 2, tx.h - 1};
+    for (double step : steps)
+        for (std::int32_t y : rows) {
+            const std::int32_t starts[8] = {0, tx.w - 40, tx.w - 32, tx.w - 20, tx.w - 8, tx.w - 7, tx.w - 3,
+                                            rng.int_range(0, tx.w - 1)};
+            for (std::int32_t x0 : starts)
+                for (int i = 0; i < 64; ++i) {
+                    const double x = (x0 > 0 ? x0 : 0) + offset + step * i;
+                    uv.push_back(static_cast<float>(x / tx.w));
+                    uv.push_back(static_cast<float>((y + offset) / tx.h));
+                }
+        }
+    for (int i = 0; i < 512; ++i) {
+        uv.push_back(static_cast<float>(rng.range(-2.0, 3.0)));
+        uv.push_back(static_cast<float>(rng.range(-2.0, 3.0)));
+    }
+    return uv;
+}
+
+}  // namespace
+
+TEST_CASE("perpixel: the nearest fetch reads the texels the wrap names, by runs or gathers, inside the buffer") {
+    pixlit_test::Rng rng(0x4EA5);
+    const std::vector<Backend> be = backends();
+    for (const RunTexture& tx : kRunTextures) {
+        CAPTURE(tx.w);
+        CAPTURE(tx.h);
+        std::vector<std::uint32_t> storage;
+        const pl::KernelTexture t = run_texture(tx, rng, storage);
+        const std::vector<float> uv = run_uv(tx, rng, 0.5);
+        const std::int32_t n = static_cast<std::int32_t>(uv.size() / 2u);
+        // The model: texel (min(trunc(frac(u) w), w - 1), the same in v), as the bytes R, G, B, A
+        // in bits 0-7, 8-15, 16-23, 24-31 (the kernels' word on every host).
+        std::vector<std::uint32_t> want(static_cast<std::size_t>(n));
+        const auto* mem = reinterpret_cast<const std::uint8_t*>(storage.data());
+        for (std::int32_t p = 0; p < n; ++p) {
+            const auto wrap = [](float c, std::int32_t size) {
+                const float f = c - std::floor(c);
+                const auto i = static_cast<std::int32_t>(f * static_cast<float>(size));
+                return i < size - 1 ? i : size - 1;
+            };
+            const std::size_t px = static_cast<std::size_t>(p) * 2u;
+            const std::size_t at = static_cast<std::size_t>(wrap(uv[px + 1], tx.h) * tx.stride + wrap(uv[px], tx.w)) * 4u;
+            want[static_cast<std::size_t>(p)] = static_cast<std::uint32_t>(mem[at]) | static_cast<std::uint32_t>(mem[at + 1]) << 8 |
+                                                static_cast<std::uint32_t>(mem[at + 2]) << 16 |
+                                                static_cast<std::uint32_t>(mem[at + 3]) << 24;
+        }
+        for (const Backend& b : be) {
+            CAPTURE(b.name);
+            std::vector<std::uint32_t> got(static_cast<std::size_t>(n), 0u);
+            b.nearest(t, uv.data(), n, got.data());
+            std::int32_t bad = 0, first_bad = -1;
+            for (std::int32_t p = 0; p < n; ++p)
+                if (got[static_cast<std::size_t>(p)] != want[static_cast<std::size_t>(p)]) {
+                    if (first_bad < 0) first_bad = p;
+                    ++bad;
+                }
+            INFO("first mismatch at pixel " << first_bad << " of " << n);
+            CHECK(bad == 0);
+        }
+    }
+}
+
+TEST_CASE("perpixel: the bilinear fetches are the same on every ISA, by runs or gathers, inside the buffer") {
+    // One level and zero derivatives: the byte and float bilinear fetches of level 0, whose
+    // taps the AVX-512 kernel loads as runs where a block's pairs lie in one. Scalar reads
+    // each tap by itself; every ISA's bytes and floats must be the scalar's, bit for bit.
+    pixlit_test::Rng rng(0xB11E);
+    const std::vector<Backend> be = backends();
+    REQUIRE(std::string(be.front().name) == "scalar");
+    for (const RunTexture& tx : kRunTextures) {
+        CAPTURE(tx.w);
+        CAPTURE(tx.h);
+        std::vector<std::uint32_t> storage;
+        pl::KernelMips m;
+        m.level[0] = run_texture(tx, rng, storage);
+        m.count = 1;
+        const std::vector<float> uv = run_uv(tx, rng, 0.3);
+        const std::int32_t n = static_cast<std::int32_t>(uv.size() / 2u);
+        std::vector<float> uvd(static_cast<std::size_t>(n) * 6u, 0.0f);
+        for (std::size_t p = 0; p < static_cast<std::size_t>(n); ++p) {
+            uvd[p * 6u] = uv[p * 2u];
+            uvd[p * 6u + 1u] = uv[p * 2u + 1u];
+        }
+        std::vector<std::int32_t> want_bytes;
+        std::vector<float> want_floats;
+        for (const Backend& b : be) {
+            CAPTURE(b.name);
+            std::vector<std::int32_t> bytes(static_cast<std::size_t>(n) * 4u);
+            std::vector<float> floats(bytes.size());
+            b.trilinear(m, uvd.data(), n, bytes.data(), floats.data());
+            if (want_bytes.empty()) {
+                want_bytes = bytes;
+                want_floats = floats;
+                continue;
+            }
+            std::int32_t bad = 0;
+            for (std::size_t i = 0; i < bytes.size(); ++i)
+                bad += bytes[i] != want_bytes[i] || floats[i] != want_floats[i] ? 1 : 0;
+            CHECK(bad == 0);
+        }
     }
 }
 

@@ -8,7 +8,9 @@
 // tests/lighting/perpixel_integer_lanes_test.cpp can compare it, pixel for pixel, with the
 // scalar models in combiners.h and cube_map.h on every compiled ISA. trilinear_hook runs
 // fetch_bytes_mip and fetch_float_mip of one ISA on pixels given as uvd[pixel][6] = (u, v,
-// du/dx, dv/dx, du/dy, dv/dy): bytes[pixel][4] and floats[pixel][4] (0..255). They are defined in
+// du/dx, dv/dx, du/dy, dv/dy): bytes[pixel][4] and floats[pixel][4] (0..255). nearest_hook runs
+// the nearest fetch (every rung's; texel_gather_near on AVX2 and AVX-512) on pixels given as
+// uv[pixel][2], in blocks of the ISA's lanes from pixel 0: the texel words. They are defined in
 // kernel_combiners.inl, i.e. once in each kernel_<isa>.cpp, in that ISA's namespace.
 #ifndef PIXLIT_LIGHTING_SRC_PERPIXEL_INTEGER_RUNGS_H
 #define PIXLIT_LIGHTING_SRC_PERPIXEL_INTEGER_RUNGS_H
@@ -22,6 +24,7 @@
 namespace pixlit {
 namespace lighting {
 struct KernelMips;
+struct KernelTexture;
 namespace detail {
 
 inline constexpr int kRcHookMaxLights = 2;
@@ -64,6 +67,8 @@ inline constexpr int kRcOpsOutputs = 7;
                           const float* xyz, std::int32_t count, std::uint8_t* rgb) noexcept;   \
     void trilinear_hook(const ::pixlit::lighting::KernelMips& m, const float* uvd, std::int32_t count, \
                         std::int32_t* bytes, float* floats) noexcept;                          \
+    void nearest_hook(const ::pixlit::lighting::KernelTexture& t, const float* uv, std::int32_t count, \
+                      std::uint32_t* texels) noexcept;                                         \
     }
 namespace k_scalar {
 PIXLIT_PP_INT_HOOKS

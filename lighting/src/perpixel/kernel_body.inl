@@ -231,6 +231,44 @@ inline I texel_gather(const std::int32_t* base, I idx) {
     return simd::gather_i32(base, idx);
 #endif
 }
+// Nearest sampling's texels where all of a block's indices lie in one run of kNearRun
+// consecutive texels: the run by vector loads and a permute in place of a gather (on this
+// Zen 4 host a 16-lane vpgatherdd takes about 20 cycles a block and an 8-lane one about 8,
+// against 1 to 2 for the loads and the permute). A screen row reads such runs wherever the
+// texture is magnified or near 1:1 and its rows lie nearly along the screen's: quad-dir's
+// texels are 2.6 pixels wide, so 16 pixels read about 7. The run starts at the smaller index
+// of the block's first and last lanes (a row's indices are monotonic between the wraps); a
+// block that is not within one run (a wrap, a rotated or minified texture), or whose run
+// would read past texel end - 1 (the last one the caller's buffer holds), takes the gather.
+// The same texels either way, hence the same bytes downstream. The bilinear taps
+// (gather_taps) take runs by the same test, a run per row of taps.
+#if defined(PIXLIT_PLATFORM_SIMD_AVX512_H)
+inline constexpr std::int32_t kNearRun = 32;   // two 16-lane loads, one two-source permute
+inline I texel_gather_near(const std::int32_t* base, std::int32_t end, I idx) {
+    const __m512i first = _mm512_broadcastd_epi32(_mm512_castsi512_si128(idx.v));
+    const __m512i last = _mm512_permutexvar_epi32(_mm512_set1_epi32(15), idx.v);
+    const __m512i start = _mm512_min_epi32(first, last);
+    const __m512i rel = _mm512_sub_epi32(idx.v, start);
+    const std::int32_t s = _mm_cvtsi128_si32(_mm512_castsi512_si128(start));
+    if (_mm512_test_epi32_mask(rel, _mm512_set1_epi32(~(kNearRun - 1))) == 0 && s <= end - kNearRun) {
+        const std::int32_t* p = base + s;
+        return {_mm512_permutex2var_epi32(_mm512_loadu_si512(p), rel, _mm512_loadu_si512(p + 16))};
+    }
+    return simd::gather_i32(base, idx);
+}
+#elif defined(PIXLIT_PLATFORM_SIMD_AVX2_H)
+inline constexpr std::int32_t kNearRun = 8;   // per 8-lane block: one load, one permute
+inline simd1::I32 texel_gather_near1(const std::int32_t* base, std::int32_t end, simd1::I32 idx) {
+    const __m256i first = _mm256_broadcastd_epi32(_mm256_castsi256_si128(idx.v));
+    const __m256i last = _mm256_permutevar8x32_epi32(idx.v, _mm256_set1_epi32(7));
+    const __m256i start = _mm256_min_epi32(first, last);
+    const __m256i rel = _mm256_sub_epi32(idx.v, start);
+    const std::int32_t s = _mm_cvtsi128_si32(_mm256_castsi256_si128(start));
+    if (_mm256_testz_si256(rel, _mm256_set1_epi32(~(kNearRun - 1))) != 0 && s <= end - kNearRun)
+        return {_mm256_permutevar8x32_epi32(_mm256_loadu_si256(reinterpret_cast<const __m256i*>(base + s)), rel)};
+    return simd1::gather_i32(base, idx);
+}
+#endif
 inline I channel(I texel, int c) {
     I r = texel;
     if (c == 1) r = simd::srl<8>(texel);
@@ -252,6 +290,8 @@ inline pl::KernelTexDims tex_dims(const pl::KernelTexture& t) {
     d.last_x = t.width - 1;
     d.last_y = t.height - 1;
     d.row_end = static_cast<std::int32_t>(static_cast<std::uint32_t>(t.height) * static_cast<std::uint32_t>(t.stride_texels));
+    d.texel_end = static_cast<std::int32_t>(static_cast<std::uint32_t>(d.row_end) - static_cast<std::uint32_t>(t.stride_texels) +
+                                            static_cast<std::uint32_t>(t.width));
     return d;
 }
 // The fetch helpers read a texture's dims as vectors through one of two views: DimsSplat
@@ -269,6 +309,7 @@ struct DimsSplat {
     I last_x(int = 0) const { return splat_i(d.last_x); }
     I last_y() const { return splat_i(d.last_y); }
     I row_end() const { return splat_i(d.row_end); }
+    std::int32_t texel_end() const { return d.texel_end; }
 };
 
 // Wrapped integer texel coordinates for nearest (x0) or bilinear (x0, x1, frac in [0, 1)).
@@ -321,8 +362,9 @@ inline void wrap_bilinear(F u, F size_f, I size, I size2, I& i0, I& i1, F& frac)
 }
 
 // The four bilinear taps (texels at rows r0/r1, columns x0/x1): four lane gathers. The AVX2
-// version below reads the same texels with fewer gathers; the texel values, and so every
-// byte downstream, are the same on every ISA.
+// and AVX-512 versions below read the same texels as runs (texel_gather_near's loads and
+// permutes) where each row's taps lie in one, else with fewer gathers; the texel values, and
+// so every byte downstream, are the same on every ISA.
 #if defined(PIXLIT_PLATFORM_SIMD_AVX2_H)
 // AVX2, per 8-lane block: where every lane's x1 is x0 + 1 (all but the wrapping column; then
 // width >= 2 and both texels lie in one row), one 64-bit gather fetches a lane's (x0, x1)
@@ -330,8 +372,9 @@ inline void wrap_bilinear(F u, F size_f, I size, I size2, I& i0, I& i1, F& frac)
 // bilinear_float's time). Other blocks take the four 32-bit gathers.
 // x1 (the wrap of x0 + 1) is x0 + 1 unless x0 is width - 1, so the test reads x0 alone and
 // x1 is formed (wrap_index1's integers) only on the blocks that fall back.
-inline void gather_taps1(const std::int32_t* base, simd1::I32 r0, simd1::I32 r1, simd1::I32 x0, simd1::I32 width,
-                         simd1::I32 last_x, simd1::I32& t00, simd1::I32& t10, simd1::I32& t01, simd1::I32& t11) {
+inline void gather_taps1(const std::int32_t* base, std::int32_t end, simd1::I32 r0, simd1::I32 r1, simd1::I32 x0,
+                         simd1::I32 width, simd1::I32 last_x, simd1::I32& t00, simd1::I32& t10, simd1::I32& t01,
+                         simd1::I32& t11) {
     const __m256i last = _mm256_cmpeq_epi32(x0.v, last_x.v);
     if (_mm256_movemask_epi8(last) != 0) {
         simd1::I32 x1;
@@ -343,6 +386,27 @@ inline void gather_taps1(const std::int32_t* base, simd1::I32 r0, simd1::I32 r1,
         t01 = simd1::gather_i32(base, r1 + x0);
         t11 = simd1::gather_i32(base, r1 + x1);
         return;
+    }
+    {
+        // Where each row's (x0, x1) pairs lie in one run of 8 texels (texel_gather_near1's
+        // test, with x1 = x0 + 1 inside the run), its taps are two permutes of one load.
+        const __m256i one = _mm256_set1_epi32(1), last_lane = _mm256_set1_epi32(7);
+        const __m256i i0 = _mm256_add_epi32(r0.v, x0.v), i1 = _mm256_add_epi32(r1.v, x0.v);
+        const __m256i s0 = _mm256_min_epi32(_mm256_broadcastd_epi32(_mm256_castsi256_si128(i0)), _mm256_permutevar8x32_epi32(i0, last_lane));
+        const __m256i s1 = _mm256_min_epi32(_mm256_broadcastd_epi32(_mm256_castsi256_si128(i1)), _mm256_permutevar8x32_epi32(i1, last_lane));
+        const __m256i rel0 = _mm256_sub_epi32(i0, s0), rel1 = _mm256_sub_epi32(i1, s1);
+        const __m256i rel0n = _mm256_add_epi32(rel0, one), rel1n = _mm256_add_epi32(rel1, one);
+        const __m256i any = _mm256_or_si256(_mm256_or_si256(rel0, rel0n), _mm256_or_si256(rel1, rel1n));
+        const std::int32_t p0 = _mm_cvtsi128_si32(_mm256_castsi256_si128(s0)), p1 = _mm_cvtsi128_si32(_mm256_castsi256_si128(s1));
+        if (_mm256_testz_si256(any, _mm256_set1_epi32(~(kNearRun - 1))) != 0 && p0 <= end - kNearRun && p1 <= end - kNearRun) {
+            const __m256i a0 = _mm256_loadu_si256(reinterpret_cast<const __m256i*>(base + p0));
+            const __m256i a1 = _mm256_loadu_si256(reinterpret_cast<const __m256i*>(base + p1));
+            t00.v = _mm256_permutevar8x32_epi32(a0, rel0);
+            t10.v = _mm256_permutevar8x32_epi32(a0, rel0n);
+            t01.v = _mm256_permutevar8x32_epi32(a1, rel1);
+            t11.v = _mm256_permutevar8x32_epi32(a1, rel1n);
+            return;
+        }
     }
     const auto* b = reinterpret_cast<const long long*>(base);
     // The indices in lane order 0 1 4 5 2 3 6 7 (qword permute 0 2 1 3), so that the first
@@ -364,13 +428,13 @@ inline void gather_taps1(const std::int32_t* base, simd1::I32 r0, simd1::I32 r1,
 }
 // x1 is not read (gather_taps1 forms it where needed; GCC drops the caller's).
 template <class IV>
-inline void gather_taps(const std::int32_t* base, IV r0, IV r1, IV x0, IV, IV width, IV last_x, IV& t00, IV& t10,
-                        IV& t01, IV& t11) {
+inline void gather_taps(const std::int32_t* base, std::int32_t end, IV r0, IV r1, IV x0, IV, IV width, IV last_x,
+                        IV& t00, IV& t10, IV& t01, IV& t11) {
     if constexpr (kPaired) {
-        gather_taps1(base, r0.lo, r1.lo, x0.lo, width.lo, last_x.lo, t00.lo, t10.lo, t01.lo, t11.lo);
-        gather_taps1(base, r0.hi, r1.hi, x0.hi, width.hi, last_x.hi, t00.hi, t10.hi, t01.hi, t11.hi);
+        gather_taps1(base, end, r0.lo, r1.lo, x0.lo, width.lo, last_x.lo, t00.lo, t10.lo, t01.lo, t11.lo);
+        gather_taps1(base, end, r0.hi, r1.hi, x0.hi, width.hi, last_x.hi, t00.hi, t10.hi, t01.hi, t11.hi);
     } else {
-        gather_taps1(base, r0, r1, x0, width, last_x, t00, t10, t01, t11);
+        gather_taps1(base, end, r0, r1, x0, width, last_x, t00, t10, t01, t11);
     }
 }
 // Row offsets r0 = y0 stride and r1 = y1 stride (stride2: stride's second copy), y1 the wrap
@@ -394,8 +458,8 @@ inline void row_offsets(IV y0, IV, IV stride, IV stride2, IV end, IV& r0, IV& r1
 // two 64-bit gathers of 8 lanes each fetch a row's (x0, x1) pairs and one two-source dword
 // permute per tap takes the even (x0) or odd (x1) dwords of both: the same texels.
 template <class IV>
-inline void gather_taps(const std::int32_t* base, IV r0, IV r1, IV x0, IV, IV width, IV last_x, IV& t00, IV& t10,
-                        IV& t01, IV& t11) {
+inline void gather_taps(const std::int32_t* base, std::int32_t end, IV r0, IV r1, IV x0, IV, IV width, IV last_x,
+                        IV& t00, IV& t10, IV& t01, IV& t11) {
     if (_mm512_cmpeq_epi32_mask(x0.v, last_x.v) != 0) {
         IV x1;
         x1.v = _mm512_add_epi32(x0.v, _mm512_set1_epi32(1));
@@ -407,6 +471,24 @@ inline void gather_taps(const std::int32_t* base, IV r0, IV r1, IV x0, IV, IV wi
         return;
     }
     const __m512i i0 = _mm512_add_epi32(r0.v, x0.v), i1 = _mm512_add_epi32(r1.v, x0.v);
+    // Where each row's (x0, x1) pairs lie in one run of 32 texels (texel_gather_near's test,
+    // with x1 = x0 + 1 inside the run), its taps are two permutes of the run's two loads.
+    const __m512i last_lane = _mm512_set1_epi32(15), pair_end = _mm512_set1_epi32(kNearRun - 1);
+    const __m512i s0 = _mm512_min_epi32(_mm512_broadcastd_epi32(_mm512_castsi512_si128(i0)), _mm512_permutexvar_epi32(last_lane, i0));
+    const __m512i s1 = _mm512_min_epi32(_mm512_broadcastd_epi32(_mm512_castsi512_si128(i1)), _mm512_permutexvar_epi32(last_lane, i1));
+    const __m512i rel0 = _mm512_sub_epi32(i0, s0), rel1 = _mm512_sub_epi32(i1, s1);
+    const std::int32_t p0 = _mm_cvtsi128_si32(_mm512_castsi512_si128(s0)), p1 = _mm_cvtsi128_si32(_mm512_castsi512_si128(s1));
+    if ((_mm512_cmplt_epu32_mask(rel0, pair_end) & _mm512_cmplt_epu32_mask(rel1, pair_end)) == 0xFFFFu && p0 <= end - kNearRun &&
+        p1 <= end - kNearRun) {
+        const __m512i one = _mm512_set1_epi32(1);
+        const __m512i a0 = _mm512_loadu_si512(base + p0), b0 = _mm512_loadu_si512(base + p0 + 16);
+        const __m512i a1 = _mm512_loadu_si512(base + p1), b1 = _mm512_loadu_si512(base + p1 + 16);
+        t00.v = _mm512_permutex2var_epi32(a0, rel0, b0);
+        t10.v = _mm512_permutex2var_epi32(a0, _mm512_add_epi32(rel0, one), b0);
+        t01.v = _mm512_permutex2var_epi32(a1, rel1, b1);
+        t11.v = _mm512_permutex2var_epi32(a1, _mm512_add_epi32(rel1, one), b1);
+        return;
+    }
     const __m512i a = _mm512_i32gather_epi64(_mm512_castsi512_si256(i0), base, 4);
     const __m512i bb = _mm512_i32gather_epi64(_mm512_extracti64x4_epi64(i0, 1), base, 4);
     const __m512i c = _mm512_i32gather_epi64(_mm512_castsi512_si256(i1), base, 4);
@@ -432,8 +514,8 @@ inline void row_offsets(IV y0, IV y1, IV stride, IV, IV, IV& r0, IV& r1) {
     r1 = simd::mullo(y1, stride);
 }
 template <class IV>
-inline void gather_taps(const std::int32_t* base, IV r0, IV r1, IV x0, IV x1, IV, IV, IV& t00, IV& t10, IV& t01,
-                        IV& t11) {
+inline void gather_taps(const std::int32_t* base, std::int32_t, IV r0, IV r1, IV x0, IV x1, IV, IV, IV& t00, IV& t10,
+                        IV& t01, IV& t11) {
     t00 = texel_gather(base, r0 + x0);
     t10 = texel_gather(base, r0 + x1);
     t01 = texel_gather(base, r1 + x0);
@@ -488,11 +570,25 @@ template <class D>
 PIXLIT_SIMD_INLINE I nearest_index(const D& d, F u, F v) {
     return simd::mullo(wrap_nearest(v, d.height_f(), d.last_y()), d.stride(2)) + wrap_nearest(u, d.width_f(), d.last_x(1));
 }
+// The nearest texels at (u, v), as texel_gather reads them.
+template <class D>
+PIXLIT_SIMD_INLINE I nearest_texels(const pl::KernelTexture& t, const D& d, F u, F v) {
+    const I idx = nearest_index(d, u, v);
+#if defined(PIXLIT_PLATFORM_SIMD_AVX512_H)
+    return texel_gather_near(texel_base(t), d.texel_end(), idx);
+#elif defined(PIXLIT_PLATFORM_SIMD_AVX2_H)
+    const std::int32_t* base = texel_base(t);
+    const std::int32_t end = d.texel_end();
+    return per_block(idx, [&](simd1::I32 x) PIXLIT_RASTER_LAMBDA_INLINE { return texel_gather_near1(base, end, x); });
+#else
+    (void)d;
+    return texel_gather(texel_base(t), idx);
+#endif
+}
 // The first NC channels (RGBA order) in [0, 255] as floats, from one level.
 template <int NC, class D>
 PIXLIT_SIMD_INLINE void nearest_float(const pl::KernelTexture& t, const D& d, F u, F v, F* out) {
-    const I idx = nearest_index(d, u, v);
-    const I tx = texel_gather(texel_base(t), idx);
+    const I tx = nearest_texels(t, d, u, v);
     for (int c = 0; c < NC; ++c) out[c] = channel_f(tx, c);
 }
 // Weights first (they are ready long before the gathered texels), then one product per tap
@@ -539,7 +635,7 @@ PIXLIT_SIMD_INLINE BilinearTaps bilinear_gather(const pl::KernelTexture& t, cons
     wrap_bilinear(v, d.height_f(), d.height(), d.height(1), y0, y1, b.fy);
     I r0, r1;
     row_offsets(y0, y1, d.stride(), d.stride(1), d.row_end(), r0, r1);
-    gather_taps(texel_base(t), r0, r1, x0, x1, d.width(), d.last_x(), b.t00, b.t10, b.t01, b.t11);
+    gather_taps(texel_base(t), d.texel_end(), r0, r1, x0, x1, d.width(), d.last_x(), b.t00, b.t10, b.t01, b.t11);
     return b;
 }
 template <int NC, class D>
@@ -688,11 +784,9 @@ Texels<NC> fetch_float_blend(const pl::KernelMips& m, std::uint32_t mask, const 
 // RGBA bytes with 8-bit bilinear weights, rounded once: integers after the address
 // conversion, as the texture units of the GeForce2 did.
 PIXLIT_PP_HOT void fetch_bytes(const pl::KernelTexture& t, pl::TexFilter filter, F u, F v, I rgba[4]) {
-    const std::int32_t* base = texel_base(t);
     const DimsSplat d{tex_dims(t)};
     if (filter == pl::TexFilter::nearest) {
-        const I idx = nearest_index(d, u, v);
-        const I tx = texel_gather(base, idx);
+        const I tx = nearest_texels(t, d, u, v);
         for (int c = 0; c < 4; ++c) rgba[c] = channel(tx, c);
         return;
     }
@@ -741,6 +835,7 @@ struct LaneDims {
     // stride 3 (the third is nearest_index's), last_x 2 (the second is nearest_index's),
     // last_y, row_end.
     alignas(32) std::int32_t i[11][kSimdTu ? kN : 1];
+    std::int32_t texel_end = 0;   // a scalar: the nearest fetch's bound (texel_gather_near)
 };
 struct PreparedUniforms : pl::KernelUniforms {
     // base plus the ambient terms of the directional lights, in light order (set by the float
@@ -761,6 +856,7 @@ struct DimsLanes {
     I last_x(int copy = 0) const { return simd::load_i32(l.i[7 + copy]); }
     I last_y() const { return simd::load_i32(l.i[9]); }
     I row_end() const { return simd::load_i32(l.i[10]); }
+    std::int32_t texel_end() const { return l.texel_end; }
 };
 // The shader's view of texture tex's level-0 dims (0: normal map, 1: base texture).
 inline DimsLanes shader_dims(const PreparedUniforms& pu, int tex) { return {pu.dims[tex]}; }
@@ -802,6 +898,7 @@ inline void prepare_lanes(PreparedUniforms& pu) {
                 for (float& e : l.f[k]) e = fv[k];
             for (int k = 0; k < 11; ++k)
                 for (std::int32_t& e : l.i[k]) e = iv[k];
+            l.texel_end = d.texel_end;
         }
     }
 }

@@ -729,6 +729,22 @@ void cube_lookup_hook(const std::uint8_t* texels, std::int32_t face_size, bool b
     }
 }
 
+void nearest_hook(const pl::KernelTexture& t, const float* uv, std::int32_t count, std::uint32_t* texels) noexcept {
+    const DimsSplat d{tex_dims(t)};
+    for (std::int32_t first = 0; first < count; first += kN) {
+        alignas(32) float u[kN], v[kN];
+        for (int i = 0; i < kN; ++i) {
+            const std::size_t p = static_cast<std::size_t>(first + i < count ? first + i : count - 1);
+            u[i] = uv[p * 2u];
+            v[i] = uv[p * 2u + 1u];
+        }
+        alignas(32) std::int32_t out[kN];
+        simd::store(out, nearest_texels(t, d, simd::load_f32(u), simd::load_f32(v)));
+        for (int i = 0; i < kN && first + i < count; ++i)
+            texels[static_cast<std::size_t>(first + i)] = static_cast<std::uint32_t>(out[i]);
+    }
+}
+
 void trilinear_hook(const pl::KernelMips& m, const float* uvd, std::int32_t count, std::int32_t* bytes,
                     float* floats) noexcept {
     for (std::int32_t first = 0; first < count; first += kN) {

@@ -43,6 +43,10 @@ struct KernelTexDims {
     std::int32_t width = 0, height = 0, stride_texels = 0;
     std::int32_t last_x = 0, last_y = 0;     // width - 1, height - 1
     std::int32_t row_end = 0;                // height * stride_texels (mod 2^32)
+    // (height - 1) * stride_texels + width: one past the last texel that a texture view's
+    // buffer must hold (its last row may end at the row's last texel). Exact, as the
+    // gathers' int32 indices are, while that count is below 2^31.
+    std::int32_t texel_end = 0;
 };
 
 // A texture and its mip chain as the kernel reads it: level[0] is the texture itself, level i
