@@ -372,6 +372,7 @@ inline void wrap_bilinear(F u, F size_f, I size, I size2, I& i0, I& i1, F& frac)
 // bilinear_float's time). Other blocks take the four 32-bit gathers.
 // x1 (the wrap of x0 + 1) is x0 + 1 unless x0 is width - 1, so the test reads x0 alone and
 // x1 is formed (wrap_index1's integers) only on the blocks that fall back.
+template <bool kRuns>
 inline void gather_taps1(const std::int32_t* base, std::int32_t end, simd1::I32 r0, simd1::I32 r1, simd1::I32 x0,
                          simd1::I32 width, simd1::I32 last_x, simd1::I32& t00, simd1::I32& t10, simd1::I32& t01,
                          simd1::I32& t11) {
@@ -387,25 +388,29 @@ inline void gather_taps1(const std::int32_t* base, std::int32_t end, simd1::I32 
         t11 = simd1::gather_i32(base, r1 + x1);
         return;
     }
-    {
+    if constexpr (kRuns) {
         // Where each row's (x0, x1) pairs lie in one run of 8 texels (texel_gather_near1's
         // test, with x1 = x0 + 1 inside the run), its taps are two permutes of one load.
-        const __m256i one = _mm256_set1_epi32(1), last_lane = _mm256_set1_epi32(7);
-        const __m256i i0 = _mm256_add_epi32(r0.v, x0.v), i1 = _mm256_add_epi32(r1.v, x0.v);
+        // Row 1 is tested only where row 0 holds (a miss costs row 0's test alone).
+        const __m256i one = _mm256_set1_epi32(1), last_lane = _mm256_set1_epi32(7), outside = _mm256_set1_epi32(~(kNearRun - 1));
+        const __m256i i0 = _mm256_add_epi32(r0.v, x0.v);
         const __m256i s0 = _mm256_min_epi32(_mm256_broadcastd_epi32(_mm256_castsi256_si128(i0)), _mm256_permutevar8x32_epi32(i0, last_lane));
-        const __m256i s1 = _mm256_min_epi32(_mm256_broadcastd_epi32(_mm256_castsi256_si128(i1)), _mm256_permutevar8x32_epi32(i1, last_lane));
-        const __m256i rel0 = _mm256_sub_epi32(i0, s0), rel1 = _mm256_sub_epi32(i1, s1);
-        const __m256i rel0n = _mm256_add_epi32(rel0, one), rel1n = _mm256_add_epi32(rel1, one);
-        const __m256i any = _mm256_or_si256(_mm256_or_si256(rel0, rel0n), _mm256_or_si256(rel1, rel1n));
-        const std::int32_t p0 = _mm_cvtsi128_si32(_mm256_castsi256_si128(s0)), p1 = _mm_cvtsi128_si32(_mm256_castsi256_si128(s1));
-        if (_mm256_testz_si256(any, _mm256_set1_epi32(~(kNearRun - 1))) != 0 && p0 <= end - kNearRun && p1 <= end - kNearRun) {
-            const __m256i a0 = _mm256_loadu_si256(reinterpret_cast<const __m256i*>(base + p0));
-            const __m256i a1 = _mm256_loadu_si256(reinterpret_cast<const __m256i*>(base + p1));
-            t00.v = _mm256_permutevar8x32_epi32(a0, rel0);
-            t10.v = _mm256_permutevar8x32_epi32(a0, rel0n);
-            t01.v = _mm256_permutevar8x32_epi32(a1, rel1);
-            t11.v = _mm256_permutevar8x32_epi32(a1, rel1n);
-            return;
+        const __m256i rel0 = _mm256_sub_epi32(i0, s0), rel0n = _mm256_add_epi32(rel0, one);
+        const std::int32_t p0 = _mm_cvtsi128_si32(_mm256_castsi256_si128(s0));
+        if (_mm256_testz_si256(_mm256_or_si256(rel0, rel0n), outside) != 0 && p0 <= end - kNearRun) {
+            const __m256i i1 = _mm256_add_epi32(r1.v, x0.v);
+            const __m256i s1 = _mm256_min_epi32(_mm256_broadcastd_epi32(_mm256_castsi256_si128(i1)), _mm256_permutevar8x32_epi32(i1, last_lane));
+            const __m256i rel1 = _mm256_sub_epi32(i1, s1), rel1n = _mm256_add_epi32(rel1, one);
+            const std::int32_t p1 = _mm_cvtsi128_si32(_mm256_castsi256_si128(s1));
+            if (_mm256_testz_si256(_mm256_or_si256(rel1, rel1n), outside) != 0 && p1 <= end - kNearRun) {
+                const __m256i a0 = _mm256_loadu_si256(reinterpret_cast<const __m256i*>(base + p0));
+                const __m256i a1 = _mm256_loadu_si256(reinterpret_cast<const __m256i*>(base + p1));
+                t00.v = _mm256_permutevar8x32_epi32(a0, rel0);
+                t10.v = _mm256_permutevar8x32_epi32(a0, rel0n);
+                t01.v = _mm256_permutevar8x32_epi32(a1, rel1);
+                t11.v = _mm256_permutevar8x32_epi32(a1, rel1n);
+                return;
+            }
         }
     }
     const auto* b = reinterpret_cast<const long long*>(base);
@@ -427,14 +432,14 @@ inline void gather_taps1(const std::int32_t* base, std::int32_t end, simd1::I32 
     t11.v = _mm256_castps_si256(_mm256_shuffle_ps(c, d, _MM_SHUFFLE(3, 1, 3, 1)));
 }
 // x1 is not read (gather_taps1 forms it where needed; GCC drops the caller's).
-template <class IV>
+template <bool kRuns, class IV>
 inline void gather_taps(const std::int32_t* base, std::int32_t end, IV r0, IV r1, IV x0, IV, IV width, IV last_x,
                         IV& t00, IV& t10, IV& t01, IV& t11) {
     if constexpr (kPaired) {
-        gather_taps1(base, end, r0.lo, r1.lo, x0.lo, width.lo, last_x.lo, t00.lo, t10.lo, t01.lo, t11.lo);
-        gather_taps1(base, end, r0.hi, r1.hi, x0.hi, width.hi, last_x.hi, t00.hi, t10.hi, t01.hi, t11.hi);
+        gather_taps1<kRuns>(base, end, r0.lo, r1.lo, x0.lo, width.lo, last_x.lo, t00.lo, t10.lo, t01.lo, t11.lo);
+        gather_taps1<kRuns>(base, end, r0.hi, r1.hi, x0.hi, width.hi, last_x.hi, t00.hi, t10.hi, t01.hi, t11.hi);
     } else {
-        gather_taps1(base, end, r0, r1, x0, width, last_x, t00, t10, t01, t11);
+        gather_taps1<kRuns>(base, end, r0, r1, x0, width, last_x, t00, t10, t01, t11);
     }
 }
 // Row offsets r0 = y0 stride and r1 = y1 stride (stride2: stride's second copy), y1 the wrap
@@ -457,7 +462,7 @@ inline void row_offsets(IV y0, IV, IV stride, IV stride2, IV end, IV& r0, IV& r1
 // AVX-512, per 16-lane block: the AVX2 form above. Where no lane's x0 is the last column,
 // two 64-bit gathers of 8 lanes each fetch a row's (x0, x1) pairs and one two-source dword
 // permute per tap takes the even (x0) or odd (x1) dwords of both: the same texels.
-template <class IV>
+template <bool kRuns, class IV>
 inline void gather_taps(const std::int32_t* base, std::int32_t end, IV r0, IV r1, IV x0, IV, IV width, IV last_x,
                         IV& t00, IV& t10, IV& t01, IV& t11) {
     if (_mm512_cmpeq_epi32_mask(x0.v, last_x.v) != 0) {
@@ -471,23 +476,29 @@ inline void gather_taps(const std::int32_t* base, std::int32_t end, IV r0, IV r1
         return;
     }
     const __m512i i0 = _mm512_add_epi32(r0.v, x0.v), i1 = _mm512_add_epi32(r1.v, x0.v);
-    // Where each row's (x0, x1) pairs lie in one run of 32 texels (texel_gather_near's test,
-    // with x1 = x0 + 1 inside the run), its taps are two permutes of the run's two loads.
-    const __m512i last_lane = _mm512_set1_epi32(15), pair_end = _mm512_set1_epi32(kNearRun - 1);
-    const __m512i s0 = _mm512_min_epi32(_mm512_broadcastd_epi32(_mm512_castsi512_si128(i0)), _mm512_permutexvar_epi32(last_lane, i0));
-    const __m512i s1 = _mm512_min_epi32(_mm512_broadcastd_epi32(_mm512_castsi512_si128(i1)), _mm512_permutexvar_epi32(last_lane, i1));
-    const __m512i rel0 = _mm512_sub_epi32(i0, s0), rel1 = _mm512_sub_epi32(i1, s1);
-    const std::int32_t p0 = _mm_cvtsi128_si32(_mm512_castsi512_si128(s0)), p1 = _mm_cvtsi128_si32(_mm512_castsi512_si128(s1));
-    if ((_mm512_cmplt_epu32_mask(rel0, pair_end) & _mm512_cmplt_epu32_mask(rel1, pair_end)) == 0xFFFFu && p0 <= end - kNearRun &&
-        p1 <= end - kNearRun) {
-        const __m512i one = _mm512_set1_epi32(1);
-        const __m512i a0 = _mm512_loadu_si512(base + p0), b0 = _mm512_loadu_si512(base + p0 + 16);
-        const __m512i a1 = _mm512_loadu_si512(base + p1), b1 = _mm512_loadu_si512(base + p1 + 16);
-        t00.v = _mm512_permutex2var_epi32(a0, rel0, b0);
-        t10.v = _mm512_permutex2var_epi32(a0, _mm512_add_epi32(rel0, one), b0);
-        t01.v = _mm512_permutex2var_epi32(a1, rel1, b1);
-        t11.v = _mm512_permutex2var_epi32(a1, _mm512_add_epi32(rel1, one), b1);
-        return;
+    if constexpr (kRuns) {
+        // Where each row's (x0, x1) pairs lie in one run of 32 texels (texel_gather_near's
+        // test, with x1 = x0 + 1 inside the run), its taps are two permutes of the run's two
+        // loads. Row 1 is tested only where row 0 holds (a miss costs row 0's test alone).
+        const __m512i last_lane = _mm512_set1_epi32(15), pair_end = _mm512_set1_epi32(kNearRun - 1);
+        const __m512i s0 = _mm512_min_epi32(_mm512_broadcastd_epi32(_mm512_castsi512_si128(i0)), _mm512_permutexvar_epi32(last_lane, i0));
+        const __m512i rel0 = _mm512_sub_epi32(i0, s0);
+        const std::int32_t p0 = _mm_cvtsi128_si32(_mm512_castsi512_si128(s0));
+        if (_mm512_cmplt_epu32_mask(rel0, pair_end) == 0xFFFFu && p0 <= end - kNearRun) {
+            const __m512i s1 = _mm512_min_epi32(_mm512_broadcastd_epi32(_mm512_castsi512_si128(i1)), _mm512_permutexvar_epi32(last_lane, i1));
+            const __m512i rel1 = _mm512_sub_epi32(i1, s1);
+            const std::int32_t p1 = _mm_cvtsi128_si32(_mm512_castsi512_si128(s1));
+            if (_mm512_cmplt_epu32_mask(rel1, pair_end) == 0xFFFFu && p1 <= end - kNearRun) {
+                const __m512i one = _mm512_set1_epi32(1);
+                const __m512i a0 = _mm512_loadu_si512(base + p0), b0 = _mm512_loadu_si512(base + p0 + 16);
+                const __m512i a1 = _mm512_loadu_si512(base + p1), b1 = _mm512_loadu_si512(base + p1 + 16);
+                t00.v = _mm512_permutex2var_epi32(a0, rel0, b0);
+                t10.v = _mm512_permutex2var_epi32(a0, _mm512_add_epi32(rel0, one), b0);
+                t01.v = _mm512_permutex2var_epi32(a1, rel1, b1);
+                t11.v = _mm512_permutex2var_epi32(a1, _mm512_add_epi32(rel1, one), b1);
+                return;
+            }
+        }
     }
     const __m512i a = _mm512_i32gather_epi64(_mm512_castsi512_si256(i0), base, 4);
     const __m512i bb = _mm512_i32gather_epi64(_mm512_extracti64x4_epi64(i0, 1), base, 4);
@@ -513,7 +524,7 @@ inline void row_offsets(IV y0, IV y1, IV stride, IV, IV, IV& r0, IV& r1) {
     r0 = simd::mullo(y0, stride);
     r1 = simd::mullo(y1, stride);
 }
-template <class IV>
+template <bool, class IV>
 inline void gather_taps(const std::int32_t* base, std::int32_t, IV r0, IV r1, IV x0, IV x1, IV, IV, IV& t00, IV& t10,
                         IV& t01, IV& t11) {
     t00 = texel_gather(base, r0 + x0);
@@ -627,7 +638,10 @@ struct BilinearTaps {
     I t00, t10, t01, t11;
     F fx, fy;
 };
-template <class D>
+// kRuns: the fetch of a level that is likely magnified (level 0 where a chunk or block
+// magnifies, or where there are no mip levels), which tries the taps as runs (gather_taps);
+// a minifying level's taps are rarely a run, and its blocks skip the test.
+template <bool kRuns = false, class D>
 PIXLIT_SIMD_INLINE BilinearTaps bilinear_gather(const pl::KernelTexture& t, const D& d, F u, F v) {
     BilinearTaps b;
     I x0, x1, y0, y1;
@@ -635,17 +649,17 @@ PIXLIT_SIMD_INLINE BilinearTaps bilinear_gather(const pl::KernelTexture& t, cons
     wrap_bilinear(v, d.height_f(), d.height(), d.height(1), y0, y1, b.fy);
     I r0, r1;
     row_offsets(y0, y1, d.stride(), d.stride(1), d.row_end(), r0, r1);
-    gather_taps(texel_base(t), d.texel_end(), r0, r1, x0, x1, d.width(), d.last_x(), b.t00, b.t10, b.t01, b.t11);
+    gather_taps<kRuns>(texel_base(t), d.texel_end(), r0, r1, x0, x1, d.width(), d.last_x(), b.t00, b.t10, b.t01, b.t11);
     return b;
 }
-template <int NC, class D>
+template <int NC, bool kRuns = false, class D>
 PIXLIT_SIMD_INLINE void bilinear_float(const pl::KernelTexture& t, const D& d, F u, F v, F* out) {
-    const BilinearTaps b = bilinear_gather(t, d, u, v);
+    const BilinearTaps b = bilinear_gather<kRuns>(t, d, u, v);
     bilinear_taps<NC>(b.t00, b.t10, b.t01, b.t11, b.fx, b.fy, out);
 }
-template <int NC>
+template <int NC, bool kRuns = false>
 PIXLIT_SIMD_INLINE void bilinear_float(const pl::KernelTexture& t, F u, F v, F* out) {
-    bilinear_float<NC>(t, DimsSplat{tex_dims(t)}, u, v, out);
+    bilinear_float<NC, kRuns>(t, DimsSplat{tex_dims(t)}, u, v, out);
 }
 // Trilinear's second level: its bilinear value s of each channel blended into io as
 // io + (s - io) * frac, the blend of each half right after that half's taps, so that the
@@ -679,7 +693,7 @@ PIXLIT_SIMD_INLINE void bilinear_blend_float(const pl::KernelTexture& t, F u, F 
 template <int NC = 4, class D>
 PIXLIT_SIMD_INLINE void fetch_float(const pl::KernelTexture& t, const D& d, pl::TexFilter filter, F u, F v, F* out) {
     if (filter == pl::TexFilter::nearest) nearest_float<NC>(t, d, u, v, out);
-    else bilinear_float<NC>(t, d, u, v, out);
+    else bilinear_float<NC, true>(t, d, u, v, out);
 }
 
 // ---- mipmaps (trilinear) -------------------------------------------------------------------
@@ -724,7 +738,7 @@ PIXLIT_SIMD_INLINE void fetch_float_mip(const pl::KernelMips& m, const B& in, st
     const M minify = (rho2 > splat(1.0f)) & (rho2 <= splat(3.40282347e38f));
     const std::uint32_t live = simd::movemask(minify) & in.mask;
     if (live == 0 || m.count <= 1) {
-        bilinear_float<NC>(m.level[0], u, v, out);
+        bilinear_float<NC, true>(m.level[0], u, v, out);
         return;
     }
     const Texels<NC> t = fetch_float_blend<NC>(m, in.mask, rho2, minify, u, v);
@@ -783,6 +797,8 @@ Texels<NC> fetch_float_blend(const pl::KernelMips& m, std::uint32_t mask, const 
 
 // RGBA bytes with 8-bit bilinear weights, rounded once: integers after the address
 // conversion, as the texture units of the GeForce2 did.
+// kRuns: as bilinear_gather's (false for the minifying levels of fetch_bytes_mip).
+template <bool kRuns = true>
 PIXLIT_PP_HOT void fetch_bytes(const pl::KernelTexture& t, pl::TexFilter filter, F u, F v, I rgba[4]) {
     const DimsSplat d{tex_dims(t)};
     if (filter == pl::TexFilter::nearest) {
@@ -790,7 +806,7 @@ PIXLIT_PP_HOT void fetch_bytes(const pl::KernelTexture& t, pl::TexFilter filter,
         for (int c = 0; c < 4; ++c) rgba[c] = channel(tx, c);
         return;
     }
-    const BilinearTaps b = bilinear_gather(t, d, u, v);
+    const BilinearTaps b = bilinear_gather<kRuns>(t, d, u, v);
     const I wx = simd::trunc_i32(b.fx * splat(256.0f)), wy = simd::trunc_i32(b.fy * splat(256.0f));
     const I iwx = splat_i(256) - wx, iwy = splat_i(256) - wy;
     const I w00 = simd::mullo(iwx, iwy), w10 = simd::mullo(wx, iwy);
@@ -1179,7 +1195,7 @@ struct PerPixelShader {
             // filter on every block. u and v are formed in each branch: formed before it, GCC
             // stored them on every block for the mip branch's by-reference call.
             if (proved_fact(in, magnify_bit)) {
-                bilinear_float<NC>(m.level[0], d, load_v(in, kLay.uv), load_v(in, kLay.uv + 1), out);
+                bilinear_float<NC, true>(m.level[0], d, load_v(in, kLay.uv), load_v(in, kLay.uv + 1), out);
                 return;
             }
         }

@@ -330,7 +330,7 @@ inline void fetch_bytes_mip(const pl::KernelMips& m, const B& in, std::int32_t u
     for (int c = 0; c < 4; ++c) lo[c] = hi[c] = splat_i(0);
     for (std::int32_t level = dmin; level <= last; ++level) {
         I smp[4];
-        fetch_bytes(m.level[static_cast<std::size_t>(level)], pl::TexFilter::bilinear, u, v, smp);
+        fetch_bytes<false>(m.level[static_cast<std::size_t>(level)], pl::TexFilter::bilinear, u, v, smp);
         const M is_lo = d == splat_i(level), is_hi = (d + splat_i(1)) == splat_i(level);
         for (int c = 0; c < 4; ++c) {
             lo[c] = simd::select(is_lo, smp[c], lo[c]);
