@@ -394,8 +394,8 @@ TEST_CASE("perpixel integer: trilinear bytes are within kTrilinearBytesMaxError 
 
 namespace {
 
-// Textures for the fetches' run paths (texel_gather_near, and the AVX-512 bilinear taps'
-// runs): each has exactly the texels a view's buffer must hold, (height - 1) stride + width,
+// Textures for the fetches' run paths (texel_gather_near, and the AVX2 and AVX-512 bilinear
+// taps' runs): each has exactly the texels a view's buffer must hold, (height - 1) stride + width,
 // so a run that read past them fails a sanitizer build, and the padding between rows holds
 // texels of its own, so a run that read a wrong texel fails a comparison.
 struct RunTexture {
@@ -487,8 +487,8 @@ TEST_CASE("perpixel: the nearest fetch reads the texels the wrap names, by runs 
 
 TEST_CASE("perpixel: the bilinear fetches are the same on every ISA, by runs or gathers, inside the buffer") {
     // One level and zero derivatives: the byte and float bilinear fetches of level 0, whose
-    // taps the AVX-512 kernel loads as runs where a block's pairs lie in one. Scalar reads
-    // each tap by itself; every ISA's bytes and floats must be the scalar's, bit for bit.
+    // taps the AVX2 and AVX-512 kernels load as runs where a row's pairs lie in one. Scalar
+    // reads each tap by itself; every ISA's bytes and floats must be the scalar's, bit for bit.
     pixlit_test::Rng rng(0xB11E);
     const std::vector<Backend> be = backends();
     REQUIRE(std::string(be.front().name) == "scalar");
