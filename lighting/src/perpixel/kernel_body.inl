@@ -233,15 +233,15 @@ inline I texel_gather(const std::int32_t* base, I idx) {
 }
 // Nearest sampling's texels where all of a block's indices lie in one run of kNearRun
 // consecutive texels: the run by vector loads and a permute in place of a gather (on this
-// Zen 4 host a 16-lane vpgatherdd takes about 20 cycles a block and an 8-lane one about 8,
-// against 1 to 2 for the loads and the permute). A screen row reads such runs wherever the
+// Zen 4 host a microbenchmark's 16-lane vpgatherdd took about 20 cycles and an 8-lane one
+// about 8; a run is one or two loads and one permute). A screen row reads such runs where the
 // texture is magnified or near 1:1 and its rows lie nearly along the screen's: quad-dir's
 // texels are 2.6 pixels wide, so 16 pixels read about 7. The run starts at the smaller index
 // of the block's first and last lanes (a row's indices are monotonic between the wraps); a
 // block that is not within one run (a wrap, a rotated or minified texture), or whose run
 // would read past texel end - 1 (the last one the caller's buffer holds), takes the gather.
-// The same texels either way, hence the same bytes downstream. The bilinear taps
-// (gather_taps) take runs by the same test, a run per row of taps.
+// The same texels either way, hence the same bytes downstream. The bilinear taps take runs
+// by the same test, a run per row of taps, on likely-magnified levels (gather_taps' kRuns).
 #if defined(PIXLIT_PLATFORM_SIMD_AVX512_H)
 inline constexpr std::int32_t kNearRun = 32;   // two 16-lane loads, one two-source permute
 inline I texel_gather_near(const std::int32_t* base, std::int32_t end, I idx) {
